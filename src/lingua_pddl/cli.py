@@ -1,0 +1,427 @@
+# SPDX-License-Identifier: MIT
+"""lingua-plan: argument parsing, logging set-up, and exceptions mapped to exit codes.
+
+Examples (executed by the tests):
+  lingua-plan plan --domain humanoid --goal "item_at(cup,shelf)" --optimal
+  lingua-plan plan --domain household --goal "item_at(red_cup,user)" --json
+  lingua-plan plan --domain humanoid --goal "robot_at(door)" --goal "said(hello)"
+  lingua-plan export --domain humanoid --goal "holding(bottle)" --out /tmp/humanoid-pddl
+  lingua-plan check --domain humanoid
+  lingua-plan domains
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from lingua_pddl.errors import BackendUnavailableError, CapabilityError, LinguaPddlError
+from lingua_pddl.exit_codes import ExitCode
+
+logger = logging.getLogger("lingua_pddl")
+
+DEFAULT_TIMEOUT = 60.0
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports usage errors as one line and exit code 2."""
+
+    def error(self, message: str) -> Any:  # type: ignore[override]
+        raise CapabilityError(f"{self.prog}: {message}", fix=f"see '{self.prog} --help'")
+
+
+def _build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="lingua-plan", description="Plans a robot can run, proven against "
+                     "what it declared it can do.", epilog=__doc__.split("\n", 2)[2],
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("-v", "--verbose", action="count", default=0,
+                        help="log progress to stderr (-vv for debug)")
+    sub = parser.add_subparsers(dest="command", parser_class=_Parser)
+
+    def task_args(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--domain", required=True, help="a bundled domain name or a YAML, JSON "
+                       "or PDDL file")
+        p.add_argument("--problem", help="a world file (YAML/JSON) or PDDL problem; default: "
+                       "the domain's own world")
+        p.add_argument("--goal", action="append", default=[], metavar="FACT",
+                       help="a goal stage: facts separated by commas, e.g. 'holding(cup)' or "
+                       "'not item_at(cup,table)'; repeat for ordered stages")
+        p.add_argument("--tags", help="only capabilities with any of these tags (comma list)")
+        p.add_argument("--all-tags", action="store_true",
+                       help="with --tags: require every tag, not any")
+
+    def planner_args(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--planner", default="auto", help="auto (pyperplan), pyperplan, "
+                       "fast-downward, or any installed unified-planning engine name")
+        p.add_argument("--optimal", action="store_true", help="return a cheapest plan")
+        p.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT,
+                       help=f"seconds for the planner (default {DEFAULT_TIMEOUT:g})")
+
+    plan = sub.add_parser("plan", help="plan for goal facts")
+    plan.add_argument("text", nargs="?", help="an instruction (needs the language front end)")
+    task_args(plan)
+    planner_args(plan)
+    plan.add_argument("--json", action="store_true", help="print one JSON object")
+
+    export = sub.add_parser("export", help="write domain.pddl, problem.pddl and names.json")
+    task_args(export)
+    export.add_argument("--out", required=True, help="output folder")
+
+    solve = sub.add_parser("solve", help="solve any PDDL task; IPC plan format on stdout")
+    solve.add_argument("domain_file")
+    solve.add_argument("problem_file")
+    planner_args(solve)
+    solve.add_argument("--plan-file", help="also write the plan to this file")
+
+    validate = sub.add_parser("validate", help="check a plan by simulation")
+    task_args(validate)
+    validate.add_argument("plan_file", metavar="PLAN", help="an IPC plan file, or JSON (the "
+                          "output of plan --json, or a list of steps)")
+    validate.add_argument("--json", action="store_true")
+
+    check = sub.add_parser("check", help="lint a domain: unreachable predicates, capabilities "
+                           "that can never apply, unused types")
+    check.add_argument("--domain", required=True)
+    check.add_argument("--problem")
+    check.add_argument("--json", action="store_true")
+
+    sub.add_parser("domains", help="list the bundled domains")
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run lingua-plan; return the exit code (see ExitCode)."""
+    parser = _build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except CapabilityError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return ExitCode.BAD_INPUT
+    _configure_logging(args.verbose)
+    if args.command is None:
+        parser.print_help()
+        return ExitCode.BAD_INPUT
+    try:
+        return int(_COMMANDS[args.command](args))
+    except CapabilityError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return ExitCode.BAD_INPUT
+    except BackendUnavailableError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return ExitCode.ENVIRONMENT
+    except LinguaPddlError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return ExitCode.ENVIRONMENT
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+
+
+def _configure_logging(verbosity: int) -> None:
+    level = logging.WARNING if verbosity == 0 else logging.INFO if verbosity == 1 else logging.DEBUG
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("%(levelname)s %(name)s: %(message)s"))
+    root = logging.getLogger()
+    root.handlers[:] = [handler]
+    root.setLevel(level)
+
+
+# ---------------------------------------------------------------------------------------------
+
+
+def _load_task(args: argparse.Namespace, *, need_goal: bool = True) -> Any:
+    from lingua_pddl.facts import parse_goal
+    from lingua_pddl.loading import load_domain, load_world
+    from lingua_pddl.task import make_task
+
+    bundle = load_domain(args.domain)
+    world = load_world(args.problem, bundle.domain) if args.problem else bundle.world
+    if world is None:
+        raise CapabilityError(f"domain {bundle.domain.name!r} has no world",
+                              source=bundle.source, fix="give --problem FILE")
+    stages = tuple(parse_goal(g) for g in args.goal) or world.goals
+    if not stages and need_goal:
+        raise CapabilityError("no goal given", fix='give --goal "FACT", e.g. --goal '
+                              '"holding(bottle)" (or a goal: in the world file)')
+    tags = tuple(t.strip() for t in (args.tags or "").split(",") if t.strip())
+    if args.tags is not None and not tags:
+        raise CapabilityError("--tags is empty", fix="give tags such as --tags locomotion")
+    known = {t for c in bundle.domain.capabilities for t in c.tags}
+    for tag in tags:
+        if tag not in known:
+            raise CapabilityError(f"unknown tag {tag!r}",
+                                  fix=f"tags of {bundle.domain.name}: {', '.join(sorted(known))}")
+    return make_task(bundle.domain, world, stages, tags=tags, match_all=args.all_tags)
+
+
+def _number(x: float) -> int | float:
+    return int(x) if float(x).is_integer() else x
+
+
+def _cmd_plan(args: argparse.Namespace) -> int:
+    from lingua_pddl.pipeline import find_plan
+    from lingua_pddl.planners.base import PlanStatus
+
+    if args.text:
+        raise CapabilityError("planning from an instruction needs the language front end, "
+                              "which this build does not have yet",
+                              fix='give the goal as facts: --goal "holding(bottle)"')
+    task = _load_task(args)
+    result = find_plan(task, planner=args.planner, optimal=args.optimal, timeout=args.timeout)
+    if args.json:
+        print(json.dumps(plan_json(task, result, args.text)))
+    else:
+        _print_plan(task, result)
+    if result.status is PlanStatus.PLANNED:
+        return ExitCode.OK
+    if result.status is PlanStatus.ERROR:
+        if not args.json:
+            print(f"error: {result.reason}", file=sys.stderr)
+        return ExitCode.ENVIRONMENT
+    return ExitCode.NOT_PLANNED
+
+
+def plan_json(task: Any, result: Any, instruction: str | None = None) -> dict[str, Any]:
+    """The JSON object of the command-line contract for a plan result."""
+    return {
+        "instruction": instruction,
+        "status": result.status.value,
+        "reason": result.reason,
+        "goals": [[str(lit) for lit in stage] for stage in task.stages],
+        "bindings": {},
+        "ambiguous": [],
+        "steps": [s.to_json() for s in result.steps],
+        "cost": _number(result.cost),
+        "planner": result.planner,
+        "backend": None,
+        "optimal": result.optimal,
+    }
+
+
+def _print_plan(task: Any, result: Any) -> None:
+    from lingua_pddl.planners.base import PlanStatus
+
+    goals = " then ".join(", ".join(str(lit) for lit in stage) for stage in task.stages)
+    print(f"goal: {goals}")
+    if result.status is not PlanStatus.PLANNED:
+        print(f"{result.status.value}: {result.reason}")
+        return
+    if not result.steps:
+        print("the goal already holds: nothing to do")
+        return
+    n = len(result.steps)
+    print(f"plan: {n} step{'s' if n != 1 else ''}, cost {_number(result.cost)}, "
+          f"{result.planner}{' (optimal)' if result.optimal else ''}")
+    for i, step in enumerate(result.steps, start=1):
+        mark = "  ← prerequisite" if step.prerequisite else ""
+        args = ", ".join(f"{k}={v}" for k, v in step.args.items())
+        print(f"  {i}. {step.capability}{'(' + args + ')' if args else ''}{mark}")
+
+
+def _cmd_export(args: argparse.Namespace) -> int:
+    from lingua_pddl.pddl_text import write_domain_pddl, write_problem_pddl
+    from lingua_pddl.task import encode_task
+
+    if getattr(args, "text", None):
+        raise CapabilityError("export from an instruction needs the language front end",
+                              fix="give --goal facts")
+    task = _load_task(args)
+    encoded = encode_task(task)
+    out = Path(args.out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        files = {
+            "domain.pddl": write_domain_pddl(encoded),
+            "problem.pddl": write_problem_pddl(encoded),
+            "names.json": json.dumps(name_map_json(encoded), indent=2) + "\n",
+        }
+        for name, text in files.items():
+            tmp = out / f".{name}.tmp"
+            tmp.write_text(text, encoding="utf-8")
+            tmp.replace(out / name)
+    except OSError as e:
+        raise CapabilityError(f"cannot write: {e.strerror}", source=str(out),
+                              fix="choose a writable folder") from None
+    for name in files:
+        print(out / name)
+    return ExitCode.OK
+
+
+def name_map_json(encoded: Any) -> dict[str, Any]:
+    """What the symbols of an exported task stand for."""
+    return {
+        "values": {symbol: label for symbol, label in encoded.names.items()},
+        "stage_actions": sorted(encoded.checkpoints),
+        "fresh_actions": dict(sorted(encoded.variants.items())),
+        "note": "stage actions mark ordered goal stages; fresh actions are copies of a "
+                "capability that make a goal fact true after the previous stage",
+    }
+
+
+def _cmd_solve(args: argparse.Namespace) -> int:
+    from lingua_pddl.pddl_text import load_pddl_domain, load_pddl_problem
+    from lingua_pddl.pipeline import find_plan
+    from lingua_pddl.planners.base import PlanStatus
+    from lingua_pddl.task import make_task
+
+    domain = load_pddl_domain(Path(args.domain_file))
+    world = load_pddl_problem(Path(args.problem_file), domain)
+    if not world.goals:
+        raise CapabilityError("the problem has no goal", source=args.problem_file,
+                              fix="add (:goal ...)")
+    task = make_task(domain, world.model_copy(update={"goals": ()}), world.goals)
+    result = find_plan(task, planner=args.planner, optimal=args.optimal, timeout=args.timeout)
+    if result.status is PlanStatus.PLANNED:
+        lines = [ipc_step(domain, s) for s in result.steps]
+        unit = all(c.cost == 1 for c in domain.capabilities)
+        lines.append(f"; cost = {_number(result.cost)} ({'unit' if unit else 'general'} cost)")
+        text = "\n".join(lines) + "\n"
+        sys.stdout.write(text)
+        if args.plan_file:
+            try:
+                Path(args.plan_file).write_text(text, encoding="utf-8")
+            except OSError as e:
+                raise CapabilityError(f"cannot write: {e.strerror}", source=args.plan_file,
+                                      fix="choose a writable path") from None
+        return ExitCode.OK
+    print(f"{result.status.value}: {result.reason}", file=sys.stderr)
+    return {
+        PlanStatus.UNSOLVABLE: ExitCode.NOT_PLANNED,
+        PlanStatus.UNSOLVED: ExitCode.UNSOLVED_INCOMPLETE,
+        PlanStatus.TIMEOUT: ExitCode.OUT_OF_TIME,
+    }.get(result.status, ExitCode.ENVIRONMENT)
+
+
+def ipc_step(domain: Any, step: Any) -> str:
+    """A step in IPC plan format: `(action arg1 arg2)` in PDDL parameter order."""
+    cap = domain.capability(step.capability)
+    values = {**step.planning_args, **step.args}
+    args = [str(values[p.name]) for p in cap.pddl_parameters()] if cap else []
+    return f"({' '.join([step.capability, *args])})"
+
+
+def _cmd_validate(args: argparse.Namespace) -> int:
+    from lingua_pddl.pipeline import plan_cost, validate_task_plan
+
+    task = _load_task(args)
+    steps = load_plan_steps(Path(args.plan_file), task)
+    report = validate_task_plan(task, steps)
+    if args.json:
+        print(json.dumps({"valid": report.valid, "reason": report.reason and report.reason.value,
+                          "failed_step": report.failed_step, "fact": report.fact,
+                          "message": report.message, "steps": len(steps),
+                          "cost": _number(plan_cost(task.domain, list(steps)))}))
+    elif report.valid:
+        print(f"valid: {len(steps)} steps, cost {_number(plan_cost(task.domain, list(steps)))}")
+    else:
+        print(f"invalid: {report.message}")
+    return ExitCode.OK if report.valid else ExitCode.NOT_PLANNED
+
+
+def load_plan_steps(path: Path, task: Any) -> list[Any]:
+    """Read a plan: JSON (plan --json output or a list of steps) or IPC `(action a b)` lines.
+
+    Raises:
+        CapabilityError: for an unreadable file or a malformed step.
+    """
+    from lingua_pddl.pipeline import decode_actions
+    from lingua_pddl.plan import Step
+    from lingua_pddl.planners.base import PlanStatus, SearchResult
+    from lingua_pddl.task import encode_task
+
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as e:
+        raise CapabilityError(f"cannot read plan: {e.strerror}", source=str(path),
+                              fix="check the path") from None
+    stripped = text.lstrip()
+    if stripped.startswith(("{", "[")):
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as e:
+            raise CapabilityError(f"line {e.lineno}: invalid JSON: {e.msg}", source=str(path),
+                                  fix="fix the JSON syntax") from None
+        items = data.get("steps", []) if isinstance(data, dict) else data
+        steps = []
+        for i, item in enumerate(items, start=1):
+            if not isinstance(item, dict) or not isinstance(item.get("capability"), str) or \
+                    not isinstance(item.get("args", {}), dict):
+                raise CapabilityError(f"step {i} is not {{'capability': NAME, 'args': {{...}}}}",
+                                      source=str(path), fix="write steps as in plan --json")
+            steps.append(Step(capability=item["capability"], args=dict(item.get("args", {}))))
+        return steps
+    actions = []
+    for n, line in enumerate(text.splitlines(), start=1):
+        line = line.split(";", 1)[0].strip()
+        if not line:
+            continue
+        if not (line.startswith("(") and line.endswith(")")):
+            raise CapabilityError(f"line {n}: expected (action arg ...), got {line!r}",
+                                  source=str(path), fix="one IPC step per line")
+        parts = line[1:-1].lower().split()
+        if not parts:
+            raise CapabilityError(f"line {n}: empty step", source=str(path),
+                                  fix="write (action arg ...)")
+        actions.append((parts[0], tuple(parts[1:])))
+    encoded = encode_task(task)
+    for name, args in actions:
+        cap = task.domain.capability(name)
+        if cap is not None and len(args) != len(cap.pddl_parameters()):
+            raise CapabilityError(f"({name} {' '.join(args)}) has {len(args)} arguments, "
+                                  f"{name} takes {len(cap.pddl_parameters())}", source=str(path),
+                                  fix=f"parameters: {', '.join(p.name for p in cap.pddl_parameters())}")
+    result = SearchResult(status=PlanStatus.PLANNED, planner="file", actions=tuple(actions))
+    return decode_actions(encoded, result)
+
+
+def _cmd_check(args: argparse.Namespace) -> int:
+    from lingua_pddl.lint import lint_domain
+    from lingua_pddl.loading import load_domain, load_world
+
+    bundle = load_domain(args.domain)
+    world = load_world(args.problem, bundle.domain) if args.problem else bundle.world
+    findings = lint_domain(bundle.domain, world)
+    if args.json:
+        print(json.dumps({"domain": bundle.domain.name,
+                          "findings": [f.to_json() for f in findings]}))
+    else:
+        for f in findings:
+            print(f"{bundle.source}: {f.kind}: {f.message}")
+        if not findings:
+            print(f"{bundle.source}: no findings")
+    return ExitCode.OK if not findings else ExitCode.NOT_PLANNED
+
+
+def _cmd_domains(args: argparse.Namespace) -> int:
+    from lingua_pddl.loading import bundled_domains, load_domain
+
+    for name in bundled_domains():
+        bundle = load_domain(name)
+        d = bundle.domain
+        world = f", {len(bundle.world.objects)} objects" if bundle.world else ""
+        print(f"{name:12} {len(d.capabilities)} capabilities{world}  {d.description}")
+    return ExitCode.OK
+
+
+_COMMANDS = {
+    "plan": _cmd_plan,
+    "export": _cmd_export,
+    "solve": _cmd_solve,
+    "validate": _cmd_validate,
+    "check": _cmd_check,
+    "domains": _cmd_domains,
+}
+
+
+def run() -> None:
+    """Console-script entry point."""
+    sys.exit(main())
+
+
+if __name__ == "__main__":
+    run()

@@ -1,0 +1,575 @@
+# SPDX-License-Identifier: MIT
+"""The domain model: types, predicates, capabilities and their parameters (pydantic v2, frozen).
+
+A capability is what a robot declares; it compiles to one PDDL action schema. Its parameters are
+either objects the planner chooses (`location_name: location`), values passed to the robot
+(`speed: float in [0.1, 1.0] = 0.5`), or planning-only objects the robot's own action does not take
+(the location it leaves). Every rule that makes a domain well formed is checked here, when the
+domain is built, so that a bad file fails with the capability, the field and the fix.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable, Mapping
+from typing import Annotated, Any
+
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
+
+from lingua_pddl.errors import CapabilityError
+from lingua_pddl.facts import Atom, Equality, Literal, parse_atom, parse_condition, parse_literal
+from lingua_pddl.names import check_name
+
+ROOT_TYPE = "object"
+
+# Types of values passed to the robot; "string" is read as "text".
+VALUE_TYPES = frozenset({"text", "int", "float", "bool"})
+_VALUE_ALIASES = {"string": "text", "str": "text", "integer": "int", "number": "float",
+                  "double": "float", "boolean": "bool"}
+
+ArgValue = str | int | float | bool
+
+
+def canonical_value_type(name: str) -> str:
+    """Return the canonical spelling of a value type ("string" -> "text"), or `name` unchanged."""
+    return _VALUE_ALIASES.get(name, name)
+
+
+def value_label(value: ArgValue, value_type: str) -> str:
+    """Return the canonical text of a value as it appears in facts (10.0 -> "10", True -> "true")."""
+    if value_type == "bool":
+        return "true" if value is True or str(value).lower() == "true" else "false"
+    if value_type in ("int", "float"):
+        number = float(value)
+        return str(int(number)) if number.is_integer() else repr(number)
+    return str(value)
+
+
+def _as_tuple(value: Any) -> Any:
+    if value is None:
+        return ()
+    if isinstance(value, str):
+        return (value,)
+    return tuple(value)
+
+
+Strings = Annotated[tuple[str, ...], BeforeValidator(_as_tuple)]
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+class TypeDef(_Frozen):
+    """An object type with its explicit parent (`object` at the root)."""
+
+    name: str
+    parent: str = ROOT_TYPE
+    description: str = ""
+
+
+class Predicate(_Frozen):
+    """A predicate with the types of its arguments; zero arity is a state token."""
+
+    name: str
+    args: Strings = ()
+    description: str = ""
+
+    @model_validator(mode="before")
+    @classmethod
+    def _shorthand(cls, data: Any) -> Any:
+        if isinstance(data, dict) and "args" in data:
+            args = data["args"]
+            if isinstance(args, Mapping):  # {who: item, where: location} keeps only the types
+                data = {**data, "args": tuple(args.values())}
+        if isinstance(data, dict) and "args" in data:
+            data = {**data, "args": tuple(canonical_value_type(a) for a in _as_tuple(data["args"]))}
+        return data
+
+
+class Param(_Frozen):
+    """A capability parameter: an object of a type, a value for the robot, or planning-only."""
+
+    name: str
+    type: str
+    planning_only: bool = False
+    description: str = ""
+    default: ArgValue | None = None
+    choices: tuple[ArgValue, ...] | None = None
+    min: float | None = None
+    max: float | None = None
+    exclusive_min: bool = False
+    exclusive_max: bool = False
+
+    @model_validator(mode="before")
+    @classmethod
+    def _normalise(cls, data: Any) -> Any:
+        if isinstance(data, dict):
+            data = dict(data)
+            data.pop("required", None)  # the predecessor's flag: a default means optional
+            if "type" in data and isinstance(data["type"], str):
+                data["type"] = canonical_value_type(data["type"])
+            if "enum" in data:
+                data["choices"] = data.pop("enum")
+        return data
+
+    @property
+    def is_value(self) -> bool:
+        """True for values passed to the robot (text, int, float, bool)."""
+        return self.type in VALUE_TYPES
+
+    def check_value(self, value: object) -> ArgValue:
+        """Return `value` converted to this parameter's value type.
+
+        Raises:
+            CapabilityError: when the value has the wrong type, is out of range or not a choice.
+        """
+        converted: ArgValue
+        try:
+            if self.type == "bool":
+                if isinstance(value, bool):
+                    converted = value
+                elif str(value).lower() in ("true", "false"):
+                    converted = str(value).lower() == "true"
+                else:
+                    raise ValueError(value)
+            elif self.type == "int":
+                if isinstance(value, bool) or float(str(value)) != int(float(str(value))):
+                    raise ValueError(value)
+                converted = int(float(str(value)))
+            elif self.type == "float":
+                if isinstance(value, bool):
+                    raise ValueError(value)
+                converted = float(str(value))
+            else:
+                if not isinstance(value, (str, int, float)) or isinstance(value, bool):
+                    raise ValueError(value)
+                converted = str(value)
+        except ValueError:
+            raise CapabilityError(f"parameter {self.name!r} needs a {self.type}, got {value!r}",
+                                  item=self.name) from None
+        if isinstance(converted, float) and converted != converted:
+            raise CapabilityError(f"parameter {self.name!r} got NaN", item=self.name)
+        if self.choices is not None and converted not in self.choices:
+            choices = "|".join(str(c) for c in self.choices)
+            raise CapabilityError(f"parameter {self.name!r} must be one of {choices}, "
+                                  f"got {converted!r}", item=self.name)
+        if isinstance(converted, (int, float)) and not isinstance(converted, bool):
+            low_bad = self.min is not None and (
+                converted <= self.min if self.exclusive_min else converted < self.min)
+            high_bad = self.max is not None and (
+                converted >= self.max if self.exclusive_max else converted > self.max)
+            if low_bad or high_bad:
+                raise CapabilityError(f"parameter {self.name!r} must be in {self.range_text()}, "
+                                      f"got {converted!r}", item=self.name)
+        return converted
+
+    def range_text(self) -> str:
+        """The range as interval text, e.g. "[0.1, 1.0]" or "(0, 3600]"; "" when unbounded."""
+        if self.min is None and self.max is None:
+            return ""
+        low = "-inf" if self.min is None else f"{self.min:g}"
+        high = "inf" if self.max is None else f"{self.max:g}"
+        return f"{'(' if self.exclusive_min else '['}{low}, {high}{')' if self.exclusive_max else ']'}"
+
+
+class Invocation(_Frozen):
+    """How the robot runs a capability: a ROS 2 action or service, or a Python callable."""
+
+    ros_action: str | None = None
+    ros_service: str | None = None
+    interface: str | None = None  # e.g. "nav2_msgs/action/NavigateToPose"
+    python: str | None = None  # "package.module:function"
+    timeout: float | None = Field(default=None, gt=0)
+
+
+def _split_conditions(items: Iterable[Any], field: str, cap: str) -> tuple[
+        list[Atom], list[Atom], list[Equality]]:
+    positive: list[Atom] = []
+    negative: list[Atom] = []
+    equalities: list[Equality] = []
+    for item in items:
+        if not isinstance(item, str):
+            raise CapabilityError(f"capability {cap!r} field {field!r}: expected a fact string, "
+                                  f"got {item!r}", fix='write e.g. "robot_at(location_name)"')
+        try:
+            cond = parse_condition(item) if field == "preconditions" else parse_literal(item)
+        except CapabilityError as e:
+            raise CapabilityError(f"capability {cap!r} field {field!r}: {e.detail}",
+                                  fix=e.fix) from None
+        if isinstance(cond, Equality):
+            equalities.append(cond)
+        elif cond.positive:
+            positive.append(cond.atom)
+        else:
+            negative.append(cond.atom)
+    return positive, negative, equalities
+
+
+def _atoms(value: Any) -> Any:
+    return tuple(parse_atom(v) if isinstance(v, str) else v for v in _as_tuple(value))
+
+
+Atoms = Annotated[tuple[Atom, ...], BeforeValidator(_atoms)]
+
+
+class Capability(_Frozen):
+    """What a robot declares it can do; compiles to one PDDL action schema.
+
+    In files, `preconditions` and `effects` are lists of fact strings: `not p(x)` is a negative
+    precondition or a delete effect, `a != b` an inequality between parameters.
+    """
+
+    name: str
+    description: str = ""
+    parameters: tuple[Param, ...] = ()
+    preconditions: Atoms = ()
+    negative_preconditions: Atoms = ()
+    add_effects: Atoms = ()
+    delete_effects: Atoms = ()
+    equalities: tuple[Equality, ...] = ()
+    cost: float = Field(default=1, ge=0)
+    tags: Strings = ()
+    invoke: Invocation | None = None
+    phrases: Strings = ()
+    requires_confirmation: bool = False
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_file(cls, data: Any) -> Any:
+        if not isinstance(data, dict):
+            return data
+        data = dict(data)
+        name = str(data.get("name", "?"))
+        params = data.get("parameters")
+        if isinstance(params, Mapping):  # {location_name: location, speed: {type: float, ...}}
+            data["parameters"] = tuple(
+                {"name": k, "type": v} if isinstance(v, str) else {"name": k, **v}
+                for k, v in params.items())
+        if "postconditions" in data:  # the predecessor's name for add effects
+            data.setdefault("effects", [])
+            data["effects"] = [*data["effects"], *data.pop("postconditions")]
+        for key in ("ros_action", "ros_service"):  # the predecessor's flat invocation fields
+            if key in data:
+                target = data.pop(key)
+                if target:
+                    data["invoke"] = {**(data.get("invoke") or {}), key: target}
+        data.pop("metadata", None)
+        pre = data.get("preconditions", ())
+        if any(isinstance(p, str) for p in _as_tuple(pre)):
+            pos, neg, eqs = _split_conditions(_as_tuple(pre), "preconditions", name)
+            data["preconditions"] = tuple(pos)
+            data["negative_preconditions"] = (*_atoms(data.get("negative_preconditions")), *neg)
+            data["equalities"] = (*data.get("equalities", ()), *eqs)
+        if "effects" in data:
+            adds, dels, _ = _split_conditions(_as_tuple(data.pop("effects")), "effects", name)
+            data["add_effects"] = (*_atoms(data.get("add_effects")), *adds)
+            data["delete_effects"] = (*_atoms(data.get("delete_effects")), *dels)
+        return data
+
+    def param(self, name: str) -> Param | None:
+        """Return the parameter called `name`, or None."""
+        return next((p for p in self.parameters if p.name == name), None)
+
+    def atoms(self) -> Iterable[tuple[str, Atom]]:
+        """Yield (field, atom) for every precondition and effect atom."""
+        for field in ("preconditions", "negative_preconditions", "add_effects", "delete_effects"):
+            for atom in getattr(self, field):
+                yield field, atom
+
+    def used_names(self) -> frozenset[str]:
+        """Names that occur as arguments of atoms or in equalities."""
+        used = {a for _, atom in self.atoms() for a in atom.args}
+        used |= {n for e in self.equalities for n in (e.left, e.right)}
+        return frozenset(used)
+
+    def pddl_parameters(self) -> tuple[Param, ...]:
+        """Parameters of the PDDL action: objects, planning-only objects, and values in atoms."""
+        used = self.used_names()
+        return tuple(p for p in self.parameters if not p.is_value or p.name in used)
+
+    def robot_parameters(self) -> tuple[Param, ...]:
+        """Parameters sent to the robot (everything but planning-only ones)."""
+        return tuple(p for p in self.parameters if not p.planning_only)
+
+    def signature(self) -> str:
+        """A compact one-line signature: `name(param: type [range] = default, ...)`."""
+        parts = []
+        for p in self.robot_parameters():
+            text = f"{p.name}: {p.type}"
+            if p.choices is not None:
+                text = f"{p.name}: {'|'.join(str(c) for c in p.choices)}"
+            if p.range_text():
+                text += f" {p.range_text()}"
+            if p.default is not None:
+                text += f" = {p.default}"
+            parts.append(text)
+        return f"{self.name}({', '.join(parts)})"
+
+
+class Constant(_Frozen):
+    """An object the domain itself names (`home` in `return_to_home`)."""
+
+    name: str
+    type: str
+
+
+class Domain(_Frozen):
+    """Types, predicates, constants and capabilities: a robot's vocabulary."""
+
+    name: str
+    description: str = ""
+    types: tuple[TypeDef, ...] = ()
+    predicates: tuple[Predicate, ...] = ()
+    constants: tuple[Constant, ...] = ()
+    capabilities: tuple[Capability, ...] = ()
+    # Read from PDDL, which allows unused parameters and actions without effects.
+    from_pddl: bool = False
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_file(cls, data: Any) -> Any:
+        if not isinstance(data, dict):
+            return data
+        data = dict(data)
+        data.pop("world", None)
+        types = data.get("types")
+        if isinstance(types, Mapping):  # {location: object, item: object}
+            data["types"] = tuple(
+                {"name": k, "parent": v} if isinstance(v, str) else {"name": k, **(v or {})}
+                for k, v in types.items())
+        elif isinstance(types, (list, tuple)):
+            data["types"] = tuple({"name": t} if isinstance(t, str) else t for t in types)
+        preds = data.get("predicates")
+        if isinstance(preds, Mapping):  # {robot_at: [location], arm_is_free: []}
+            data["predicates"] = tuple(
+                {"name": k, **v} if isinstance(v, Mapping) else {"name": k, "args": v or ()}
+                for k, v in preds.items())
+        elif isinstance(preds, (list, tuple)):
+            data["predicates"] = tuple(_predicate_entry(p) for p in preds)
+        consts = data.get("constants")
+        if isinstance(consts, Mapping):
+            data["constants"] = tuple({"name": k, "type": v} for k, v in consts.items())
+        return data
+
+    @model_validator(mode="after")
+    def _check(self) -> Domain:
+        check_domain(self)
+        return self
+
+    # -- lookups -------------------------------------------------------------------------------
+
+    def predicate(self, name: str) -> Predicate | None:
+        """Return the predicate called `name`, or None."""
+        return next((p for p in self.predicates if p.name == name), None)
+
+    def capability(self, name: str) -> Capability | None:
+        """Return the capability called `name`, or None."""
+        return next((c for c in self.capabilities if c.name == name), None)
+
+    def parent_of(self) -> dict[str, str]:
+        """Map each declared type to its parent."""
+        return {t.name: t.parent for t in self.types}
+
+    def ancestors(self, type_name: str) -> list[str]:
+        """Return `type_name` and its ancestors up to `object` (value types: just themselves)."""
+        parents = self.parent_of()
+        chain = [type_name]
+        while chain[-1] in parents:
+            chain.append(parents[chain[-1]])
+        if chain[-1] != ROOT_TYPE and type_name not in VALUE_TYPES:
+            chain.append(ROOT_TYPE)
+        return chain
+
+    def is_subtype(self, sub: str, sup: str) -> bool:
+        """True when `sub` is `sup` or one of its descendants."""
+        return sup in self.ancestors(sub)
+
+    def restricted(self, tags: Iterable[str], match_all: bool = False) -> Domain:
+        """Return this domain with only the capabilities carrying any (or all) of `tags`."""
+        wanted = set(tags)
+        keep = tuple(c for c in self.capabilities
+                     if (wanted <= set(c.tags) if match_all else wanted & set(c.tags)))
+        return self.model_copy(update={"capabilities": keep})
+
+    def with_capabilities(self, capabilities: Iterable[Capability]) -> Domain:
+        """Return a checked copy with `capabilities` instead of this domain's."""
+        return Domain(name=self.name, description=self.description, types=self.types,
+                      predicates=self.predicates, constants=self.constants,
+                      capabilities=tuple(capabilities), from_pddl=self.from_pddl)
+
+
+def _predicate_entry(entry: Any) -> Any:
+    if isinstance(entry, str):  # "robot_at(location)" or "arm_is_free"
+        atom = parse_atom(entry)
+        return {"name": atom.predicate, "args": atom.args}
+    return entry
+
+
+def _suggest(name: str, options: Iterable[str]) -> str:
+    close = difflib.get_close_matches(name, list(options), n=1)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def check_domain(domain: Domain) -> None:
+    """Check every rule that makes a domain well formed.
+
+    Raises:
+        CapabilityError: naming the first bad item, its field and the fix.
+    """
+    check_name(domain.name, "domain")
+    parents: dict[str, str] = {}
+    for t in domain.types:
+        check_name(t.name, "type")
+        if t.name == ROOT_TYPE:
+            raise CapabilityError("type 'object' is the root type and needs no declaration",
+                                  fix="remove it from types")
+        if t.name in parents:
+            raise CapabilityError(f"type {t.name!r} is declared twice", fix="keep one declaration")
+        if t.name in VALUE_TYPES:
+            raise CapabilityError(f"type {t.name!r} is a value type",
+                                  fix="value types (text, int, float, bool) need no declaration")
+        parents[t.name] = t.parent
+    for t in domain.types:
+        if t.parent != ROOT_TYPE and t.parent not in parents:
+            raise CapabilityError(f"type {t.name!r} has unknown parent {t.parent!r}"
+                                  f"{_suggest(t.parent, parents)}",
+                                  fix=f"declare type {t.parent!r} or use 'object'")
+        seen = [t.name]
+        current = t.parent
+        while current in parents:
+            if current in seen:
+                cycle = " -> ".join([*seen[seen.index(current):], current])
+                raise CapabilityError(f"type cycle {cycle}",
+                                      fix="give one of these types the parent 'object'")
+            seen.append(current)
+            current = parents[current]
+    known_types = set(parents) | {ROOT_TYPE}
+
+    def check_type(name: str, where: str) -> None:
+        if name not in known_types and name not in VALUE_TYPES:
+            raise CapabilityError(f"{where}: unknown type {name!r}"
+                                  f"{_suggest(name, known_types | VALUE_TYPES)}",
+                                  fix="declare it under types, or use text, int, float or bool")
+
+    predicates: dict[str, Predicate] = {}
+    for p in domain.predicates:
+        check_name(p.name, "predicate")
+        if p.name in predicates:
+            raise CapabilityError(f"predicate {p.name!r} is declared twice",
+                                  fix="keep one declaration")
+        for t in p.args:
+            check_type(t, f"predicate {p.name!r}")
+        predicates[p.name] = p
+    constants: dict[str, str] = {}
+    for c in domain.constants:
+        check_name(c.name, "constant")
+        check_type(c.type, f"constant {c.name!r}")
+        if c.name in constants:
+            raise CapabilityError(f"constant {c.name!r} is declared twice",
+                                  fix="keep one declaration")
+        constants[c.name] = c.type
+    seen_caps: set[str] = set()
+    for cap in domain.capabilities:
+        check_name(cap.name, "capability")
+        if cap.name in seen_caps:
+            raise CapabilityError(f"capability {cap.name!r} is declared twice",
+                                  fix="rename one, or use update to replace it")
+        seen_caps.add(cap.name)
+        _check_capability(domain, cap, predicates, constants, check_type)
+
+
+def _check_capability(domain: Domain, cap: Capability, predicates: Mapping[str, Predicate],
+                      constants: Mapping[str, str], check_type: Any) -> None:
+    where = f"capability {cap.name!r}"
+    params: dict[str, Param] = {}
+    for p in cap.parameters:
+        check_name(p.name, f"{where} parameter")
+        if p.name in params:
+            raise CapabilityError(f"{where} field 'parameters': duplicate parameter {p.name!r}",
+                                  fix="give each parameter its own name")
+        if p.name in constants:
+            raise CapabilityError(f"{where} parameter {p.name!r} has the name of a constant",
+                                  fix="rename the parameter")
+        check_type(p.type, f"{where} parameter {p.name!r}")
+        if p.planning_only and p.is_value:
+            raise CapabilityError(f"{where} parameter {p.name!r}: a planning-only parameter "
+                                  "must be an object", fix="give it an object type")
+        if not p.is_value and (p.default is not None or p.choices is not None
+                               or p.min is not None or p.max is not None):
+            raise CapabilityError(f"{where} parameter {p.name!r}: default, choices and range "
+                                  "apply to values only", fix="the planner chooses objects")
+        if p.default is not None:
+            try:
+                p.check_value(p.default)
+            except CapabilityError as e:
+                raise CapabilityError(f"{where} default: {e.detail}",
+                                      fix="make the default a valid value") from None
+        params[p.name] = p
+
+    def arg_type(arg: str) -> str | None:
+        if arg in params:
+            return params[arg].type
+        return constants.get(arg)
+
+    for field, atom in cap.atoms():
+        pred = predicates.get(atom.predicate)
+        if pred is None:
+            raise CapabilityError(f"{where} field {field!r}: undeclared predicate "
+                                  f"{atom.predicate!r}{_suggest(atom.predicate, predicates)}",
+                                  fix="declare it under predicates, or fix the name")
+        if len(atom.args) != len(pred.args):
+            raise CapabilityError(f"{where} field {field!r}: {atom} has {len(atom.args)} "
+                                  f"argument(s), predicate {pred.name!r} takes {len(pred.args)}",
+                                  fix=f"write {pred.name}({', '.join(pred.args)})")
+        for arg, want in zip(atom.args, pred.args):
+            got = arg_type(arg)
+            if got is None:
+                raise CapabilityError(f"{where} field {field!r}: {atom} names {arg!r}, which is "
+                                      f"neither a parameter nor a constant"
+                                      f"{_suggest(arg, list(params) + list(constants))}",
+                                      fix="declare the parameter, or the constant in constants")
+            related = (domain.is_subtype(got, want) or domain.is_subtype(want, got))
+            if not related:
+                raise CapabilityError(f"{where} field {field!r}: argument {arg!r} of {atom} is a "
+                                      f"{got}, predicate {pred.name!r} wants a {want}",
+                                      fix="change the parameter's type or the predicate")
+    for eq in cap.equalities:
+        for side in (eq.left, eq.right):
+            if arg_type(side) is None:
+                raise CapabilityError(f"{where} field 'preconditions': {eq} names {side!r}, "
+                                      "which is neither a parameter nor a constant",
+                                      fix="compare parameters or constants")
+    if domain.from_pddl:
+        return
+    used = cap.used_names()
+    for p in cap.parameters:
+        if p.name in used:
+            continue
+        if not p.is_value:
+            raise CapabilityError(f"{where} field 'parameters': parameter {p.name!r} is unused",
+                                  fix="use it in a precondition or effect, or remove it")
+        if p.default is None:
+            raise CapabilityError(f"{where} parameter {p.name!r} has no default and no fact "
+                                  "mentions it, so nothing can choose its value",
+                                  fix="give it a default, or use it in an effect")
+    if not cap.add_effects and not cap.delete_effects:
+        raise CapabilityError(f"{where} has no effects",
+                              fix="add an effect fact so that a goal can ask for it, e.g. waved")
+
+
+def literal_args_check(domain: Domain, literal: Literal) -> None:
+    """Check that a ground literal names a declared predicate with the right arity.
+
+    Raises:
+        CapabilityError: naming the predicate and the fix.
+    """
+    pred = domain.predicate(literal.atom.predicate)
+    if pred is None:
+        raise CapabilityError(f"unknown predicate {literal.atom.predicate!r}"
+                              f"{_suggest(literal.atom.predicate, [p.name for p in domain.predicates])}",
+                              fix="use a predicate the domain declares")
+    if len(literal.atom.args) != len(pred.args):
+        raise CapabilityError(f"{literal.atom} has {len(literal.atom.args)} argument(s), "
+                              f"predicate {pred.name!r} takes {len(pred.args)}",
+                              fix=f"write {pred.name}({', '.join(pred.args)})")

@@ -1,0 +1,155 @@
+# SPDX-License-Identifier: MIT
+"""Loading domains and worlds from YAML, JSON and PDDL files, and the bundled domains by name."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from lingua_pddl.domain import Domain
+from lingua_pddl.errors import CapabilityError
+from lingua_pddl.pddl_text import _first_error, load_pddl_domain, load_pddl_problem
+from lingua_pddl.world import World, check_world
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class DomainBundle:
+    """A domain with the world it ships with (None when the file has none)."""
+
+    domain: Domain
+    world: World | None
+    source: str
+
+
+def domains_dir() -> Path:
+    """The folder of bundled domains: inside the installed package, or the source checkout's."""
+    packaged = Path(str(resources.files("lingua_pddl"))) / "domains"
+    if packaged.is_dir():
+        return packaged
+    return Path(__file__).resolve().parents[2] / "domains"
+
+
+def bundled_domains() -> list[str]:
+    """Names of the bundled domains, sorted."""
+    root = domains_dir()
+    names = {p.stem for p in root.glob("*.yaml")}
+    names |= {p.name for p in root.iterdir() if (p / "domain.pddl").is_file()}
+    return sorted(names)
+
+
+def _bundled_path(name: str) -> Path | None:
+    root = domains_dir()
+    for candidate in (root / f"{name}.yaml", root / name / "domain.pddl"):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def _read_mapping(path: Path) -> dict[str, Any]:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as e:
+        raise CapabilityError(f"cannot read file: {e.strerror}", source=str(path),
+                              fix="check the path") from None
+    try:
+        if path.suffix.lower() == ".json":
+            data = json.loads(text)
+        else:
+            import yaml
+
+            data = yaml.safe_load(text)
+    except json.JSONDecodeError as e:
+        raise CapabilityError(f"line {e.lineno}: invalid JSON: {e.msg}", source=str(path),
+                              fix="fix the JSON syntax") from None
+    except Exception as e:  # yaml.YAMLError; yaml is imported lazily
+        mark = getattr(e, "problem_mark", None)
+        where = f"line {mark.line + 1}: " if mark is not None else ""
+        problem = getattr(e, "problem", None) or str(e).splitlines()[0]
+        raise CapabilityError(f"{where}invalid YAML: {problem}", source=str(path),
+                              fix="fix the YAML syntax (quote facts that contain ': ')") from None
+    if not isinstance(data, dict):
+        raise CapabilityError("expected a mapping at the top level", source=str(path),
+                              fix="start the file with name:, types:, predicates: ...")
+    return data
+
+
+def parse_domain_data(data: dict[str, Any], source: str) -> DomainBundle:
+    """Build a domain (and its world, from a `world:` key) from already-read data.
+
+    Raises:
+        CapabilityError: naming the file, the item, the field and the fix.
+    """
+    try:
+        domain = Domain(**{k: v for k, v in data.items() if k != "world"})
+    except CapabilityError as e:
+        raise e.with_source(source) from None
+    except ValueError as e:  # pydantic.ValidationError
+        raise CapabilityError(_first_error(e), source=source) from None
+    world = None
+    if data.get("world") is not None:
+        world = parse_world_data(data["world"], domain, source)
+    return DomainBundle(domain=domain, world=world, source=source)
+
+
+def parse_world_data(data: Any, domain: Domain, source: str) -> World:
+    """Build and check a world from already-read data.
+
+    Raises:
+        CapabilityError: naming the file, the object or fact and the fix.
+    """
+    if not isinstance(data, dict):
+        raise CapabilityError("world must be a mapping with objects: and facts:", source=source)
+    try:
+        world = World(**data)
+        check_world(domain, world)
+    except CapabilityError as e:
+        raise e.with_source(source) from None
+    except ValueError as e:
+        raise CapabilityError(_first_error(e), source=source) from None
+    return world
+
+
+def load_domain(spec: str | Path) -> DomainBundle:
+    """Load a bundled domain by name, or a YAML, JSON or PDDL domain file.
+
+    A bundled PDDL domain brings `problem.pddl` beside it as its world.
+
+    Raises:
+        CapabilityError: for an unknown name, an unreadable or invalid file.
+    """
+    path = Path(spec)
+    bundled = _bundled_path(str(spec)) if not path.exists() else None
+    if bundled is not None:
+        path = bundled
+    elif not path.exists():
+        raise CapabilityError(f"no domain named {str(spec)!r} and no such file",
+                              fix=f"use one of: {', '.join(bundled_domains())}, or a file path")
+    if path.is_dir():
+        path = path / "domain.pddl"
+    if path.suffix.lower() == ".pddl":
+        domain = load_pddl_domain(path)
+        world = None
+        problem = path.with_name("problem.pddl")
+        if bundled is not None and problem.is_file():
+            world = load_pddl_problem(problem, domain)
+        return DomainBundle(domain=domain, world=world, source=str(path))
+    return parse_domain_data(_read_mapping(path), str(path))
+
+
+def load_world(path: str | Path, domain: Domain) -> World:
+    """Load a world (a YAML or JSON file with objects:, facts: and optional goal:, or a PDDL
+    problem) for `domain`.
+
+    Raises:
+        CapabilityError: for an unreadable file or a world that does not fit the domain.
+    """
+    path = Path(path)
+    if path.suffix.lower() == ".pddl":
+        return load_pddl_problem(path, domain)
+    data = _read_mapping(path)
+    if "world" in data and "objects" not in data:
+        data = data["world"]
+    return parse_world_data(data, domain, str(path))

@@ -1,0 +1,219 @@
+# SPDX-License-Identifier: MIT
+"""Planning pipeline: the only place the stages are wired together.
+
+Glossary (one word per concept):
+
+| word       | meaning                                                               |
+|------------|-----------------------------------------------------------------------|
+| capability | what a robot declares; compiles to one PDDL action schema             |
+| action     | the PDDL schema a capability compiles to                              |
+| step       | one ground capability in a plan: capability name + arguments          |
+| fact       | a ground atom, `pred(a,b)`; zero-arity facts are bare names           |
+| goal stage | facts that must all hold at some point; stages are reached in order   |
+| binding    | a mention in the text resolved to a world object                      |
+| world      | objects plus the facts true now                                       |
+| grounding  | instantiating action schemas over objects (the planning sense)        |
+
+Flow: PlanningTask -> encode_task -> Planner.solve -> decode -> validate_plan -> PlanResult.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+from lingua_pddl.domain import ArgValue, Capability, Domain
+from lingua_pddl.errors import CapabilityError
+from lingua_pddl.facts import Literal
+from lingua_pddl.grounding import ground_task
+from lingua_pddl.plan import Step
+from lingua_pddl.planners.base import PlanStatus, SearchResult, get_planner
+from lingua_pddl.task import CHAIN_ACTION, ChainTarget, EncodedTask, PlanningTask, encode_task
+from lingua_pddl.validation import ValidationReport, validate_plan
+from lingua_pddl.world import World, world_objects
+
+logger = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class PlanResult:
+    """The outcome of planning: a validated plan, or the status and a reason in domain terms."""
+
+    status: PlanStatus
+    steps: tuple[Step, ...] = ()
+    planner: str = ""
+    reason: str | None = None
+    cost: float = 0
+    optimal: bool = False
+    validation: ValidationReport | None = None
+    seconds: float = 0.0
+    stats: Mapping[str, float] = field(default_factory=dict)
+
+    @property
+    def planned(self) -> bool:
+        """True when a plan (possibly of zero steps) was found and validated."""
+        return self.status is PlanStatus.PLANNED
+
+
+def decode_actions(encoded: EncodedTask, result: SearchResult) -> list[Step]:
+    """Turn a planner's actions into Steps, dropping checkpoints and naming the chain target.
+
+    Raises:
+        PlanningError: never; unknown action names become steps the validator rejects.
+    """
+    domain = encoded.task.domain
+    steps: list[Step] = []
+    for name, args in result.actions:
+        if name in encoded.checkpoints:
+            continue
+        cap_name = encoded.task.chain.capability if (
+            name == CHAIN_ACTION and encoded.task.chain) else encoded.variants.get(name, name)
+        cap = domain.capability(cap_name)
+        if cap is None:
+            steps.append(Step(capability=name))
+            continue
+        steps.append(_decode_step(encoded, cap, args, encoded.task.chain
+                                  if name == CHAIN_ACTION else None))
+    return steps
+
+
+def _decode_step(encoded: EncodedTask, cap: Capability, args: tuple[str, ...],
+                 chain: ChainTarget | None) -> Step:
+    symbols = dict(zip((p.name for p in cap.pddl_parameters()), args))
+    robot: dict[str, ArgValue] = {}
+    planning: dict[str, str] = {}
+    for p in cap.parameters:
+        if p.name in symbols:
+            symbol = symbols[p.name]
+            if p.is_value:
+                robot[p.name] = p.check_value(encoded.names.label(symbol) or symbol)
+            elif p.planning_only:
+                planning[p.name] = symbol
+            else:
+                robot[p.name] = symbol
+        elif chain is not None and p.name in chain.args:
+            robot[p.name] = p.check_value(chain.args[p.name])
+        elif p.default is not None:
+            robot[p.name] = p.check_value(p.default)
+    return Step(capability=cap.name, args=robot, planning_args=planning)
+
+
+def mark_prerequisites(steps: list[Step], report: ValidationReport,
+                       stages: tuple[tuple[Literal, ...], ...], chain: bool) -> list[Step]:
+    """Mark steps that do not directly make a goal fact true (at its stage) as prerequisites."""
+    main: set[int] = set()
+    for k, stage in enumerate(stages):
+        if k >= len(report.stage_steps):
+            break
+        end = report.stage_steps[k]
+        for lit in stage:
+            for j in range(end, 0, -1):
+                before, after = report.states[j - 1], report.states[j]
+                if lit.positive and lit.atom in after and lit.atom not in before or (
+                        not lit.positive and lit.atom in before and lit.atom not in after):
+                    main.add(j)
+                    break
+    if chain and steps:
+        main.add(len(steps))
+    return [Step(capability=s.capability, args=s.args, planning_args=s.planning_args,
+                 prerequisite=(i not in main)) for i, s in enumerate(steps, start=1)]
+
+
+def plan_cost(domain: Domain, steps: list[Step]) -> float:
+    """The sum of the steps' capability costs."""
+    total = 0.0
+    for s in steps:
+        cap = domain.capability(s.capability)
+        total += cap.cost if cap else 0
+    return total
+
+
+def find_plan(task: PlanningTask, *, planner: str = "auto", optimal: bool = False,
+              timeout: float | None = None) -> PlanResult:
+    """Plan for a task and validate the plan by simulation.
+
+    Args:
+        task: domain (maybe restricted by tags), world and goal stages (or a chain target).
+        planner: a planner name (see PLANNERS) or a unified-planning engine name.
+        optimal: return a cheapest plan.
+        timeout: seconds for the planner; it is stopped when they run out.
+
+    Returns:
+        PlanResult. UNSOLVABLE carries an explanation in domain terms; a plan the validator
+        rejects is reported as ERROR, never returned as planned.
+
+    Raises:
+        CapabilityError: when the task has no goal.
+        BackendUnavailableError: when the planner is not installed.
+    """
+    if not task.stages and task.chain is None:
+        raise CapabilityError("no goal given", fix='give a goal such as --goal "holding(cup)"')
+    start = time.monotonic()
+    engine = get_planner(planner)
+    encoded = encode_task(task)
+    logger.info("planning with %s (optimal=%s, timeout=%s): %d capabilities, %d objects",
+                engine.name, optimal, timeout, len(encoded.domain.capabilities),
+                len(encoded.objects))
+    result = engine.solve(encoded, optimal=optimal, timeout=timeout)
+    elapsed = time.monotonic() - start
+    if result.status is not PlanStatus.PLANNED:
+        reason = result.reason
+        if result.status is PlanStatus.UNSOLVABLE:
+            reason = explain_no_plan(encoded)
+        return PlanResult(status=result.status, planner=result.planner, reason=reason,
+                          seconds=elapsed, stats=result.stats, optimal=result.optimal)
+    steps = decode_actions(encoded, result)
+    report = validate_task_plan(task, steps)
+    if not report.valid:
+        logger.error("planner %s returned an invalid plan: %s", result.planner, report.message)
+        return PlanResult(status=PlanStatus.ERROR, planner=result.planner, validation=report,
+                          reason=f"the planner returned an invalid plan: {report.message}",
+                          seconds=elapsed, stats=result.stats)
+    stages = task.stages
+    steps = mark_prerequisites(steps, report, stages, chain=task.chain is not None)
+    return PlanResult(status=PlanStatus.PLANNED, steps=tuple(steps), planner=result.planner,
+                      cost=plan_cost(task.domain, steps), optimal=result.optimal,
+                      validation=report, seconds=time.monotonic() - start, stats=result.stats)
+
+
+def explain_no_plan(encoded: EncodedTask) -> str:
+    """Explain in domain terms why an encoded task has no plan."""
+    from lingua_pddl.explanation import explain_unsolvable
+
+    ground = ground_task(encoded)
+    return explain_unsolvable(encoded, ground, ground.unreachable)
+
+
+def validate_task_plan(task: PlanningTask, steps: list[Step] | tuple[Step, ...]) -> ValidationReport:
+    """Validate steps against a task's domain, world and goal stages (and chain target)."""
+    report = validate_plan(task.domain, world_objects(task.domain, task.world), task.world.facts,
+                           steps, task.stages)
+    if report.valid and task.chain is not None and (
+            not steps or steps[-1].capability != task.chain.capability):
+        from lingua_pddl.validation import ValidationReason
+
+        return ValidationReport(valid=False, reason=ValidationReason.GOAL_NOT_REACHED,
+                                message=f"the plan does not end with {task.chain.capability}",
+                                states=report.states)
+    return report
+
+
+def chain(domain: Domain, world: World, capability: str,
+          args: Mapping[str, ArgValue] | None = None, *, planner: str = "auto",
+          optimal: bool = True, timeout: float | None = None) -> PlanResult:
+    """The steps that make `capability` applicable, then the capability itself.
+
+    What the predecessor's `resolve_chain` gave, computed by the planner: it handles several
+    producers, cycles and delete effects. Arguments not given are chosen by the planner.
+
+    Raises:
+        CapabilityError: for an unknown capability or bad arguments.
+        BackendUnavailableError: when the planner is not installed.
+    """
+    from lingua_pddl.task import make_task
+
+    task = make_task(domain, world, (), chain=ChainTarget(capability=capability,
+                                                          args=dict(args or {})))
+    return find_plan(task, planner=planner, optimal=optimal, timeout=timeout)

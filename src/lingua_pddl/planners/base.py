@@ -1,0 +1,110 @@
+# SPDX-License-Identifier: MIT
+"""The Planner protocol, search results as values, and the registry of planners by name."""
+
+from __future__ import annotations
+
+import enum
+import importlib.util
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Protocol
+
+from lingua_pddl.errors import BackendUnavailableError
+from lingua_pddl.task import EncodedTask
+
+
+class PlanStatus(enum.Enum):
+    """How a search ended. Only PLANNED carries a plan; the others are never confused."""
+
+    PLANNED = "planned"
+    UNSOLVABLE = "unsolvable"  # proven: no plan exists
+    UNSOLVED = "unsolved"  # an incomplete search gave up without a proof
+    TIMEOUT = "timeout"
+    ERROR = "error"  # the engine crashed or misbehaved
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class SearchResult:
+    """What a planner returns: the status and, when planned, the actions in order.
+
+    Each action is (PDDL action name, symbol arguments in the action's parameter order).
+    """
+
+    status: PlanStatus
+    planner: str
+    actions: tuple[tuple[str, tuple[str, ...]], ...] = ()
+    reason: str = ""
+    optimal: bool = False
+    stats: dict[str, float] = field(default_factory=dict)
+
+
+class Planner(Protocol):
+    """Finds a plan for an encoded task: one conjunctive goal over PDDL symbols."""
+
+    name: str
+
+    def solve(self, task: EncodedTask, *, optimal: bool = False,
+              timeout: float | None = None) -> SearchResult:
+        """Search for a plan.
+
+        Args:
+            task: the encoded task.
+            optimal: return a cheapest plan.
+            timeout: seconds after which the search is stopped (TIMEOUT).
+
+        Returns:
+            A SearchResult; expected outcomes (unsolvable, timeout) are values, not exceptions.
+
+        Raises:
+            BackendUnavailableError: when the engine is not installed.
+        """
+        ...
+
+
+def _pyperplan() -> Planner:
+    from lingua_pddl.planners.pyperplan import PyperplanPlanner
+
+    return PyperplanPlanner()
+
+
+def _fast_downward() -> Planner:
+    from lingua_pddl.planners.fast_downward import FastDownwardPlanner
+
+    return FastDownwardPlanner()
+
+
+# CLI name -> factory. Other names go to unified-planning's engine factory (UPPlanner).
+PLANNERS: dict[str, Callable[[], Planner]] = {
+    "pyperplan": _pyperplan,
+    "fast-downward": _fast_downward,
+}
+
+
+def get_planner(name: str = "auto") -> Planner:
+    """Return the planner called `name` ("auto" is pyperplan; an unknown name is a UP engine).
+
+    Raises:
+        BackendUnavailableError: when the planner or engine is not installed.
+    """
+    if name in ("auto", ""):
+        name = "pyperplan"
+    factory = PLANNERS.get(name)
+    if factory is not None:
+        return factory()
+    from lingua_pddl.planners.unified import UPPlanner
+
+    return UPPlanner(name)
+
+
+def available_planners() -> list[str]:
+    """Names of the planners that can run here (registry entries whose engine is installed)."""
+    names = ["pyperplan"]
+    if importlib.util.find_spec("up_fast_downward") is not None:
+        names.append("fast-downward")
+    return names
+
+
+def require_module(module: str, install: str) -> None:
+    """Raise BackendUnavailableError naming `install` when `module` cannot be imported."""
+    if importlib.util.find_spec(module) is None:
+        raise BackendUnavailableError(f"{module} is not installed", install=install)

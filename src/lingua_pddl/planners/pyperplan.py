@@ -1,0 +1,167 @@
+# SPDX-License-Identifier: MIT
+"""pyperplan, reached through its public search and heuristic modules on our own grounding.
+
+Satisficing: greedy best-first search with h_FF. Optimal: A* with LM-cut (admissible) for unit
+costs; for general costs, our A* over the same task with LM-cut scaled by the cheapest action
+cost (pyperplan's own searches count steps, not costs). The deadline is checked at every
+heuristic call, so a timeout really stops the search.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import time
+from collections.abc import Callable
+from typing import Any
+
+from lingua_pddl.grounding import GroundAction, GroundingTimeout, GroundTask, ground_task
+from lingua_pddl.planners.base import PlanStatus, SearchResult, require_module
+from lingua_pddl.task import STAGE_FACT, EncodedTask
+
+INSTALL = "pip install 'pyperplan==2.1'"
+
+
+class _Deadline(Exception):
+    """Raised inside the search when the time limit has passed."""
+
+
+class _TimedHeuristic:
+    """Wraps a pyperplan heuristic; raises _Deadline once the deadline has passed."""
+
+    def __init__(self, heuristic: Callable[[Any], float], deadline: float | None) -> None:
+        self.heuristic = heuristic
+        self.deadline = deadline
+        self.calls = 0
+
+    def __call__(self, node: Any) -> float:
+        self.calls += 1
+        if self.deadline is not None and time.monotonic() > self.deadline:
+            raise _Deadline
+        return self.heuristic(node)
+
+
+def pyperplan_task(ground: GroundTask) -> Any:
+    """Build a pyperplan Task (with Operators named like the ground actions)."""
+    from pyperplan.task import Operator, Task
+
+    operators = [Operator(a.name, a.pre, a.add, a.delete) for a in ground.actions]
+    return Task("lingua", ground.facts, ground.init, ground.goal, operators)
+
+
+class PyperplanPlanner:
+    """The default planner: pure Python, no subprocess."""
+
+    name = "pyperplan"
+
+    def solve(self, task: EncodedTask, *, optimal: bool = False,
+              timeout: float | None = None) -> SearchResult:
+        """Search with pyperplan; see the Planner protocol.
+
+        Raises:
+            BackendUnavailableError: when pyperplan is not installed.
+        """
+        require_module("pyperplan", INSTALL)
+        start = time.monotonic()
+        deadline = None if timeout is None else start + timeout
+        try:
+            ground = ground_task(task, deadline)
+        except GroundingTimeout:
+            return SearchResult(status=PlanStatus.TIMEOUT, planner=self.name,
+                                reason=f"grounding did not finish in {timeout:g} s")
+        stats: dict[str, float] = {"actions": len(ground.actions), "facts": len(ground.facts),
+                                   "ground_s": time.monotonic() - start}
+        if ground.unreachable:
+            return SearchResult(status=PlanStatus.UNSOLVABLE, planner=self.name, stats=stats,
+                                optimal=optimal, reason="goal not reachable even ignoring "
+                                "delete effects")
+        if ground.goal <= ground.init:
+            return SearchResult(status=PlanStatus.PLANNED, planner=self.name, stats=stats,
+                                optimal=True)
+        by_name = {a.name: a for a in ground.actions}
+        ptask = pyperplan_task(ground)
+        try:
+            if optimal and not task.unit_cost:
+                plan_names = _cost_astar(ptask, ground, deadline)
+            else:
+                from pyperplan.heuristics.lm_cut import LmCutHeuristic
+                from pyperplan.heuristics.relaxation import hFFHeuristic
+                from pyperplan.search import astar_search, greedy_best_first_search
+
+                if optimal:
+                    h = _TimedHeuristic(LmCutHeuristic(ptask), deadline)
+                    ops = astar_search(ptask, h)
+                else:
+                    h = _TimedHeuristic(hFFHeuristic(ptask), deadline)
+                    ops = greedy_best_first_search(ptask, h)
+                stats["evaluations"] = h.calls
+                plan_names = None if ops is None else [op.name for op in ops]
+        except _Deadline:
+            return SearchResult(status=PlanStatus.TIMEOUT, planner=self.name, stats=stats,
+                                reason=f"search did not finish in {timeout:g} s")
+        except RecursionError as e:  # pragma: no cover - engine failure, reported as a value
+            return SearchResult(status=PlanStatus.ERROR, planner=self.name, reason=str(e))
+        stats["total_s"] = time.monotonic() - start
+        if plan_names is None:
+            # Both searches expand every reachable state before giving up: a proof.
+            return SearchResult(status=PlanStatus.UNSOLVABLE, planner=self.name, stats=stats,
+                                optimal=optimal, reason="the search space is exhausted")
+        actions = tuple((by_name[n].capability, by_name[n].args) for n in plan_names)
+        return SearchResult(status=PlanStatus.PLANNED, planner=self.name, actions=actions,
+                            optimal=optimal, stats=stats)
+
+
+def _cost_astar(ptask: Any, ground: GroundTask, deadline: float | None) -> list[str] | None:
+    """A* on action costs. h = max(0, LM-cut(unit) - checkpoints left) * cheapest real cost.
+
+    LM-cut on unit costs bounds the number of steps from below; every plan still needs each
+    checkpoint left (cost 0), so the remaining real steps are at least h_unit - checkpoints,
+    and each costs at least the cheapest real action: the product never overestimates.
+    """
+    from pyperplan.heuristics.lm_cut import LmCutHeuristic
+    from pyperplan.search.searchspace import make_root_node
+
+    checkpoint_facts = {f for f in ground.facts if f.startswith(f"({STAGE_FACT.format('')}")}
+    real_costs = [a.cost for a in ground.actions if not a.capability.startswith("lingua-stage")]
+    cheapest = min(real_costs) if real_costs else 0.0
+    lmcut = LmCutHeuristic(ptask)
+    action_of: dict[str, GroundAction] = {a.name: a for a in ground.actions}
+
+    def h(state: frozenset[str]) -> float:
+        if deadline is not None and time.monotonic() > deadline:
+            raise _Deadline
+        if cheapest == 0:
+            return 0.0
+        unit = lmcut(make_root_node(state))
+        if unit == float("inf"):
+            return unit
+        left = sum(1 for f in checkpoint_facts if f not in state)
+        return max(0.0, unit - left) * cheapest
+
+    tie = itertools.count()
+    init = ground.init
+    best_g: dict[frozenset[str], float] = {init: 0.0}
+    parent: dict[frozenset[str], tuple[frozenset[str], str]] = {}
+    h0 = h(init)
+    if h0 == float("inf"):
+        return None
+    heap: list[tuple[float, float, int, frozenset[str]]] = [(h0, h0, next(tie), init)]
+    while heap:
+        _, _, _, state = heapq.heappop(heap)
+        g = best_g[state]
+        if ground.goal <= state:
+            names: list[str] = []
+            while state in parent:
+                state, name = parent[state]
+                names.append(name)
+            return names[::-1]
+        for op, succ in ptask.get_successor_states(state):
+            g2 = g + action_of[op.name].cost
+            if g2 < best_g.get(succ, float("inf")):
+                hs = h(succ)
+                if hs == float("inf"):
+                    continue
+                best_g[succ] = g2
+                parent[succ] = (state, op.name)
+                heapq.heappush(heap, (g2 + hs, hs, next(tie), succ))
+    return None

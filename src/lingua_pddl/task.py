@@ -1,0 +1,279 @@
+# SPDX-License-Identifier: MIT
+"""A planning task (domain, world, goal stages) and its encoding into PDDL-ready symbols.
+
+Encoding does three things every planner needs, so that planners only ever see one conjunctive
+goal over legal symbols:
+
+- values that facts mention (a message to say, a duration) become objects of their value type,
+  with a `NameMap` from symbol back to label;
+- ordered goal stages become checkpoint actions: `lingua-stage-k` needs stage k's facts (and the
+  previous checkpoint) and makes `lingua-reached-k` true; the last stage is the goal itself, with
+  `lingua-reached-(n-1)`. Every plan has exactly n-1 checkpoints, so the shortest plan stays
+  shortest; with action costs they cost 0;
+- a chain target (`chain`) becomes a copy of one capability with some arguments fixed, whose extra
+  effect `lingua-chain-done` is the goal.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+from lingua_pddl.domain import (
+    VALUE_TYPES,
+    ArgValue,
+    Capability,
+    Constant,
+    Domain,
+    Predicate,
+    value_label,
+)
+from lingua_pddl.errors import CapabilityError
+from lingua_pddl.facts import Atom, Equality, Literal
+from lingua_pddl.names import NameMap
+from lingua_pddl.world import World, check_world, resolve_atom, resolve_goals, world_objects
+
+STAGE_ACTION = "lingua-stage-{}"
+STAGE_FACT = "lingua-reached-{}"
+FRESH_FACT = "lingua-fresh-{}-{}"
+CHAIN_ACTION = "lingua-chain-target"
+CHAIN_FACT = "lingua-chain-done"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ChainTarget:
+    """The capability a chain must end with, with the arguments the caller fixed."""
+
+    capability: str
+    args: Mapping[str, ArgValue] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class PlanningTask:
+    """What to plan: a domain (maybe restricted by tags), a world and ordered goal stages.
+
+    `full_domain` is the domain before any tag filter; explanations use it to say which
+    excluded capability would have helped.
+    """
+
+    domain: Domain
+    world: World
+    stages: tuple[tuple[Literal, ...], ...] = ()
+    full_domain: Domain | None = None
+    chain: ChainTarget | None = None
+
+
+def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], ...] = (), *,
+              tags: tuple[str, ...] = (), match_all: bool = False,
+              chain: ChainTarget | None = None) -> PlanningTask:
+    """Check the world and goals against the domain and build a PlanningTask.
+
+    Args:
+        domain: the full domain.
+        world: objects and true facts.
+        stages: goal stages, each a tuple of literals, reached in order.
+        tags: when given, only capabilities with any (or all, with `match_all`) of these tags
+            may be used.
+        match_all: require every tag rather than any.
+        chain: plan to make this capability applicable and end with it.
+
+    Raises:
+        CapabilityError: for a bad world, goal or chain target.
+    """
+    check_world(domain, world)
+    resolved = resolve_goals(domain, world, stages)
+    world = world.with_facts(resolve_atom(domain, world, a, where="world fact")
+                             for a in world.facts)
+    allowed = domain.restricted(tags, match_all) if tags else domain
+    return PlanningTask(domain=allowed, world=world, stages=resolved, full_domain=domain,
+                        chain=chain)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class EncodedTask:
+    """A task over PDDL symbols with a single goal; what planners and the PDDL writer read."""
+
+    task: PlanningTask
+    domain: Domain  # the task's domain plus checkpoint actions and their constants
+    objects: tuple[tuple[str, str], ...]  # (symbol, type), not counting domain constants
+    init: frozenset[Atom]
+    goal: tuple[Literal, ...]
+    names: NameMap  # value objects: symbol <-> label
+    checkpoints: frozenset[str]  # names of the checkpoint actions encoding added
+    variants: Mapping[str, str]  # name of a freshness copy -> the capability it stands for
+    unit_cost: bool
+
+
+def _value_positions(domain: Domain) -> dict[str, tuple[int, ...]]:
+    return {p.name: tuple(i for i, t in enumerate(p.args) if t in VALUE_TYPES)
+            for p in domain.predicates}
+
+
+def encode_task(task: PlanningTask) -> EncodedTask:
+    """Encode a task into symbols, stages into checkpoints, a chain into its target action.
+
+    Raises:
+        CapabilityError: when the chain target is not a capability of the domain or its
+            arguments are wrong.
+    """
+    domain = task.domain
+    world = task.world
+    objects = world_objects(domain, world)
+    names = NameMap(taken=set(objects))
+    positions = _value_positions(domain)
+    pred_types = {p.name: p.args for p in domain.predicates}
+    value_objects: dict[str, str] = {}
+
+    def encode_atom(atom: Atom) -> Atom:
+        where = positions.get(atom.predicate, ())
+        if not where:
+            return atom
+        args = list(atom.args)
+        for i in where:
+            args[i] = names.symbol(args[i])
+            value_objects[args[i]] = pred_types[atom.predicate][i]
+        return Atom(atom.predicate, tuple(args))
+
+    init = frozenset(encode_atom(a) for a in world.facts)
+    stages = [tuple(Literal(encode_atom(lit.atom), lit.positive) for lit in stage)
+              for stage in task.stages]
+    extra_caps: list[Capability] = []
+    extra_preds: list[Predicate] = []
+    constants: dict[str, str] = {}
+    unit_cost = all(c.cost == 1 for c in domain.capabilities)
+    goal: tuple[Literal, ...] = ()
+    # Copies of capabilities that record a goal fact becoming true after the previous stage.
+    variants: dict[str, Capability] = {}
+    variant_of: dict[str, str] = {}
+
+    if task.chain is not None:
+        target, target_consts = _chain_target(domain, task.chain, objects, names, value_objects)
+        constants.update(target_consts)
+        extra_caps.append(target)
+        extra_preds.append(Predicate.model_construct(name=CHAIN_FACT, args=(), description=""))
+        stages.append((Literal(Atom(CHAIN_FACT)),))
+
+    for k, stage in enumerate(stages, start=1):
+        fresh = []
+        if k > 1:
+            previous = Atom(STAGE_FACT.format(k - 1))
+            for i, lit in enumerate(stage, start=1):
+                if lit.positive and lit.atom not in init:
+                    flag = Atom(FRESH_FACT.format(k, i))
+                    extra_preds.append(Predicate.model_construct(name=flag.predicate, args=(),
+                                                                 description=""))
+                    for variant in _fresh_variants(domain, lit.atom, previous, flag):
+                        variants[variant.name] = variant
+                        variant_of[variant.name] = variant.description
+                    fresh.append(flag)
+        if k == len(stages):
+            goal = (*stage, *(Literal(f) for f in fresh))
+            if k > 1:
+                goal = (*goal, Literal(Atom(STAGE_FACT.format(k - 1))))
+            break
+        for lit in stage:  # a checkpoint names the stage's objects: they become constants
+            for arg in lit.atom.args:
+                constants[arg] = ""
+        reached = STAGE_FACT.format(k)
+        pre = [lit.atom for lit in stage if lit.positive] + fresh
+        neg = [lit.atom for lit in stage if not lit.positive]
+        if k > 1:
+            pre.append(Atom(STAGE_FACT.format(k - 1)))
+        extra_preds.append(Predicate.model_construct(name=reached, args=(), description=""))
+        extra_caps.append(Capability.model_construct(
+            name=STAGE_ACTION.format(k), description=f"goal stage {k} is reached",
+            parameters=(), preconditions=tuple(pre), negative_preconditions=tuple(neg),
+            add_effects=(Atom(reached),), delete_effects=(), equalities=(),
+            cost=1 if unit_cost else 0, tags=(), invoke=None, phrases=(),
+            requires_confirmation=False))
+    checkpoint_names = [c.name for c in extra_caps if c.name != CHAIN_ACTION]
+    extra_caps.extend(variants.values())
+
+    all_objects = {**objects, **value_objects}
+    for name in list(constants):
+        constants[name] = all_objects[name]
+    for variant in variants.values():
+        for eq in variant.equalities:
+            if eq.right in all_objects:
+                constants[eq.right] = all_objects[eq.right]
+    domain_constants = {c.name: c.type for c in domain.constants}
+    new_constants = tuple(Constant.model_construct(name=n, type=t) for n, t in sorted(
+        constants.items()) if n not in domain_constants)
+    encoded_domain = domain
+    if extra_caps or new_constants:
+        encoded_domain = Domain.model_construct(
+            name=domain.name, description=domain.description, types=domain.types,
+            predicates=(*domain.predicates, *extra_preds),
+            constants=(*domain.constants, *new_constants),
+            capabilities=(*domain.capabilities, *extra_caps), from_pddl=domain.from_pddl)
+    fixed = set(domain_constants) | set(constants)
+    problem_objects = tuple(sorted(
+        ((n, t) for n, t in all_objects.items() if n not in fixed),
+        key=lambda nt: (nt[1], nt[0])))
+    return EncodedTask(task=task, domain=encoded_domain, objects=problem_objects, init=init,
+                       goal=goal, names=names, checkpoints=frozenset(checkpoint_names),
+                       variants=variant_of,
+                       unit_cost=unit_cost)
+
+
+def _fresh_variants(domain: Domain, goal: Atom, previous: Atom,
+                    flag: Atom) -> list[Capability]:
+    """Copies of each capability able to add `goal` that add it while it is false, after the
+    previous stage was reached, and then also make `flag` true."""
+    out = []
+    for cap in domain.capabilities:
+        params = {p.name for p in cap.parameters}
+        for n, effect in enumerate(cap.add_effects):
+            if effect.predicate != goal.predicate:
+                continue
+            equalities = list(cap.equalities)
+            fits = True
+            for var, value in zip(effect.args, goal.args):
+                if var in params:
+                    equalities.append(Equality(var, value))
+                elif var != value:
+                    fits = False
+            if not fits:
+                continue
+            out.append(cap.model_copy(update={
+                "name": f"{flag.predicate}-{cap.name}-{n}",
+                "description": cap.name,  # the capability this copy stands for
+                "preconditions": (*cap.preconditions, previous),
+                "negative_preconditions": (*cap.negative_preconditions, effect),
+                "equalities": tuple(equalities),
+                "add_effects": (*cap.add_effects, flag)}))
+    return out
+
+
+def _chain_target(domain: Domain, chain: ChainTarget, objects: Mapping[str, str], names: NameMap,
+                  value_objects: dict[str, str]) -> tuple[Capability, dict[str, str]]:
+    cap = domain.capability(chain.capability)
+    if cap is None:
+        known = ", ".join(c.name for c in domain.capabilities)
+        raise CapabilityError(f"chain target {chain.capability!r} is not a capability here",
+                              fix=f"use one of: {known}")
+    used = cap.used_names()
+    equalities = list(cap.equalities)
+    constants: dict[str, str] = {}
+    for key, value in chain.args.items():
+        param = cap.param(key)
+        if param is None:
+            raise CapabilityError(f"chain target {cap.name!r} has no parameter {key!r}",
+                                  fix=f"use: {', '.join(p.name for p in cap.parameters)}")
+        if param.is_value:
+            checked = param.check_value(value)
+            if param.name not in used:
+                continue
+            symbol = names.symbol(value_label(checked, param.type))
+            value_objects[symbol] = param.type
+        else:
+            symbol = str(value).lower()
+            if symbol not in objects or not domain.is_subtype(objects[symbol], param.type):
+                raise CapabilityError(f"chain target {cap.name!r}: {value!r} is not an object "
+                                      f"of type {param.type}", fix="name a world object")
+        constants[symbol] = ""
+        equalities.append(Equality(param.name, symbol))
+    target = cap.model_copy(update={
+        "name": CHAIN_ACTION, "equalities": tuple(equalities),
+        "add_effects": (*cap.add_effects, Atom(CHAIN_FACT))})
+    return target, constants

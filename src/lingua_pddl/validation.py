@@ -1,0 +1,232 @@
+# SPDX-License-Identifier: MIT
+"""Plan validation by simulation against the declared domain, independent of any planner.
+
+The same state semantics serve executors: `bind_step` checks a step's arguments and fills in its
+planning-only objects, `violated_precondition` says which fact blocks it, and `apply_step`
+applies its effects (deletes first, then adds, as in PDDL).
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from itertools import product
+
+from lingua_pddl.domain import Capability, Domain, value_label
+from lingua_pddl.errors import CapabilityError
+from lingua_pddl.facts import Atom, Literal
+from lingua_pddl.plan import Step
+
+
+class ValidationReason(enum.Enum):
+    """Why a plan is not valid."""
+
+    UNKNOWN_CAPABILITY = "unknown_capability"
+    BAD_ARGUMENT = "bad_argument"
+    INAPPLICABLE_STEP = "inapplicable_step"
+    GOAL_NOT_REACHED = "goal_not_reached"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ValidationReport:
+    """The verdict on a plan.
+
+    `failed_step` is 1-based and None when every step applied; `fact` is the violated fact (a
+    precondition, or the first goal fact missing); `states[i]` is the state after i steps;
+    `stage_steps[k]` is how many steps it took to reach stage k+1. From the second stage on, a
+    goal fact counts only when it became true after the previous stage was reached, or was true
+    from the start.
+    """
+
+    valid: bool
+    reason: ValidationReason | None = None
+    failed_step: int | None = None
+    fact: str | None = None
+    message: str = "valid"
+    states: tuple[frozenset[Atom], ...] = ()
+    stage_steps: tuple[int, ...] = ()
+    bindings: tuple[Mapping[str, str], ...] = field(default_factory=tuple)
+
+
+def _holds(lit: Literal, state: frozenset[Atom]) -> bool:
+    return (lit.atom in state) == lit.positive
+
+
+def bind_step(domain: Domain, objects: Mapping[str, str], state: frozenset[Atom],
+              step: Step) -> dict[str, str]:
+    """Check a step's arguments; return every parameter bound to an object name or value label.
+
+    Planning-only parameters the step does not give are chosen so that the preconditions hold
+    (the first such choice in name order); when none works, the first candidate is kept so that
+    `violated_precondition` can name the blocking fact.
+
+    Raises:
+        CapabilityError: for an unknown capability, a missing, unknown or ill-typed argument.
+    """
+    cap = domain.capability(step.capability)
+    if cap is None:
+        raise CapabilityError(f"unknown capability {step.capability!r}", item=step.capability,
+                              fix=f"use one of: {', '.join(c.name for c in domain.capabilities)}")
+    given: dict[str, object] = {**step.planning_args, **step.args}
+    binding: dict[str, str] = {}
+    for key in given:
+        if cap.param(key) is None:
+            raise CapabilityError(f"{cap.name} has no parameter {key!r}", item=cap.name,
+                                  fix=f"parameters: {', '.join(p.name for p in cap.parameters)}")
+    missing_planning = []
+    for p in cap.parameters:
+        if p.name not in given:
+            if p.planning_only:
+                missing_planning.append(p)
+                continue
+            if p.is_value and p.default is not None:
+                binding[p.name] = value_label(p.check_value(p.default), p.type)
+                continue
+            raise CapabilityError(f"{cap.name} lacks argument {p.name!r}", item=cap.name,
+                                  fix=f"give {p.name}: {p.type}")
+        value = given[p.name]
+        if p.is_value:
+            binding[p.name] = value_label(p.check_value(value), p.type)
+        else:
+            name = str(value).lower()
+            if name not in objects:
+                raise CapabilityError(f"{cap.name}: unknown object {value!r} for {p.name!r}",
+                                      item=cap.name, fix=f"give an object of type {p.type}")
+            if not domain.is_subtype(objects[name], p.type):
+                raise CapabilityError(f"{cap.name}: {name!r} is a {objects[name]}, {p.name!r} "
+                                      f"needs a {p.type}", item=cap.name, fix="use another object")
+            binding[p.name] = name
+    if missing_planning:
+        pools = [sorted(o for o, t in objects.items() if domain.is_subtype(t, p.type))
+                 for p in missing_planning]
+        first: dict[str, str] | None = None
+        for choice in product(*pools):
+            trial = {**binding, **{p.name: c for p, c in zip(missing_planning, choice)}}
+            if first is None:
+                first = trial
+            if violated_precondition(cap, trial, state) is None:
+                return trial
+        if first is None:
+            raise CapabilityError(f"{cap.name}: no object can fill "
+                                  f"{', '.join(p.name for p in missing_planning)}", item=cap.name)
+        return first
+    return binding
+
+
+def _ground(atom: Atom, binding: Mapping[str, str]) -> Atom:
+    return Atom(atom.predicate, tuple(binding.get(a, a) for a in atom.args))
+
+
+def violated_precondition(cap: Capability, binding: Mapping[str, str],
+                          state: frozenset[Atom]) -> str | None:
+    """Return the first precondition of `cap` that is false under `binding`, or None."""
+    for atom in cap.preconditions:
+        ground = _ground(atom, binding)
+        if ground not in state:
+            return str(ground)
+    for atom in cap.negative_preconditions:
+        ground = _ground(atom, binding)
+        if ground in state:
+            return f"not {ground}"
+    for eq in cap.equalities:
+        left, right = binding.get(eq.left, eq.left), binding.get(eq.right, eq.right)
+        if (left == right) != eq.equal:
+            return f"{left} {'==' if eq.equal else '!='} {right}"
+    return None
+
+
+def apply_step(cap: Capability, binding: Mapping[str, str],
+               state: frozenset[Atom]) -> frozenset[Atom]:
+    """Apply `cap`'s effects: delete effects first, then add effects."""
+    deleted = {_ground(a, binding) for a in cap.delete_effects}
+    added = {_ground(a, binding) for a in cap.add_effects}
+    return frozenset((state - deleted) | added)
+
+
+def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
+                  steps: Sequence[Step],
+                  stages: Sequence[Sequence[Literal]] = ()) -> ValidationReport:
+    """Simulate `steps` from `init` and check that the goal stages are reached in order.
+
+    Args:
+        domain: the domain the plan must use (restricted by tags when they apply).
+        objects: object name -> type (world objects and domain constants).
+        init: the facts true before the first step.
+        steps: the plan.
+        stages: goal stages; stage k counts once every literal holds after stage k-1.
+
+    Returns:
+        A ValidationReport naming the first failing step and the violated fact, if any.
+    """
+    state = frozenset(init)
+    initial = state
+    states = [state]
+    bindings: list[Mapping[str, str]] = []
+    reached: list[int] = []
+    # Step at which each fact last became true (was false before it, true after).
+    last_added: dict[Atom, int] = {}
+
+    def stage_holds(k: int, i: int) -> bool:
+        for lit in stages[k]:
+            if not _holds(lit, state):
+                return False
+            # From the second stage on, a fact must become true after the previous stage was
+            # reached (unless it held from the start): saying hello before walking to the door
+            # does not satisfy "go to the door and say hello".
+            if (k > 0 and lit.positive and lit.atom not in initial
+                    and last_added.get(lit.atom, -1) <= reached[k - 1]):
+                return False
+        return True
+
+    def advance(i: int) -> None:
+        while len(reached) < len(stages) and stage_holds(len(reached), i):
+            reached.append(i)
+
+    advance(0)
+    for i, step in enumerate(steps, start=1):
+        cap = domain.capability(step.capability)
+        try:
+            binding = bind_step(domain, objects, state, step)
+        except CapabilityError as e:
+            reason = (ValidationReason.UNKNOWN_CAPABILITY if cap is None
+                      else ValidationReason.BAD_ARGUMENT)
+            return ValidationReport(valid=False, reason=reason, failed_step=i,
+                                    message=f"step {i} {step.capability}: {e.detail}",
+                                    states=tuple(states), stage_steps=tuple(reached),
+                                    bindings=tuple(bindings))
+        assert cap is not None
+        violated = violated_precondition(cap, binding, state)
+        if violated is not None:
+            return ValidationReport(
+                valid=False, reason=ValidationReason.INAPPLICABLE_STEP, failed_step=i,
+                fact=violated, message=f"step {i} {_describe(cap, binding)}: precondition "
+                f"{violated} does not hold", states=tuple(states), stage_steps=tuple(reached),
+                bindings=tuple(bindings))
+        before = state
+        state = apply_step(cap, binding, state)
+        for atom in state - before:
+            last_added[atom] = i
+        states.append(state)
+        bindings.append(binding)
+        advance(i)
+    if len(reached) < len(stages):
+        k = len(reached)
+        missing = next((lit for lit in stages[k] if not _holds(lit, state)), None)
+        if missing is None:
+            missing = next(lit for lit in stages[k] if lit.positive and lit.atom not in initial
+                           and last_added.get(lit.atom, -1) <= reached[k - 1])
+            why = f"{missing} did not become true after goal stage {k} was reached"
+        else:
+            why = f"{missing} does not hold"
+        return ValidationReport(
+            valid=False, reason=ValidationReason.GOAL_NOT_REACHED, fact=str(missing),
+            message=f"goal stage {k + 1} is not reached: {why}", states=tuple(states),
+            stage_steps=tuple(reached), bindings=tuple(bindings))
+    return ValidationReport(valid=True, states=tuple(states), stage_steps=tuple(reached),
+                            bindings=tuple(bindings))
+
+
+def _describe(cap: Capability, binding: Mapping[str, str]) -> str:
+    args = ", ".join(binding[p.name] for p in cap.pddl_parameters() if p.name in binding)
+    return f"{cap.name}({args})"

@@ -1,0 +1,179 @@
+# SPDX-License-Identifier: MIT
+"""The world: typed objects (with aliases and attributes) and the facts true now."""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable, Mapping
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from lingua_pddl.domain import VALUE_TYPES, ArgValue, Domain, value_label
+from lingua_pddl.errors import CapabilityError
+from lingua_pddl.facts import Atom, Literal, parse_atom, parse_literal
+from lingua_pddl.names import check_name
+
+
+class WorldObject(BaseModel):
+    """An object of a declared type; aliases and attributes ("colour": "red") help the words."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    name: str
+    type: str
+    aliases: tuple[str, ...] = ()
+    attributes: dict[str, str] = Field(default_factory=dict)
+    description: str = ""
+
+
+class World(BaseModel):
+    """Objects and the facts that are true now (everything else is false)."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    objects: tuple[WorldObject, ...] = ()
+    facts: tuple[Atom, ...] = ()
+    goals: tuple[tuple[Literal, ...], ...] = ()  # an optional default goal, stage by stage
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_file(cls, data: Any) -> Any:
+        if not isinstance(data, dict):
+            return data
+        data = dict(data)
+        objects = data.get("objects")
+        if isinstance(objects, Mapping):  # {table: location, red_cup: {type: item, ...}}
+            data["objects"] = tuple(
+                {"name": k, "type": v} if isinstance(v, str) else {"name": k, **v}
+                for k, v in objects.items())
+        data["facts"] = tuple(parse_atom(f) if isinstance(f, str) else f
+                              for f in data.get("facts") or ())
+        goal = data.pop("goal", None)
+        if goal is not None:
+            stages = goal if isinstance(goal, list) and goal and isinstance(goal[0], list) \
+                else [goal]
+            data["goals"] = tuple(
+                tuple(parse_literal(f) if isinstance(f, str) else f
+                      for f in ([stage] if isinstance(stage, str) else stage))
+                for stage in stages)
+        return data
+
+    def object(self, name: str) -> WorldObject | None:
+        """Return the object called `name`, or None."""
+        return next((o for o in self.objects if o.name == name), None)
+
+    def with_facts(self, facts: Iterable[Atom]) -> World:
+        """Return this world with `facts` as the true facts."""
+        return self.model_copy(update={"facts": tuple(sorted(set(facts)))})
+
+
+def world_objects(domain: Domain, world: World) -> dict[str, str]:
+    """Map every object name (world objects and domain constants) to its type."""
+    types = {c.name: c.type for c in domain.constants}
+    types.update({o.name: o.type for o in world.objects})
+    return types
+
+
+def check_world(domain: Domain, world: World) -> None:
+    """Check a world against its domain: names, types, facts, constants.
+
+    Raises:
+        CapabilityError: naming the first bad object or fact and the fix.
+    """
+    declared = {t.name for t in domain.types} | {"object"}
+    seen: dict[str, str] = {}
+    for obj in world.objects:
+        check_name(obj.name, "object")
+        if obj.name in seen:
+            raise CapabilityError(f"object {obj.name!r} is declared twice",
+                                  fix="keep one declaration")
+        if obj.type not in declared:
+            close = difflib.get_close_matches(obj.type, sorted(declared), n=1)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise CapabilityError(f"object {obj.name!r} has unknown type {obj.type!r}{hint}",
+                                  fix="use a type the domain declares")
+        seen[obj.name] = obj.type
+    for const in domain.constants:
+        if const.name in seen and not domain.is_subtype(seen[const.name], const.type):
+            raise CapabilityError(f"object {const.name!r} is a {seen[const.name]}, the domain "
+                                  f"names it as a {const.type}", fix="use the domain's type")
+    for atom in world.facts:
+        resolve_atom(domain, world, atom, where="world fact")
+    for stage in world.goals:
+        for lit in stage:
+            resolve_atom(domain, world, lit.atom, where="goal")
+
+
+def resolve_atom(domain: Domain, world: World, atom: Atom, where: str = "fact") -> Atom:
+    """Return `atom` with object names checked and value arguments in canonical form.
+
+    Raises:
+        CapabilityError: for an unknown predicate or object, a wrong arity or a wrong type.
+    """
+    pred = domain.predicate(atom.predicate)
+    if pred is None:
+        names = [p.name for p in domain.predicates]
+        close = difflib.get_close_matches(atom.predicate, names, n=1)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        raise CapabilityError(f"{where} {atom}: unknown predicate {atom.predicate!r}{hint}",
+                              fix=f"use one of: {', '.join(names)}")
+    if len(atom.args) != len(pred.args):
+        raise CapabilityError(f"{where} {atom}: predicate {pred.name!r} takes "
+                              f"{len(pred.args)} argument(s), got {len(atom.args)}",
+                              fix=f"write {pred.name}({', '.join(pred.args)})")
+    objects = world_objects(domain, world)
+    args: list[str] = []
+    for arg, want in zip(atom.args, pred.args):
+        if want in VALUE_TYPES:
+            args.append(value_label(_value(arg, want, atom, where), want))
+            continue
+        name = arg.lower()
+        got = objects.get(name)
+        if got is None:
+            of_type = sorted(o for o, t in objects.items() if domain.is_subtype(t, want))
+            close = difflib.get_close_matches(name, of_type, n=1)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise CapabilityError(f"{where} {atom}: unknown object {arg!r}{hint}",
+                                  fix=f"objects of type {want}: {', '.join(of_type) or 'none'}")
+        if not domain.is_subtype(got, want):
+            raise CapabilityError(f"{where} {atom}: {name!r} is a {got}, "
+                                  f"{pred.name!r} wants a {want}", fix="use another object")
+        args.append(name)
+    return Atom(atom.predicate, tuple(args))
+
+
+def _value(arg: str, value_type: str, atom: Atom, where: str) -> ArgValue:
+    try:
+        if value_type in ("int", "float"):
+            return float(arg)
+        if value_type == "bool":
+            if arg.lower() not in ("true", "false"):
+                raise ValueError(arg)
+            return arg.lower() == "true"
+    except ValueError:
+        raise CapabilityError(f"{where} {atom}: {arg!r} is not a {value_type}",
+                              fix=f"give a {value_type} value") from None
+    return arg
+
+
+def resolve_goals(domain: Domain, world: World,
+                  stages: Iterable[Iterable[Literal]]) -> tuple[tuple[Literal, ...], ...]:
+    """Check goal stages against the domain and world; return them in canonical form.
+
+    Raises:
+        CapabilityError: for the first bad literal, or an empty stage.
+    """
+    resolved = []
+    for stage in stages:
+        lits = tuple(Literal(resolve_atom(domain, world, lit.atom, where="goal"), lit.positive)
+                     for lit in stage)
+        if not lits:
+            raise CapabilityError("a goal stage is empty", fix="give at least one fact")
+        positive = {lit.atom for lit in lits if lit.positive}
+        for lit in lits:
+            if not lit.positive and lit.atom in positive:
+                raise CapabilityError(f"goal asks for {lit.atom} and not {lit.atom} at once",
+                                      fix="drop one of them")
+        resolved.append(lits)
+    return tuple(resolved)
