@@ -393,7 +393,8 @@ def _read_action(r: _Reader, part: _Node) -> dict[str, object]:
                          fix=f"lingua-pddl reads {_SUPPORTED}")
         fields[key] = rest[i + 1]
     params_node = fields.get(":parameters")
-    params = r.typed_list(params_node.items, "parameter") if params_node else []
+    params = [(p.lstrip("?"), t) for p, t in
+              (r.typed_list(params_node.items, "parameter") if params_node else [])]
     pnames = frozenset(p for p, _ in params)
     pre_lits: list[Literal] = []
     eqs: list[Equality] = []
