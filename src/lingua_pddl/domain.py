@@ -573,3 +573,17 @@ def literal_args_check(domain: Domain, literal: Literal) -> None:
         raise CapabilityError(f"{literal.atom} has {len(literal.atom.args)} argument(s), "
                               f"predicate {pred.name!r} takes {len(pred.args)}",
                               fix=f"write {pred.name}({', '.join(pred.args)})")
+
+
+def first_error_message(error: ValueError) -> str:
+    """One line for the first problem in a pydantic ValidationError (or any ValueError)."""
+    errors = getattr(error, "errors", None)
+    if callable(errors):
+        first = errors()[0]
+        ctx = first.get("ctx") or {}
+        inner = ctx.get("error")
+        if isinstance(inner, CapabilityError):
+            return str(inner)
+        loc = ".".join(str(x) for x in first.get("loc", ()))
+        return f"{loc + ': ' if loc else ''}{first.get('msg', error)}"
+    return str(error)

@@ -123,12 +123,10 @@ class _Explainer:
             clauses.append(clause)
             if missing and depth < _MAX_DEPTH and missing[0] not in seen:
                 deeper = self.explain(missing[0], depth + 1, seen, first=False)
-                clause_joiner = "; " if not deeper.startswith(("no ", "nothing")) else "; "
-                if deeper.endswith("not in the allowed tags") and not deeper.startswith(
-                        "nothing"):
-                    clauses[-1] += f", and {deeper}"
-                else:
-                    clauses[-1] += f"{clause_joiner}{deeper}"
+                # "..., and stabilize_robot, which makes X true, is not in the allowed tags"
+                # continues the sentence; a new "nothing makes ..." starts a clause.
+                joiner = "; " if deeper.startswith("nothing") else ", and "
+                clauses[-1] += f"{joiner}{deeper}"
             break
         return f"{lead} {' or '.join(clauses)}" if clauses else f"{lead} an unreachable stage"
 
@@ -161,7 +159,6 @@ def explain_unsolvable(encoded: EncodedTask, ground: GroundTask,
             stage = int(lit.atom.predicate.rsplit("-", 1)[1])
             cap = ex.domain.capability(STAGE_ACTION.format(stage))
             blocked = [a for a in cap.preconditions if a not in ex.reachable] if cap else []
-            blocked += []
             for atom in blocked[:3]:
                 if atom.predicate.startswith(STAGE_FACT.format("")):
                     continue

@@ -9,9 +9,9 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from lingua_pddl.domain import Domain
+from lingua_pddl.domain import Domain, first_error_message
 from lingua_pddl.errors import CapabilityError
-from lingua_pddl.pddl_text import _first_error, load_pddl_domain, load_pddl_problem
+from lingua_pddl.pddl_text import load_pddl_domain, load_pddl_problem
 from lingua_pddl.world import World, check_world
 
 
@@ -87,7 +87,7 @@ def parse_domain_data(data: dict[str, Any], source: str) -> DomainBundle:
     except CapabilityError as e:
         raise e.with_source(source) from None
     except ValueError as e:  # pydantic.ValidationError
-        raise CapabilityError(_first_error(e), source=source) from None
+        raise CapabilityError(first_error_message(e), source=source) from None
     world = None
     if data.get("world") is not None:
         world = parse_world_data(data["world"], domain, source)
@@ -108,7 +108,7 @@ def parse_world_data(data: Any, domain: Domain, source: str) -> World:
     except CapabilityError as e:
         raise e.with_source(source) from None
     except ValueError as e:
-        raise CapabilityError(_first_error(e), source=source) from None
+        raise CapabilityError(first_error_message(e), source=source) from None
     return world
 
 

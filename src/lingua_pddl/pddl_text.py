@@ -15,7 +15,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from lingua_pddl.domain import ROOT_TYPE, VALUE_TYPES, Capability, Domain
+from lingua_pddl.domain import ROOT_TYPE, VALUE_TYPES, Capability, Domain, first_error_message
 from lingua_pddl.errors import CapabilityError, PddlSyntaxError
 from lingua_pddl.facts import Atom, Equality, Literal
 from lingua_pddl.task import EncodedTask
@@ -364,20 +364,7 @@ def read_domain_pddl(text: str, source: str = "<domain>") -> Domain:
     except CapabilityError as e:
         raise e.with_source(source) from None
     except ValueError as e:  # pydantic wraps our CapabilityError
-        raise CapabilityError(_first_error(e), source=source) from None
-
-
-def _first_error(error: ValueError) -> str:
-    errors = getattr(error, "errors", None)
-    if callable(errors):
-        first = errors()[0]
-        ctx = first.get("ctx") or {}
-        inner = ctx.get("error")
-        if isinstance(inner, CapabilityError):
-            return str(inner)
-        loc = ".".join(str(x) for x in first.get("loc", ()))
-        return f"{loc + ': ' if loc else ''}{first.get('msg', error)}"
-    return str(error)
+        raise CapabilityError(first_error_message(e), source=source) from None
 
 
 def _read_action(r: _Reader, part: _Node) -> dict[str, object]:
@@ -483,7 +470,7 @@ def read_problem_pddl(text: str, domain: Domain, source: str = "<problem>") -> W
                                     if n not in constants),
                       facts=tuple(facts), goals=(tuple(goal),) if goal else ())
     except ValueError as e:
-        raise CapabilityError(_first_error(e), source=source) from None
+        raise CapabilityError(first_error_message(e), source=source) from None
     try:
         check_world(domain, world)
     except CapabilityError as e:
