@@ -6,6 +6,7 @@ default planning path."""
 from __future__ import annotations
 
 import sys
+import warnings
 from typing import Any
 
 from lingua_pddl.errors import BackendUnavailableError
@@ -34,6 +35,13 @@ def to_up_problem(task: EncodedTask) -> Any:
     Raises:
         BackendUnavailableError: when unified-planning is not installed.
     """
+    with warnings.catch_warnings():
+        # UP warns about a type and an action sharing a name; PDDL allows it (see above).
+        warnings.filterwarnings("ignore", message="Name .* already defined")
+        return _to_up_problem(task)
+
+
+def _to_up_problem(task: EncodedTask) -> Any:
     up_environment()
     from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
     from unified_planning.model.metrics import MinimizeActionCosts

@@ -17,7 +17,7 @@ from typing import Annotated, Any
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
 from lingua_pddl.errors import CapabilityError
-from lingua_pddl.facts import Atom, Equality, Literal, parse_atom, parse_condition, parse_literal
+from lingua_pddl.facts import Atom, Equality, parse_atom, parse_condition, parse_literal
 from lingua_pddl.names import check_name
 
 ROOT_TYPE = "object"
@@ -512,7 +512,12 @@ def _check_capability(domain: Domain, cap: Capability, predicates: Mapping[str, 
             return params[arg].type
         return constants.get(arg)
 
-    for field, atom in cap.atoms():
+    if not cap.add_effects and not cap.delete_effects and not domain.from_pddl:
+        raise CapabilityError(f"{where} has no effects",
+                              fix="add an effect fact so that a goal can ask for it, e.g. waved")
+    for model_field, atom in cap.atoms():
+        # Files write "preconditions" and "effects"; the model splits them by sign.
+        field = "effects" if model_field.endswith("effects") else "preconditions"
         pred = predicates.get(atom.predicate)
         if pred is None:
             raise CapabilityError(f"{where} field {field!r}: undeclared predicate "
@@ -553,26 +558,6 @@ def _check_capability(domain: Domain, cap: Capability, predicates: Mapping[str, 
             raise CapabilityError(f"{where} parameter {p.name!r} has no default and no fact "
                                   "mentions it, so nothing can choose its value",
                                   fix="give it a default, or use it in an effect")
-    if not cap.add_effects and not cap.delete_effects:
-        raise CapabilityError(f"{where} has no effects",
-                              fix="add an effect fact so that a goal can ask for it, e.g. waved")
-
-
-def literal_args_check(domain: Domain, literal: Literal) -> None:
-    """Check that a ground literal names a declared predicate with the right arity.
-
-    Raises:
-        CapabilityError: naming the predicate and the fix.
-    """
-    pred = domain.predicate(literal.atom.predicate)
-    if pred is None:
-        raise CapabilityError(f"unknown predicate {literal.atom.predicate!r}"
-                              f"{_suggest(literal.atom.predicate, [p.name for p in domain.predicates])}",
-                              fix="use a predicate the domain declares")
-    if len(literal.atom.args) != len(pred.args):
-        raise CapabilityError(f"{literal.atom} has {len(literal.atom.args)} argument(s), "
-                              f"predicate {pred.name!r} takes {len(pred.args)}",
-                              fix=f"write {pred.name}({', '.join(pred.args)})")
 
 
 def first_error_message(error: ValueError) -> str:

@@ -52,7 +52,7 @@ class Equality:
 _SAFE_ARG = re.compile(r"[^,()\"']*[^\s,()\"']")
 _ATOM = re.compile(r"\s*([A-Za-z_][\w-]*)\s*(?:\((.*)\))?\s*", re.S)
 _EQUALITY = re.compile(r"\s*([^\s=!]+)\s*(==|!=|=)\s*([^\s=!]+)\s*")
-_NOT = re.compile(r"\s*(?:not\s+|!|~|¬)(.*)", re.S | re.I)
+_NOT = re.compile(r"\s*(?:not\b\s*|!|~|¬)(.*)", re.S | re.I)
 
 
 def _format_arg(arg: str) -> str:

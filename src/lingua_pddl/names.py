@@ -20,7 +20,7 @@ NAME_PATTERN = re.compile(r"[a-z][a-z0-9_-]*")
 PDDL_KEYWORDS = frozenset({
     "and", "or", "not", "imply", "forall", "exists", "when", "either", "define", "domain",
     "problem", "increase", "decrease", "assign", "scale-up", "scale-down", "preference",
-    "minimize", "maximize", "total-time", "total-cost", "number",
+    "minimize", "maximize", "total-time", "total-cost", "number", "oneof",
 })
 
 # Prefix of the symbols lingua_pddl adds itself (stage checkpoints, negation complements).

@@ -18,6 +18,7 @@ from pathlib import Path
 from lingua_pddl.domain import ROOT_TYPE, VALUE_TYPES, Capability, Domain, first_error_message
 from lingua_pddl.errors import CapabilityError, PddlSyntaxError
 from lingua_pddl.facts import Atom, Equality, Literal
+from lingua_pddl.names import PDDL_KEYWORDS
 from lingua_pddl.task import EncodedTask
 from lingua_pddl.world import World, check_world
 
@@ -25,8 +26,29 @@ from lingua_pddl.world import World, check_world
 # writing
 
 
-def _atom_text(atom: Atom, params: frozenset[str]) -> str:
-    args = " ".join(f"?{a}" if a in params else a for a in atom.args)
+# Variable names some readers refuse although PDDL allows them after '?' (the `pddl` package
+# rejects `?object`): such a parameter is written `?object-v`. Variables are local to an action,
+# so plans, which name objects only, are unaffected.
+_RESERVED_VARIABLES = frozenset({"object", "either", "number"}) | PDDL_KEYWORDS
+
+
+def _variables(cap: Capability) -> dict[str, str]:
+    """Parameter name -> the PDDL variable written for it (with '?')."""
+    taken = {p.name for p in cap.parameters}
+    out = {}
+    for p in cap.parameters:
+        name = p.name
+        if name in _RESERVED_VARIABLES:
+            name = f"{name}-v"
+            while name in taken:
+                name += "v"
+            taken.add(name)
+        out[p.name] = f"?{name}"
+    return out
+
+
+def _atom_text(atom: Atom, variables: dict[str, str]) -> str:
+    args = " ".join(variables.get(a, a) for a in atom.args)
     return f"({atom.predicate}{' ' + args if args else ''})"
 
 
@@ -101,23 +123,21 @@ def write_domain_pddl(task: EncodedTask) -> str:
 
 def _action_lines(cap: Capability, typed: bool, unit_cost: bool) -> list[str]:
     params = cap.pddl_parameters()
-    names = frozenset(p.name for p in params)
-    pairs = [(p.name, p.type) for p in params]
-    ptext = _typed_list(pairs, "?") if typed else " ".join(f"?{n}" for n, _ in pairs)
-    pre = [_atom_text(a, names) for a in cap.preconditions]
-    pre += [f"(not {_atom_text(a, names)})" for a in cap.negative_preconditions]
+    variables = _variables(cap)
+    pairs = [(variables[p.name], p.type) for p in params]
+    ptext = _typed_list(pairs) if typed else " ".join(n for n, _ in pairs)
+    pre = [_atom_text(a, variables) for a in cap.preconditions]
+    pre += [f"(not {_atom_text(a, variables)})" for a in cap.negative_preconditions]
     for eq in cap.equalities:
-        left = f"?{eq.left}" if eq.left in names else eq.left
-        right = f"?{eq.right}" if eq.right in names else eq.right
-        text = f"(= {left} {right})"
+        text = f"(= {variables.get(eq.left, eq.left)} {variables.get(eq.right, eq.right)})"
         pre.append(text if eq.equal else f"(not {text})")
-    eff = [_atom_text(a, names) for a in cap.add_effects]
-    eff += [f"(not {_atom_text(a, names)})" for a in cap.delete_effects]
+    eff = [_atom_text(a, variables) for a in cap.add_effects]
+    eff += [f"(not {_atom_text(a, variables)})" for a in cap.delete_effects]
     if not unit_cost:
         eff.append(f"(increase (total-cost) {_number(cap.cost)})")
-    lines = [f"  (:action {cap.name}", f"    :parameters ({ptext})"]
-    if pre:
-        lines.append(f"    :precondition (and {' '.join(pre)})")
+    # An empty precondition is still written: some readers (the `pddl` package) require it.
+    lines = [f"  (:action {cap.name}", f"    :parameters ({ptext})",
+             f"    :precondition (and{' ' if pre else ''}{' '.join(pre)})"]
     lines.append(f"    :effect (and {' '.join(eff)}))")
     return lines
 
@@ -134,14 +154,14 @@ def write_problem_pddl(task: EncodedTask, name: str | None = None) -> str:
     if task.objects:
         objs = _typed_list(task.objects) if typed else " ".join(n for n, _ in task.objects)
         lines.append(f"  (:objects {objs})")
-    init = [_atom_text(a, frozenset()) for a in sorted(task.init)]
+    init = [_atom_text(a, {}) for a in sorted(task.init)]
     if not task.unit_cost:
         init.append("(= (total-cost) 0)")
     lines.append("  (:init")
     lines.extend(f"    {fact}" for fact in init)
     lines.append("  )")
-    goal = [_atom_text(g.atom, frozenset()) if g.positive
-            else f"(not {_atom_text(g.atom, frozenset())})" for g in task.goal]
+    goal = [_atom_text(g.atom, {}) if g.positive else f"(not {_atom_text(g.atom, {})})"
+            for g in task.goal]
     lines.append(f"  (:goal (and {' '.join(goal)}))")
     if not task.unit_cost:
         lines.append("  (:metric minimize (total-cost))")

@@ -1,0 +1,13 @@
+(define (problem household-task)
+  (:domain household)
+  (:objects blue_book green_bottle red_cup white_cup - item bedroom coffee_table counter kitchen living_room shelf table user - place)
+  (:init
+    (hand_empty)
+    (item_at blue_book shelf)
+    (item_at green_bottle living_room)
+    (item_at red_cup coffee_table)
+    (item_at white_cup counter)
+    (robot_at living_room)
+  )
+  (:goal (and (item_at red_cup user)))
+)
