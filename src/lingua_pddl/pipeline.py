@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 from lingua_pddl.domain import ArgValue, Capability, Domain
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Literal
+from lingua_pddl.explanation import explain_unsolvable
 from lingua_pddl.grounding import ground_task
 from lingua_pddl.plan import Step
 from lingua_pddl.planners.base import PlanStatus, SearchResult, get_planner
@@ -159,10 +160,14 @@ def find_plan(task: PlanningTask, *, planner: str = "auto", optimal: bool = Fals
     result = engine.solve(encoded, optimal=optimal, timeout=timeout)
     elapsed = time.monotonic() - start
     if result.status is not PlanStatus.PLANNED:
-        reason = result.reason
-        if result.status is PlanStatus.UNSOLVABLE:
-            reason = explain_no_plan(encoded)
-        return PlanResult(status=result.status, planner=result.planner, reason=reason,
+        status, reason = result.status, result.reason
+        if status in (PlanStatus.UNSOLVABLE, PlanStatus.UNSOLVED):
+            ground = ground_task(encoded)
+            if ground.unreachable:  # relaxed unreachability is a proof
+                status = PlanStatus.UNSOLVABLE
+            if status is PlanStatus.UNSOLVABLE:
+                reason = explain_unsolvable(encoded, ground, ground.unreachable)
+        return PlanResult(status=status, planner=result.planner, reason=reason,
                           seconds=elapsed, stats=result.stats, optimal=result.optimal)
     steps = decode_actions(encoded, result)
     report = validate_task_plan(task, steps)
@@ -176,14 +181,6 @@ def find_plan(task: PlanningTask, *, planner: str = "auto", optimal: bool = Fals
     return PlanResult(status=PlanStatus.PLANNED, steps=tuple(steps), planner=result.planner,
                       cost=plan_cost(task.domain, steps), optimal=result.optimal,
                       validation=report, seconds=time.monotonic() - start, stats=result.stats)
-
-
-def explain_no_plan(encoded: EncodedTask) -> str:
-    """Explain in domain terms why an encoded task has no plan."""
-    from lingua_pddl.explanation import explain_unsolvable
-
-    ground = ground_task(encoded)
-    return explain_unsolvable(encoded, ground, ground.unreachable)
 
 
 def validate_task_plan(task: PlanningTask, steps: list[Step] | tuple[Step, ...]) -> ValidationReport:

@@ -52,9 +52,12 @@ class UPPlanner:
 
         try:
             return self._solve(task, optimal, timeout)
-        except (UPException, RuntimeError, OSError) as e:  # an engine crash is a value
+        except BackendUnavailableError:
+            raise
+        except (UPException, RuntimeError, OSError, AttributeError, ValueError) as e:
+            # A crash inside unified-planning or the engine is reported as a value.
             return SearchResult(status=PlanStatus.ERROR, planner=self.name,
-                                reason=f"{self.engine} failed: {e}")
+                                reason=f"{self.engine} failed: {type(e).__name__}: {e}")
 
     def _solve(self, task: EncodedTask, optimal: bool, timeout: float | None) -> SearchResult:
         from unified_planning.engines import (
@@ -72,6 +75,12 @@ class UPPlanner:
                 raise BackendUnavailableError(
                     f"unified-planning engine {engine_name!r} does not guarantee optimal plans",
                     install="drop --optimal or choose an optimal engine")
+            if not planner.supports(problem.kind) and problem.quality_metrics:
+                if optimal:
+                    return SearchResult(status=PlanStatus.ERROR, planner=self.name,
+                                        reason=f"{engine_name} does not support action costs")
+                # Costs do not change which plans are valid; a satisficing engine may ignore them.
+                problem.clear_quality_metrics()
             for kind_name in _COMPILATIONS:
                 if planner.supports(problem.kind):
                     break

@@ -1,0 +1,131 @@
+"""A brute-force reference planner, written independently of lingua_pddl's grounding and search.
+
+Ground actions are every type-correct assignment of objects to parameters; states are frozensets
+of (predicate, args) tuples; stages are reached in order, and from the second stage on a positive
+goal fact must become true after the previous stage was reached unless it held from the start.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+from collections import deque
+
+
+def objects_of(domain, world):
+    objs = {c.name: c.type for c in domain.constants}
+    objs.update({o.name: o.type for o in world.objects})
+    return objs
+
+
+def ground_actions(domain, world):
+    objs = objects_of(domain, world)
+    out = []
+    for cap in domain.capabilities:
+        params = cap.pddl_parameters()
+        pools = [[o for o, t in sorted(objs.items()) if domain.is_subtype(t, p.type)]
+                 for p in params]
+        for combo in itertools.product(*pools):
+            b = dict(zip((p.name for p in params), combo))
+            if any((b.get(e.left, e.left) == b.get(e.right, e.right)) != e.equal
+                   for e in cap.equalities):
+                continue
+
+            def g(atom, b=b):
+                return (atom.predicate, tuple(b.get(a, a) for a in atom.args))
+
+            out.append((cap.name, combo, cap.cost,
+                        frozenset(g(a) for a in cap.preconditions),
+                        frozenset(g(a) for a in cap.negative_preconditions),
+                        frozenset(g(a) for a in cap.add_effects),
+                        frozenset(g(a) for a in cap.delete_effects)))
+    return out
+
+
+def _lits(stages):
+    return [[((lit.atom.predicate, lit.atom.args), lit.positive) for lit in st] for st in stages]
+
+
+class Progress:
+    def __init__(self, stages, init):
+        self.stages = _lits(stages)
+        self.init = init
+
+    def start(self, state):
+        return self.advance(state, 0, frozenset(), frozenset())
+
+    def advance(self, state, k, fresh, newly):
+        while k < len(self.stages):
+            stage = self.stages[k]
+            fresh = fresh | {f for f, pos in stage if pos and f in newly}
+            ok = all((f in state) == pos for f, pos in stage) and all(
+                k == 0 or not pos or f in self.init or f in fresh for f, pos in stage)
+            if not ok:
+                break
+            k += 1
+            fresh = frozenset()
+            newly = frozenset()  # the step that reached stage k does not count for stage k+1
+        return k, fresh
+
+
+def successors(actions, state):
+    for name, args, cost, pre, neg, add, dele in actions:
+        if pre <= state and not (neg & state):
+            yield name, args, cost, (state - dele) | add
+
+
+def shortest(domain, world, stages, max_states=50000, by_cost=False):
+    """Return (cost or length, plan) of a best plan, None if none exists, or "too big"."""
+    actions = ground_actions(domain, world)
+    init = frozenset((a.predicate, a.args) for a in world.facts)
+    prog = Progress(stages, init)
+    k0, f0 = prog.start(init)
+    if k0 == len(prog.stages):
+        return 0, []
+    start = (init, k0, f0)
+    best = {start: 0}
+    parent = {}
+    tie = itertools.count()
+    queue = [(0, next(tie), start)]
+    while queue:
+        g, _, node = heapq.heappop(queue)
+        if g > best[node]:
+            continue
+        state, k, fresh = node
+        if k == len(prog.stages):
+            plan = []
+            while node in parent:
+                node, step = parent[node]
+                plan.append(step)
+            return g, plan[::-1]
+        for name, args, cost, succ in successors(actions, state):
+            k2, fresh2 = prog.advance(succ, k, fresh, succ - state)
+            nxt = (succ, k2, fresh2)
+            g2 = g + (cost if by_cost else 1)
+            if g2 < best.get(nxt, float("inf")):
+                best[nxt] = g2
+                parent[nxt] = (node, (name, args))
+                heapq.heappush(queue, (g2, next(tie), nxt))
+                if len(best) > max_states:
+                    return "too big"
+    return None
+
+
+def check(domain, world, stages, steps):
+    """Simulate lingua_pddl steps with the oracle's semantics; True when they reach the stages."""
+    actions = {(a[0], a[1]): a for a in ground_actions(domain, world)}
+    init = frozenset((a.predicate, a.args) for a in world.facts)
+    prog = Progress(stages, init)
+    state = init
+    k, fresh = prog.start(state)
+    for step in steps:
+        cap = domain.capability(step.capability)
+        values = {**step.planning_args, **{key: str(v) for key, v in step.args.items()}}
+        args = tuple(values[p.name] for p in cap.pddl_parameters())
+        name, _, _, pre, neg, add, dele = actions[(step.capability, args)]
+        if not pre <= state or neg & state:
+            return False
+        succ = (state - dele) | add
+        k, fresh = prog.advance(succ, k, fresh, succ - state)
+        state = succ
+    return k == len(prog.stages)

@@ -1,0 +1,66 @@
+from lingua_pddl.domain import Domain
+from lingua_pddl.facts import Atom, Literal
+from lingua_pddl.grounding import fact_text, ground_task, negation_text
+from lingua_pddl.task import encode_task, make_task
+from lingua_pddl.world import World
+
+from .conftest import task_for
+
+
+def test_grounding_keeps_only_relaxed_reachable_actions(humanoid):
+    domain = humanoid.domain.with_capabilities(
+        c for c in humanoid.domain.capabilities if c.name != "place_object")
+    task = make_task(domain, humanoid.world, ((Literal(Atom("holding", ("bottle",))),),))
+    ground = ground_task(encode_task(task))
+    names = {a.name for a in ground.actions}
+    # Nothing can move the bottle: it is picked only where it is, at the table.
+    picks = {n for n in names if n.startswith("(pick_up_object bottle")}
+    assert picks == {"(pick_up_object bottle table)"}
+    assert not any(n.startswith("(place_object") for n in names)
+    # navigate: from every reachable location to every location, never to nowhere.
+    assert "(navigate_to_location table charging_dock)" in names
+    assert not ground.unreachable
+
+
+def test_static_facts_leave_preconditions():
+    ground = ground_task(encode_task(task_for("warehouse", "tote_at(tote_1,station_1)")))
+    assert not any("next_level" in f for a in ground.actions for f in a.pre)
+    # The inequality from != destination is decided while grounding.
+    assert not any(a.args[0] == a.args[1] for a in ground.actions if a.capability == "drive_to")
+
+
+def test_negative_preconditions_become_complement_facts():
+    domain = Domain(name="d", predicates=["busy", "done"], capabilities=[
+        {"name": "work", "preconditions": ["not busy"], "effects": ["busy", "done"]},
+        {"name": "rest", "preconditions": ["busy"], "effects": ["not busy"]}])
+    world = World()
+    ground = ground_task(encode_task(make_task(domain, world, ((Literal(Atom("done")),),))))
+    work = next(a for a in ground.actions if a.capability == "work")
+    rest = next(a for a in ground.actions if a.capability == "rest")
+    not_busy = negation_text(fact_text(Atom("busy")))
+    assert not_busy in work.pre and not_busy in work.delete
+    assert not_busy in rest.add
+    assert not_busy in ground.init
+
+
+def test_unreachable_goal_is_reported():
+    ground = ground_task(encode_task(task_for("humanoid", "holding(phone)",
+                                              tags=("manipulation",))))
+    assert [str(lit) for lit in ground.unreachable] == ["holding(phone)"]
+
+
+def test_grounding_a_large_world_is_fast_enough():
+    import time
+
+    objects = {f"room{i}": "location" for i in range(200)}
+    objects.update({f"thing{i}": "item" for i in range(200)})
+    world = World(objects=objects, facts=["robot_at(room0)", "arm_is_free"]
+                  + [f"item_at(thing{i}, room{i})" for i in range(200)])
+    from lingua_pddl.loading import load_domain
+
+    domain = load_domain("humanoid").domain
+    task = make_task(domain, world, ((Literal(Atom("item_at", ("thing5", "room9"))),),))
+    start = time.monotonic()
+    ground = ground_task(encode_task(task))
+    assert time.monotonic() - start < 10
+    assert len(ground.actions) > 40000  # 200 x 200 moves, as reachability allows
