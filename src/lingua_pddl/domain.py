@@ -393,10 +393,28 @@ class Domain(_Frozen):
         return self.model_copy(update={"capabilities": keep})
 
     def with_capabilities(self, capabilities: Iterable[Capability]) -> Domain:
-        """Return a checked copy with `capabilities` instead of this domain's."""
-        return Domain(name=self.name, description=self.description, types=self.types,
-                      predicates=self.predicates, constants=self.constants,
-                      capabilities=tuple(capabilities), from_pddl=self.from_pddl)
+        """Return a checked copy with `capabilities` instead of this domain's.
+
+        Raises:
+            CapabilityError: when a capability does not fit the domain.
+        """
+        return build_domain(name=self.name, description=self.description, types=self.types,
+                            predicates=self.predicates, constants=self.constants,
+                            capabilities=tuple(capabilities), from_pddl=self.from_pddl)
+
+
+def build_domain(**data: Any) -> Domain:
+    """Build a Domain, reporting the first problem as a CapabilityError (not pydantic's error).
+
+    Raises:
+        CapabilityError: naming the item, the field and the fix.
+    """
+    try:
+        return Domain(**data)
+    except CapabilityError:
+        raise
+    except ValueError as e:  # pydantic.ValidationError wraps the CapabilityError raised inside
+        raise CapabilityError(first_error_message(e)) from None
 
 
 def _predicate_entry(entry: Any) -> Any:

@@ -16,6 +16,7 @@ from itertools import islice, product
 from lingua_pddl.domain import Capability, Domain
 from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.grounding import GroundTask, all_objects, objects_by_type
+from lingua_pddl.mutex import is_small_enough, unreachable_goal_pair
 from lingua_pddl.task import STAGE_ACTION, STAGE_FACT, EncodedTask
 
 _MAX_DEPTH = 4
@@ -35,6 +36,11 @@ class _Explainer:
         self.by_pred: dict[str, list[tuple[str, ...]]] = {}
         for atom in self.reachable:
             self.by_pred.setdefault(atom.predicate, []).append(atom.args)
+
+    def fact_label(self, fact: str) -> str:
+        """A STRIPS fact string `(pred a b)` in our fact syntax, with value labels."""
+        parts = fact.strip("()").split()
+        return self.label(Atom(parts[0], tuple(parts[1:])))
 
     def label(self, atom: Atom) -> str:
         args = tuple(self.encoded.names.label(a) or a for a in atom.args)
@@ -144,12 +150,17 @@ def explain_unsolvable(encoded: EncodedTask, ground: GroundTask,
     Returns:
         One or more sentences in domain terms.
     """
+    ex = _Explainer(encoded, ground)
     if not unreachable:
         stages = len(encoded.task.stages)
         together = "in the order given" if stages > 1 else "at the same time"
-        return ("each goal fact can be reached on its own (ignoring what steps undo), but no "
+        text = ("each goal fact can be reached on its own (ignoring what steps undo), but no "
                 f"plan makes them hold {together}")
-    ex = _Explainer(encoded, ground)
+        pair = unreachable_goal_pair(ground) if is_small_enough(ground) else None
+        if pair is not None and pair[0] != pair[1] and not any(
+                STAGE_FACT.format("") in f or "lingua-fresh" in f for f in pair):
+            text += f": {ex.fact_label(pair[0])} and {ex.fact_label(pair[1])} exclude each other"
+        return text
     parts = []
     for lit in unreachable[:3]:
         if not lit.positive:

@@ -9,7 +9,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from lingua_pddl.domain import Domain, first_error_message
+from lingua_pddl.domain import Domain, build_domain, first_error_message
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.pddl_text import load_pddl_domain, load_pddl_problem
 from lingua_pddl.world import World, check_world
@@ -83,11 +83,9 @@ def parse_domain_data(data: dict[str, Any], source: str) -> DomainBundle:
         CapabilityError: naming the file, the item, the field and the fix.
     """
     try:
-        domain = Domain(**{k: v for k, v in data.items() if k != "world"})
+        domain = build_domain(**{k: v for k, v in data.items() if k != "world"})
     except CapabilityError as e:
         raise e.with_source(source) from None
-    except ValueError as e:  # pydantic.ValidationError
-        raise CapabilityError(first_error_message(e), source=source) from None
     world = None
     if data.get("world") is not None:
         world = parse_world_data(data["world"], domain, source)

@@ -16,6 +16,7 @@ from collections.abc import Callable
 from typing import Any
 
 from lingua_pddl.grounding import GroundAction, GroundingTimeout, GroundTask, ground_task
+from lingua_pddl.mutex import is_small_enough, unreachable_goal_pair
 from lingua_pddl.planners.base import PlanStatus, SearchResult, require_module
 from lingua_pddl.task import STAGE_FACT, EncodedTask
 
@@ -75,6 +76,9 @@ class PyperplanPlanner:
             return SearchResult(status=PlanStatus.UNSOLVABLE, planner=self.name, stats=stats,
                                 optimal=optimal, reason="goal not reachable even ignoring "
                                 "delete effects")
+        if is_small_enough(ground) and unreachable_goal_pair(ground) is not None:
+            return SearchResult(status=PlanStatus.UNSOLVABLE, planner=self.name, stats=stats,
+                                optimal=optimal, reason="goal facts that can never hold together")
         if ground.goal <= ground.init:
             return SearchResult(status=PlanStatus.PLANNED, planner=self.name, stats=stats,
                                 optimal=True)
