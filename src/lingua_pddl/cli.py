@@ -71,6 +71,9 @@ def _build_parser() -> argparse.ArgumentParser:
     export = sub.add_parser("export", help="write domain.pddl, problem.pddl and names.json")
     task_args(export)
     export.add_argument("--out", required=True, help="output folder")
+    export.add_argument("--strips", action="store_true",
+                        help="compile away negative preconditions, equality and action costs "
+                        "(for planners such as pyperplan's own command line)")
 
     solve = sub.add_parser("solve", help="solve any PDDL task; IPC plan format on stdout")
     solve.add_argument("domain_file")
@@ -232,6 +235,10 @@ def _cmd_export(args: argparse.Namespace) -> int:
                               fix="give --goal facts")
     task = _load_task(args)
     encoded = encode_task(task)
+    if args.strips:
+        from lingua_pddl.strips import compile_to_strips
+
+        encoded = compile_to_strips(encoded)
     out = Path(args.out)
     try:
         out.mkdir(parents=True, exist_ok=True)

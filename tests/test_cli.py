@@ -1,0 +1,311 @@
+"""The command line: JSON contract, exit codes, --help examples, solve/export/validate/check."""
+
+import json
+import re
+import subprocess
+import sys
+
+import pytest
+
+from lingua_pddl import cli
+from lingua_pddl.planners.fast_downward import driver_path
+
+from .conftest import IPC, ROOT
+
+
+def run(capsys, *argv):
+    code = cli.main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_optimal_json_for_the_cup_on_the_shelf(capsys):
+    code, out, err = run(capsys, "plan", "--domain", "humanoid", "--goal", "item_at(cup,shelf)",
+                         "--optimal", "--json")
+    assert code == 0
+    obj = json.loads(out)
+    assert obj["status"] == "planned" and obj["reason"] is None
+    assert obj["goals"] == [["item_at(cup,shelf)"]]
+    assert [(s["capability"], s["args"]) for s in obj["steps"]] == [
+        ("stabilize_robot", {}),
+        ("navigate_to_location", {"location_name": "table", "speed": 0.5}),
+        ("pick_up_object", {"object_name": "cup", "arm": "auto"}),
+        ("navigate_to_location", {"location_name": "shelf", "speed": 0.5}),
+        ("place_object", {"surface_name": "shelf"})]
+    assert [s["prerequisite"] for s in obj["steps"]] == [True, True, True, True, False]
+    assert obj["cost"] == 5 and obj["planner"] == "pyperplan"
+    assert set(obj) >= {"instruction", "status", "reason", "goals", "bindings", "ambiguous",
+                        "steps", "cost", "planner", "backend"}
+
+
+def test_household_goal_json(capsys):
+    code, out, _ = run(capsys, "plan", "--domain", "household", "--goal",
+                       "item_at(red_cup,user)", "--optimal", "--json")
+    assert code == 0
+    assert [s["capability"] for s in json.loads(out)["steps"]] == [
+        "navigate_to", "look_at", "pick_up", "navigate_to", "place"]
+
+
+def test_unreachable_goal_exits_10_with_a_reason(capsys):
+    code, out, _ = run(capsys, "plan", "--domain", "humanoid", "--goal", "holding(phone)",
+                       "--tags", "locomotion,manipulation", "--json")
+    obj = json.loads(out)
+    assert code == 10 and obj["status"] == "unsolvable" and obj["steps"] == []
+    assert "stabilize_robot" in obj["reason"] and "not in the allowed tags" in obj["reason"]
+
+
+def test_text_plan_shows_prerequisites(capsys):
+    code, out, _ = run(capsys, "plan", "--domain", "humanoid", "--goal", "robot_at(table)",
+                       "--goal", "holding(bottle)")
+    assert code == 0
+    assert "1. stabilize_robot  ← prerequisite" in out
+    assert "2. navigate_to_location(location_name=table, speed=0.5)\n" in out
+
+
+@pytest.mark.parametrize(("argv", "words"), [
+    (["plan", "--domain", "nosuch", "--goal", "x"], ["no domain named 'nosuch'"]),
+    (["plan", "--domain", "humanoid", "--goal", "holding(banana)"], ["unknown object 'banana'"]),
+    (["plan", "--domain", "humanoid"], ["no goal given"]),
+    (["plan", "--domain", "humanoid", "--goal", "x", "--tags", "flying"], ["unknown tag"]),
+    (["plan", "--domain", "humanoid", "--timeout", "soon"], ["invalid float value"]),
+    (["plan", "go to the table", "--domain", "humanoid"], ["language front end"]),
+    (["validate", "--domain", "humanoid", "--goal", "waved", "/nonexistent/plan.txt"],
+     ["cannot read plan"]),
+])
+def test_bad_input_exits_2_with_one_line(capsys, argv, words):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == ""
+    assert err.count("\n") == 1 and err.startswith("error: ")
+    for word in words:
+        assert word in err
+
+
+def test_bad_domain_file_never_shows_a_traceback(tmp_path):
+    file = tmp_path / "robot.yaml"
+    file.write_text("name: r\npredicates: {p: []}\ncapabilities:\n  - name: a\n"
+                    "    effects: [q]\n")
+    proc = subprocess.run([sys.executable, "-m", "lingua_pddl.cli", "plan", "--domain",
+                           str(file), "--goal", "p"], capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert "Traceback" not in proc.stderr and proc.stderr.count("\n") == 1
+    assert f"{file}: capability 'a' field 'effects': undeclared predicate 'q'" in proc.stderr
+
+
+def test_missing_engine_exits_3_with_the_install_command(capsys):
+    code, _, err = run(capsys, "plan", "--domain", "humanoid", "--goal", "waved",
+                       "--planner", "up:nosuch")
+    assert code == 3 and "pip install up-nosuch" in err
+
+
+def test_up_engine_credits_never_reach_json_stdout():
+    proc = subprocess.run([sys.executable, "-m", "lingua_pddl.cli", "plan", "--domain",
+                           "humanoid", "--goal", "waved", "--planner", "up:pyperplan", "--json"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    json.loads(proc.stdout)
+    assert "Credits" in proc.stderr
+
+
+def test_help_examples_run(capsys, tmp_path):
+    examples = [line.strip().removeprefix("lingua-plan ").split()
+                for line in cli.__doc__.splitlines() if line.strip().startswith("lingua-plan ")]
+    assert len(examples) >= 5
+    for argv in examples:
+        argv = [a.strip('"') for a in _split(" ".join(argv))]
+        argv = [str(tmp_path / "out") if a.startswith("/tmp/") else a for a in argv]
+        code, out, err = run(capsys, *argv)
+        assert code == 0, (argv, err)
+
+
+def _split(text):
+    import shlex
+
+    return shlex.split(text)
+
+
+def test_domains_lists_the_bundled_domains(capsys):
+    code, out, _ = run(capsys, "domains")
+    assert code == 0
+    assert [line.split()[0] for line in out.splitlines()] == [
+        "blocksworld", "drone", "household", "humanoid", "warehouse"]
+
+
+def test_check_reports_findings(capsys, tmp_path):
+    code, out, _ = run(capsys, "check", "--domain", "humanoid")
+    assert code == 0 and "no findings" in out
+    file = tmp_path / "d.yaml"
+    file.write_text("name: d\ntypes: {room: object, gadget: object}\npredicates: {p: [], q: []}\n"
+                    "capabilities:\n  - name: a\n    preconditions: [q]\n    effects: [p]\n"
+                    "world: {objects: {r: room}}\n")
+    code, out, _ = run(capsys, "check", "--domain", str(file), "--json")
+    kinds = {f["kind"] for f in json.loads(out)["findings"]}
+    assert code == 10 and kinds == {"unproduced-predicate", "unused-type", "never-applies"}
+
+
+def read_ipc_plan(text):
+    return [line for line in text.splitlines() if line.startswith("(")]
+
+
+@pytest.mark.parametrize(("folder", "problem"), [("blocks", "probBLOCKS-4-0"),
+                                                 ("blocks", "probBLOCKS-8-0"),
+                                                 ("gripper", "prob01"), ("gripper", "prob05")])
+def test_solve_prints_valid_ipc_plans(capsys, tmp_path, folder, problem):
+    domain, prob = IPC / folder / "domain.pddl", IPC / folder / f"{problem}.pddl"
+    plan_file = tmp_path / "plan.txt"
+    code, out, _ = run(capsys, "solve", str(domain), str(prob), "--plan-file", str(plan_file))
+    assert code == 0
+    assert re.search(r"^; cost = \d+ \(unit cost\)$", out, re.M)
+    assert plan_file.read_text() == out
+    # Our validator and unified-planning's agree that the printed plan is valid.
+    code, vout, _ = run(capsys, "validate", "--domain", str(domain), "--problem", str(prob),
+                        str(plan_file))
+    assert code == 0 and vout.startswith("valid:")
+    assert _up_validates(domain, prob, read_ipc_plan(out))
+
+
+def _up_validates(domain, problem, lines):
+    import warnings
+
+    from unified_planning.engines import ValidationResultStatus
+    from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import PlanValidator, get_environment
+
+    get_environment().credits_stream = sys.stderr
+    reader = PDDLReader()
+    up_problem = reader.parse_problem(str(domain), str(problem))
+    plan = reader.parse_plan_string(up_problem, "\n".join(lines))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        with PlanValidator(problem_kind=up_problem.kind) as validator:
+            return validator.validate(up_problem, plan).status is ValidationResultStatus.VALID
+
+
+def test_solve_optimal_matches_the_known_optimum(capsys):
+    code, out, _ = run(capsys, "solve", str(IPC / "gripper" / "domain.pddl"),
+                       str(IPC / "gripper" / "prob01.pddl"), "--optimal")
+    assert code == 0 and len(read_ipc_plan(out)) == 11
+
+
+def test_solve_unsolvable_and_timeout_exit_codes(capsys, tmp_path):
+    (tmp_path / "d.pddl").write_text("(define (domain d) (:predicates (p) (q)) "
+                                     "(:action a :parameters () :precondition (p) :effect (q)))")
+    (tmp_path / "p.pddl").write_text("(define (problem x) (:domain d) (:init) (:goal (q)))")
+    code, out, err = run(capsys, "solve", str(tmp_path / "d.pddl"), str(tmp_path / "p.pddl"))
+    assert code == 10 and out == "" and "unsolvable" in err
+    code, _, err = run(capsys, "solve", str(IPC / "visitall-sat11-strips" / "domain.pddl"),
+                       str(IPC / "visitall-sat11-strips" / "problem50.pddl"), "--timeout", "1")
+    assert code == 23 and "timeout" in err
+
+
+def test_validate_reports_the_failing_step(capsys, tmp_path):
+    plan = tmp_path / "plan.json"
+    plan.write_text(json.dumps({"steps": [
+        {"capability": "navigate_to_location", "args": {"location_name": "table"}}]}))
+    code, out, _ = run(capsys, "validate", "--domain", "humanoid", "--goal", "robot_at(table)",
+                       str(plan), "--json")
+    obj = json.loads(out)
+    assert code == 10 and obj["valid"] is False and obj["failed_step"] == 1
+    assert obj["fact"] == "robot_is_balanced"
+
+
+def test_plan_json_output_validates(capsys, tmp_path):
+    code, out, _ = run(capsys, "plan", "--domain", "household", "--goal", "robot_at(kitchen)",
+                       "--goal", "spoken(hello)", "--json")
+    (tmp_path / "plan.json").write_text(out)
+    code, vout, _ = run(capsys, "validate", "--domain", "household", "--goal", "robot_at(kitchen)",
+                        "--goal", "spoken(hello)", str(tmp_path / "plan.json"))
+    assert code == 0, vout
+
+
+EXPORTS = [
+    ("humanoid", ["item_at(cup,shelf)", "said(done)"]),
+    ("household", ["item_at(red_cup,user)", "waited(10)"]),
+    ("warehouse", ["tote_at(tote_1,station_1), tote_at(tote_2,station_2)"]),
+    ("drone", ["inspected(tower), landed"]),
+    ("blocksworld", ["on(d,c), on(c,b), on(b,a)"]),
+    ("humanoid", ["not item_at(cup,table)"]),
+]
+
+
+def ours_optimal(capsys, domain, goals):
+    args = [a for g in goals for a in ("--goal", g)]
+    code, out, _ = run(capsys, "plan", "--domain", domain, *args, "--optimal", "--json")
+    assert code == 0
+    return len(json.loads(out)["steps"])
+
+
+@pytest.mark.planner("fast-downward")
+@pytest.mark.parametrize(("domain", "goals"), EXPORTS)
+def test_exported_pddl_is_solved_by_fast_downward_with_the_same_optimal_length(
+        capsys, tmp_path, domain, goals):
+    args = [a for g in goals for a in ("--goal", g)]
+    code, _, _ = run(capsys, "export", "--domain", domain, *args, "--out", str(tmp_path))
+    assert code == 0 and {p.name for p in tmp_path.iterdir()} == {"domain.pddl", "problem.pddl",
+                                                                  "names.json"}
+    proc = subprocess.run([sys.executable, str(driver_path()), "domain.pddl", "problem.pddl",
+                           "--search", "astar(lmcut())"], cwd=tmp_path, capture_output=True,
+                          text=True, timeout=120)
+    assert proc.returncode == 0, proc.stdout[-500:]
+    plan = read_ipc_plan((tmp_path / "sas_plan").read_text())
+    robot_steps = [s for s in plan if not s.startswith("(lingua-stage")]
+    assert len(robot_steps) == ours_optimal(capsys, domain, goals)
+
+
+@pytest.mark.parametrize(("domain", "goals"), EXPORTS)
+def test_exported_strips_is_solved_by_pyperplan_with_the_same_optimal_length(
+        capsys, tmp_path, domain, goals):
+    args = [a for g in goals for a in ("--goal", g)]
+    code, _, _ = run(capsys, "export", "--domain", domain, *args, "--strips", "--out",
+                     str(tmp_path))
+    assert code == 0
+    proc = subprocess.run([sys.executable, "-m", "pyperplan", "-s", "astar", "-H", "lmcut",
+                           "domain.pddl", "problem.pddl"], cwd=tmp_path, capture_output=True,
+                          text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-500:]
+    plan = read_ipc_plan((tmp_path / "problem.pddl.soln").read_text())
+    robot_steps = [s for s in plan if not s.startswith("(lingua-stage")]
+    assert len(robot_steps) == ours_optimal(capsys, domain, goals)
+
+
+def test_export_writes_a_name_map(capsys, tmp_path):
+    run(capsys, "export", "--domain", "household", "--goal", "spoken(hello there)",
+        "--out", str(tmp_path))
+    names = json.loads((tmp_path / "names.json").read_text())
+    assert names["values"] == {"hello_there": "hello there"}
+
+
+def test_export_to_an_unwritable_folder_is_bad_input(capsys, tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    code, _, err = run(capsys, "export", "--domain", "humanoid", "--goal", "waved",
+                       "--out", str(blocker / "sub"))
+    assert code == 2 and "cannot write" in err
+
+
+def test_readme_commands_are_the_ones_ci_runs():
+    readme = (ROOT / "README.md").read_text()
+    blocks = re.findall(r"```(?:sh|bash)\n(.*?)```", readme, re.S)
+    assert len(blocks) >= 2
+    setup, tests = blocks[0], blocks[1]
+    assert "pip install" in setup and "lingua-plan" in setup
+    assert "pytest" in tests
+    ci = (ROOT / ".ci" / "run").read_text()
+    for part in tests.strip().split("&&"):
+        assert part.strip().replace("-e '", "--quiet -e '") in ci or part.strip() in ci, part
+
+
+def test_readme_python_snippet_runs(capsys):
+    readme = (ROOT / "README.md").read_text()
+    snippet = re.findall(r"```python\n(.*?)```", readme, re.S)[0]
+    exec(compile(snippet, "README.md", "exec"), {})
+    out = capsys.readouterr().out
+    assert out.splitlines()[-1].startswith("place {'object': 'red_cup', 'location': 'user'}")
+
+
+def test_readme_example_output_is_what_the_cli_prints(capsys):
+    readme = (ROOT / "README.md").read_text()
+    shown = re.findall(r"The first command prints:\n\n```\n(.*?)```", readme, re.S)[0]
+    code, out, _ = run(capsys, "plan", "--domain", "humanoid", "--goal", "item_at(cup,shelf)",
+                       "--optimal")
+    assert code == 0 and out == shown
+
