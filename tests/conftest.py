@@ -3,13 +3,21 @@
 from __future__ import annotations
 
 import importlib.util
+import os
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
 
 from lingua_pddl.facts import parse_goal
 from lingua_pddl.loading import load_domain
 from lingua_pddl.task import make_task
+
+# CI runs the property tests derandomized, so that a red build is reproducible; locally they
+# explore new examples on every run.
+settings.register_profile("ci", derandomize=True, print_blob=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 ROOT = Path(__file__).resolve().parents[1]
 IPC = ROOT / "problems" / "ipc"

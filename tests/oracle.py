@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import heapq
 import itertools
-from collections import deque
 
 
 def objects_of(domain, world):
@@ -122,7 +121,7 @@ def check(domain, world, stages, steps):
         cap = domain.capability(step.capability)
         values = {**step.planning_args, **{key: str(v) for key, v in step.args.items()}}
         args = tuple(values[p.name] for p in cap.pddl_parameters())
-        name, _, _, pre, neg, add, dele = actions[(step.capability, args)]
+        _, _, _, pre, neg, add, dele = actions[(step.capability, args)]
         if not pre <= state or neg & state:
             return False
         succ = (state - dele) | add

@@ -22,9 +22,9 @@ def up_reader_parse(domain_text: str, problem_text: str, tmp: Path):
 
 
 def pddl_package_parse(domain_text: str, problem_text: str):
-    from pddl import parse_domain, parse_problem
-
     import tempfile
+
+    from pddl import parse_domain, parse_problem
 
     with tempfile.TemporaryDirectory() as tmp:
         d = Path(tmp) / "domain.pddl"

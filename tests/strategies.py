@@ -37,7 +37,7 @@ def small_tasks(draw, costs: bool = False):
         arg_types = predicates[pred]
         args = []
         for t in arg_types:
-            fitting = [name for name, pt in params if pt == t or pt == "t1" and t == "t0"]
+            fitting = [name for name, pt in params if pt == t or (pt == "t1" and t == "t0")]
             if not fitting:
                 return None
             args.append(draw(st.sampled_from(fitting)))

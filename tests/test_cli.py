@@ -20,8 +20,8 @@ def run(capsys, *argv):
 
 
 def test_optimal_json_for_the_cup_on_the_shelf(capsys):
-    code, out, err = run(capsys, "plan", "--domain", "humanoid", "--goal", "item_at(cup,shelf)",
-                         "--optimal", "--json")
+    code, out, _ = run(capsys, "plan", "--domain", "humanoid", "--goal", "item_at(cup,shelf)",
+                       "--optimal", "--json")
     assert code == 0
     obj = json.loads(out)
     assert obj["status"] == "planned" and obj["reason"] is None
@@ -113,7 +113,7 @@ def test_help_examples_run(capsys, tmp_path):
     for argv in examples:
         argv = [a.strip('"') for a in _split(" ".join(argv))]
         argv = [str(tmp_path / "out") if a.startswith("/tmp/") else a for a in argv]
-        code, out, err = run(capsys, *argv)
+        code, _, err = run(capsys, *argv)
         assert code == 0, (argv, err)
 
 

@@ -66,7 +66,8 @@ def test_written_pddl_parses_with_both_independent_readers(name, tmp_path):
 def test_requirements_are_exact_and_minimal():
     plain = write_domain_pddl(encode_task(task_for("household", "item_at(red_cup,user)")))
     assert requirements(plain) == {":strips", ":typing"}
-    negated = write_domain_pddl(encode_task(task_for("household", "not item_at(red_cup,coffee_table)")))
+    negated = write_domain_pddl(encode_task(
+        task_for("household", "not item_at(red_cup,coffee_table)")))
     assert requirements(negated) == {":strips", ":typing", ":negative-preconditions"}
     costs = write_domain_pddl(encode_task(task_for("warehouse", "tote_at(tote_1,station_1)")))
     assert requirements(costs) == {":strips", ":typing", ":equality", ":action-costs"}
@@ -162,3 +163,72 @@ def test_comments_case_and_negative_init_are_read():
 
 def test_all_bundled_domains_have_goldens():
     assert sorted(GOALS) == bundled_domains()
+
+
+ROUND_TRIP = [("humanoid", ["item_at(cup,shelf)"]), ("household", ["item_at(red_cup,user)"]),
+              ("warehouse", ["tote_at(tote_1,station_1), tote_at(tote_2,station_2)"]),
+              ("drone", ["inspected(tower), landed"]), ("humanoid", ["said(hi)"]),
+              ("humanoid", ["holding(phone)"])]
+
+
+@pytest.mark.parametrize(("name", "goals"), ROUND_TRIP)
+def test_round_trip_keeps_solvability_and_optimal_length(name, goals):
+    from lingua_pddl.pipeline import find_plan
+    from lingua_pddl.task import make_task
+
+    task = task_for(name, *goals)
+    encoded = encode_task(task)
+    domain = read_domain_pddl(write_domain_pddl(encoded))
+    world = read_problem_pddl(write_problem_pddl(encoded), domain)
+    again = make_task(domain, world.model_copy(update={"goals": ()}), world.goals)
+    first = find_plan(task, optimal=True)
+    second = find_plan(again, optimal=True)
+    assert first.status == second.status
+    assert len(first.steps) == len(second.steps)
+    assert first.cost == second.cost
+
+
+@pytest.mark.parametrize(("name", "goals"), ROUND_TRIP[:4])
+def test_round_trip_through_unified_planning_keeps_the_optimal_length(name, goals, tmp_path):
+    import warnings
+
+    from unified_planning.shortcuts import OneshotPlanner
+
+    from lingua_pddl.pipeline import find_plan
+
+    task = task_for(name, *goals)
+    encoded = encode_task(task)
+    problem = up_reader_parse(write_domain_pddl(encoded), write_problem_pddl(encoded), tmp_path)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        with OneshotPlanner(name="fast-downward-opt") as planner:
+            up_plan = planner.solve(problem).plan
+    assert len(up_plan.actions) == len(find_plan(task, optimal=True).steps)
+
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+
+from .strategies import small_tasks  # noqa: E402
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(small_tasks())
+def test_random_domains_write_pddl_both_readers_accept(case):
+    from hypothesis import assume
+
+    from lingua_pddl.errors import CapabilityError
+    from lingua_pddl.task import make_task
+
+    domain, world, stages = case
+    try:
+        task = make_task(domain, world, stages)
+    except CapabilityError:
+        assume(False)
+    encoded = encode_task(task)
+    domain_text, problem_text = write_domain_pddl(encoded), write_problem_pddl(encoded)
+    dom, _ = pddl_package_parse(domain_text, problem_text)
+    assert {a.name for a in dom.actions} == {c.name for c in encoded.domain.capabilities}
+    assert {p.name for p in dom.predicates} == {p.name for p in encoded.domain.predicates}
+    if len(stages) == 1:  # stage checkpoints use the reserved lingua- prefix, refused on input
+        ours = read_domain_pddl(domain_text)
+        assert [c.name for c in ours.capabilities] == [c.name for c in domain.capabilities]

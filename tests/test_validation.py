@@ -44,7 +44,8 @@ def test_a_valid_plan(humanoid):
     ([S("stabilize_robot"), S("pick_up_object", object_name="bottle")],
      ValidationReason.INAPPLICABLE_STEP, 2, ["does not hold"]),
     ([S("wave_hand", hand="up")], ValidationReason.BAD_ARGUMENT, 1, ["one of left|right"]),
-    ([S("say", message="hi", volume=3)], ValidationReason.BAD_ARGUMENT, 1, ["no parameter 'volume'"]),
+    ([S("say", message="hi", volume=3)], ValidationReason.BAD_ARGUMENT, 1,
+     ["no parameter 'volume'"]),
 ])
 def test_each_failure_names_the_step_and_fact(humanoid, steps, reason, step, words):
     report = run(humanoid, steps, "holding(bottle)")
@@ -110,4 +111,7 @@ def test_agrees_with_unified_planning_validator(seed, n, name):
     steps = random_steps(bundle, rng, n)
     goal = "robot_at(table)" if name == "humanoid" else "robot_at(kitchen)"
     ours = run(bundle, steps, goal)
+    if ours.valid:
+        # A stage must hold at some point (DESIGN.md); UP checks the end: cut where it held.
+        steps = steps[:ours.stage_steps[-1]]
     assert up_validate(bundle, steps, goal, ours) == ours.valid

@@ -31,7 +31,7 @@ DEFAULT_TIMEOUT = 60.0
 class _Parser(argparse.ArgumentParser):
     """argparse that reports usage errors as one line and exit code 2."""
 
-    def error(self, message: str) -> Any:  # type: ignore[override]
+    def error(self, message: str) -> Any:
         raise CapabilityError(f"{self.prog}: {message}", fix=f"see '{self.prog} --help'")
 
 
@@ -381,7 +381,8 @@ def load_plan_steps(path: Path, task: Any) -> list[Any]:
         if cap is not None and len(args) != len(cap.pddl_parameters()):
             raise CapabilityError(f"({name} {' '.join(args)}) has {len(args)} arguments, "
                                   f"{name} takes {len(cap.pddl_parameters())}", source=str(path),
-                                  fix=f"parameters: {', '.join(p.name for p in cap.pddl_parameters())}")
+                                  fix="parameters: " + ", ".join(
+                                      p.name for p in cap.pddl_parameters()))
     result = SearchResult(status=PlanStatus.PLANNED, planner="file", actions=tuple(actions))
     return decode_actions(encoded, result)
 

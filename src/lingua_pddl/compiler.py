@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: MIT
-"""Compile an encoded task to a unified-planning Problem, for any UP engine and for checks
-against UP's own validator. unified-planning is imported here, lazily, and nowhere on the
-default planning path."""
+"""Compile an encoded task to a unified-planning Problem.
+
+The problem serves any UP engine and checks against UP's own validator. unified-planning is
+imported here, lazily, and nowhere on the default planning path.
+"""
 
 from __future__ import annotations
 

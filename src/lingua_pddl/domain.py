@@ -36,7 +36,7 @@ def canonical_value_type(name: str) -> str:
 
 
 def value_label(value: ArgValue, value_type: str) -> str:
-    """Return the canonical text of a value as it appears in facts (10.0 -> "10", True -> "true")."""
+    """Return the canonical text of a value in facts (10.0 -> "10", True -> "true")."""
     if value_type == "bool":
         return "true" if value is True or str(value).lower() == "true" else "false"
     if value_type in ("int", "float"):
@@ -170,7 +170,9 @@ class Param(_Frozen):
             return ""
         low = "-inf" if self.min is None else f"{self.min:g}"
         high = "inf" if self.max is None else f"{self.max:g}"
-        return f"{'(' if self.exclusive_min else '['}{low}, {high}{')' if self.exclusive_max else ']'}"
+        opening = "(" if self.exclusive_min else "["
+        closing = ")" if self.exclusive_max else "]"
+        return f"{opening}{low}, {high}{closing}"
 
 
 class Invocation(_Frozen):
@@ -476,8 +478,8 @@ def check_domain(domain: Domain) -> None:
         if p.name in predicates:
             raise CapabilityError(f"predicate {p.name!r} is declared twice",
                                   fix="keep one declaration")
-        for t in p.args:
-            check_type(t, f"predicate {p.name!r}")
+        for arg_type in p.args:
+            check_type(arg_type, f"predicate {p.name!r}")
         predicates[p.name] = p
     constants: dict[str, str] = {}
     for c in domain.constants:

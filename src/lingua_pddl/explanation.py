@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from itertools import islice, product
 
-from lingua_pddl.domain import Capability, Domain
+from lingua_pddl.domain import Capability
 from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.grounding import GroundTask, all_objects, objects_by_type
 from lingua_pddl.mutex import is_small_enough, unreachable_goal_pair
@@ -53,7 +53,8 @@ class _Explainer:
                 return True
         return False
 
-    def producers(self, domain_caps: list[Capability], atom: Atom) -> list[tuple[Capability, dict[str, str]]]:
+    def producers(self, domain_caps: list[Capability],
+                  atom: Atom) -> list[tuple[Capability, dict[str, str]]]:
         out = []
         for cap in domain_caps:
             params = {p.name: p.type for p in cap.pddl_parameters()}

@@ -86,7 +86,9 @@ class _Index:
         self.by_pred: dict[str, list[tuple[str, ...]]] = defaultdict(list)
         for atom in atoms:
             self.by_pred[atom.predicate].append(atom.args)
-        self._keyed: dict[tuple[str, tuple[int, ...]], dict[tuple[str, ...], list[tuple[str, ...]]]] = {}
+        # (predicate, bound positions) -> values at those positions -> matching argument tuples.
+        self._keyed: dict[tuple[str, tuple[int, ...]],
+                          dict[tuple[str, ...], list[tuple[str, ...]]]] = {}
 
     def matching(self, pred: str, positions: tuple[int, ...],
                  key: tuple[str, ...]) -> list[tuple[str, ...]]:

@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: MIT
-"""Domain lint (`lingua-plan check`): predicates nothing produces, capabilities that can never
-apply in the world, and unused types."""
+"""Domain lint for `lingua-plan check`.
+
+It finds predicates nothing produces, capabilities that can never apply in the world, and
+unused types.
+"""
 
 from __future__ import annotations
 

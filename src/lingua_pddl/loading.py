@@ -138,8 +138,9 @@ def load_domain(spec: str | Path) -> DomainBundle:
 
 
 def load_world(path: str | Path, domain: Domain) -> World:
-    """Load a world (a YAML or JSON file with objects:, facts: and optional goal:, or a PDDL
-    problem) for `domain`.
+    """Load a world for `domain`.
+
+    The file is YAML or JSON with objects:, facts: and an optional goal:, or a PDDL problem.
 
     Raises:
         CapabilityError: for an unreadable file or a world that does not fit the domain.

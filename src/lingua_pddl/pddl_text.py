@@ -14,6 +14,7 @@ import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from lingua_pddl.domain import ROOT_TYPE, VALUE_TYPES, Capability, Domain, first_error_message
 from lingua_pddl.errors import CapabilityError, PddlSyntaxError
@@ -105,8 +106,10 @@ def write_domain_pddl(task: EncodedTask) -> str:
         lines.extend(f"    {name} - {parent}" for name, parent in _declared_types(task))
         lines.append("  )")
     if domain.constants:
-        consts = [(c.name, c.type) for c in sorted(domain.constants, key=lambda c: (c.type, c.name))]
-        lines.append(f"  (:constants {_typed_list(consts) if typed else ' '.join(n for n, _ in consts)})")
+        consts = [(c.name, c.type)
+                  for c in sorted(domain.constants, key=lambda c: (c.type, c.name))]
+        text = _typed_list(consts) if typed else " ".join(n for n, _ in consts)
+        lines.append(f"  (:constants {text})")
     lines.append("  (:predicates")
     for pred in domain.predicates:
         args = [(f"a{i}", t) for i, t in enumerate(pred.args)]
@@ -342,7 +345,7 @@ def read_domain_pddl(text: str, source: str = "<domain>") -> Domain:
     name = r.name(tree.items[1].items[1], "domain") if len(tree.items[1].items) > 1 else ""
     types: list[dict[str, str]] = []
     constants: list[dict[str, str]] = []
-    predicates: list[dict[str, object]] = []
+    predicates: list[dict[str, Any]] = []
     capabilities: list[dict[str, object]] = []
     for part in tree.items[2:]:
         head = part.head()
@@ -350,10 +353,12 @@ def read_domain_pddl(text: str, source: str = "<domain>") -> Domain:
             continue
         if head == ":types":
             for tname, parent in r.typed_list(part.items[1:], "type"):
-                if tname != ROOT_TYPE:
+                # Our own exports declare value types (text, float) as object types.
+                if tname != ROOT_TYPE and not (tname in VALUE_TYPES and parent == ROOT_TYPE):
                     types.append({"name": tname, "parent": parent})
         elif head == ":constants":
-            constants += [{"name": n, "type": t} for n, t in r.typed_list(part.items[1:], "constant")]
+            constants += [{"name": n, "type": t}
+                          for n, t in r.typed_list(part.items[1:], "constant")]
         elif head == ":predicates":
             for pred in part.items[1:]:
                 if not pred.is_list or not pred.items:
@@ -371,9 +376,9 @@ def read_domain_pddl(text: str, source: str = "<domain>") -> Domain:
         else:
             raise r.fail(part, f"{head or 'this form'} is not supported",
                          fix=f"lingua-pddl reads {_SUPPORTED}")
-    known = {t["name"] for t in types}
+    known = {t["name"] for t in types} | VALUE_TYPES
     for p in predicates:
-        for t in p["args"]:  # type: ignore[union-attr]
+        for t in p["args"]:
             if t != ROOT_TYPE and t not in known:
                 raise CapabilityError(f"predicate {p['name']!r} uses undeclared type {t!r}",
                                       source=source, fix="declare it under :types")
@@ -477,7 +482,7 @@ def read_problem_pddl(text: str, domain: Domain, source: str = "<problem>") -> W
                     continue  # closed world: negative init facts say nothing new
                 facts.append(lits[0].atom)
         elif head == ":goal":
-            lits, eqs = r.literals(part.items[1], frozenset(), "goal", allow_equality=False)
+            lits, _ = r.literals(part.items[1], frozenset(), "goal", allow_equality=False)
             goal += lits
         elif head in (":metric", ":requirements"):
             continue
@@ -486,8 +491,9 @@ def read_problem_pddl(text: str, domain: Domain, source: str = "<problem>") -> W
                          fix=f"lingua-pddl reads {_SUPPORTED}")
     constants = {c.name for c in domain.constants}
     try:
+        # Objects of a value type are values (messages, durations), named by the facts.
         world = World(objects=tuple({"name": n, "type": t} for n, t in objects
-                                    if n not in constants),
+                                    if n not in constants and t not in VALUE_TYPES),
                       facts=tuple(facts), goals=(tuple(goal),) if goal else ())
     except ValueError as e:
         raise CapabilityError(first_error_message(e), source=source) from None

@@ -26,8 +26,8 @@ from dataclasses import dataclass, field
 
 from lingua_pddl.domain import ArgValue, Capability, Domain
 from lingua_pddl.errors import CapabilityError
-from lingua_pddl.facts import Literal
 from lingua_pddl.explanation import explain_unsolvable
+from lingua_pddl.facts import Literal
 from lingua_pddl.grounding import ground_task
 from lingua_pddl.plan import Step
 from lingua_pddl.planners.base import PlanStatus, SearchResult, get_planner
@@ -112,7 +112,7 @@ def mark_prerequisites(steps: list[Step], report: ValidationReport,
         for lit in stage:
             for j in range(end, 0, -1):
                 before, after = report.states[j - 1], report.states[j]
-                if lit.positive and lit.atom in after and lit.atom not in before or (
+                if (lit.positive and lit.atom in after and lit.atom not in before) or (
                         not lit.positive and lit.atom in before and lit.atom not in after):
                     main.add(j)
                     break
@@ -183,7 +183,8 @@ def find_plan(task: PlanningTask, *, planner: str = "auto", optimal: bool = Fals
                       validation=report, seconds=time.monotonic() - start, stats=result.stats)
 
 
-def validate_task_plan(task: PlanningTask, steps: list[Step] | tuple[Step, ...]) -> ValidationReport:
+def validate_task_plan(task: PlanningTask,
+                       steps: list[Step] | tuple[Step, ...]) -> ValidationReport:
     """Validate steps against a task's domain, world and goal stages (and chain target)."""
     report = validate_plan(task.domain, world_objects(task.domain, task.world), task.world.facts,
                            steps, task.stages)

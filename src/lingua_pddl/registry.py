@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: MIT
-"""The capability registry: the predecessor's API (register, update, unregister, lookups by tag,
-world state) over a typed, checked domain. A tag filter restricts the planner too, not just the
-prompt: `domain(tags=...)` is what planning uses."""
+"""The capability registry, with the predecessor's API over a typed, checked domain.
+
+Register, update, unregister, lookups by tag and world state work as before. A tag filter
+restricts the planner too, not just the prompt: `domain(tags=...)` is what planning uses.
+"""
 
 from __future__ import annotations
 

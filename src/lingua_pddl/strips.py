@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: MIT
-"""Compile an encoded task down to plain STRIPS with typing, for planners that lack negative
-preconditions, equality or action costs (pyperplan's own command line, for one).
+"""Compile an encoded task down to plain STRIPS with typing.
+
+This serves planners that lack negative preconditions, equality or action costs (pyperplan's own
+command line, for one):
 
 - `x != y` becomes `(lingua-distinct ?x ?y)` and `x == c` becomes `(lingua-same ?x c)`, static
   predicates listed in the initial state for the objects of the types involved;

@@ -218,8 +218,11 @@ def encode_task(task: PlanningTask) -> EncodedTask:
 
 def _fresh_variants(domain: Domain, goal: Atom, previous: Atom,
                     flag: Atom) -> list[Capability]:
-    """Copies of each capability able to add `goal` that add it while it is false, after the
-    previous stage was reached, and then also make `flag` true."""
+    """Copies of each capability that can add `goal`, recording that it became true.
+
+    Each copy adds `goal` while it is false, after the previous stage was reached, and then also
+    makes `flag` true.
+    """
     out = []
     for cap in domain.capabilities:
         params = {p.name for p in cap.parameters}

@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: MIT
-"""Fast Downward, run through its own driver (shipped in the up-fast-downward wheel) on the PDDL
-text we write: `lama-first` for satisficing plans, `astar(lmcut())` for optimal ones. It runs as a
-separate process, so a timeout kills it for real."""
+"""Fast Downward, run through its own driver on the PDDL text we write.
+
+The driver ships in the up-fast-downward wheel: `lama-first` for satisficing plans,
+`astar(lmcut())` for optimal ones. It runs as a separate process, so a timeout kills it for real.
+"""
 
 from __future__ import annotations
 

@@ -136,7 +136,7 @@ def _cost_astar(ptask: Any, ground: GroundTask, deadline: float | None) -> list[
             raise _Deadline
         if cheapest == 0:
             return 0.0
-        unit = lmcut(make_root_node(state))
+        unit = float(lmcut(make_root_node(state)))
         if unit == float("inf"):
             return unit
         left = sum(1 for f in checkpoint_facts if f not in state)

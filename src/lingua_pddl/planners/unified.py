@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: MIT
-"""Any unified-planning engine, by its UP name (`--planner up:NAME`, or a name we do not
-register ourselves). Features the engine lacks are compiled away with UP's compilers and the plan
-is mapped back."""
+"""Any unified-planning engine, by its UP name.
+
+`--planner up:NAME`, or a name we do not register ourselves, selects it. Features the engine
+lacks are compiled away with UP's compilers and the plan is mapped back.
+"""
 
 from __future__ import annotations
 
