@@ -11,6 +11,7 @@ domain is built, so that a bad file fails with the capability, the field and the
 from __future__ import annotations
 
 import difflib
+from functools import cached_property
 from collections.abc import Iterable, Mapping
 from typing import Annotated, Any
 
@@ -373,15 +374,26 @@ class Domain(_Frozen):
         """Map each declared type to its parent."""
         return {t.name: t.parent for t in self.types}
 
+    @cached_property
+    def _ancestry(self) -> dict[str, tuple[str, ...]]:
+        # type -> the type and its ancestors; computed once (domains are immutable).
+        parents = self.parent_of()
+        out: dict[str, tuple[str, ...]] = {}
+        for name in [*parents, ROOT_TYPE, *VALUE_TYPES]:
+            chain = [name]
+            while chain[-1] in parents and parents[chain[-1]] not in chain:
+                chain.append(parents[chain[-1]])
+            if chain[-1] != ROOT_TYPE and name not in VALUE_TYPES:
+                chain.append(ROOT_TYPE)
+            out[name] = tuple(chain)
+        return out
+
     def ancestors(self, type_name: str) -> list[str]:
         """Return `type_name` and its ancestors up to `object` (value types: just themselves)."""
-        parents = self.parent_of()
-        chain = [type_name]
-        while chain[-1] in parents:
-            chain.append(parents[chain[-1]])
-        if chain[-1] != ROOT_TYPE and type_name not in VALUE_TYPES:
-            chain.append(ROOT_TYPE)
-        return chain
+        known = self._ancestry.get(type_name)
+        if known is not None:
+            return list(known)
+        return [type_name] if type_name == ROOT_TYPE else [type_name, ROOT_TYPE]
 
     def is_subtype(self, sub: str, sup: str) -> bool:
         """True when `sub` is `sup` or one of its descendants."""

@@ -82,7 +82,8 @@ def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], .
     """
     check_world(domain, world)
     resolved = resolve_goals(domain, world, stages)
-    world = world.with_facts(resolve_atom(domain, world, a, where="world fact")
+    objects = world_objects(domain, world)
+    world = world.with_facts(resolve_atom(domain, world, a, where="world fact", objects=objects)
                              for a in world.facts)
     allowed = domain.restricted(tags, match_all) if tags else domain
     return PlanningTask(domain=allowed, world=world, stages=resolved, full_domain=domain,

@@ -98,15 +98,24 @@ def check_world(domain: Domain, world: World) -> None:
         if const.name in seen and not domain.is_subtype(seen[const.name], const.type):
             raise CapabilityError(f"object {const.name!r} is a {seen[const.name]}, the domain "
                                   f"names it as a {const.type}", fix="use the domain's type")
+    objects = world_objects(domain, world)
     for atom in world.facts:
-        resolve_atom(domain, world, atom, where="world fact")
+        resolve_atom(domain, world, atom, where="world fact", objects=objects)
     for stage in world.goals:
         for lit in stage:
-            resolve_atom(domain, world, lit.atom, where="goal")
+            resolve_atom(domain, world, lit.atom, where="goal", objects=objects)
 
 
-def resolve_atom(domain: Domain, world: World, atom: Atom, where: str = "fact") -> Atom:
+def resolve_atom(domain: Domain, world: World, atom: Atom, where: str = "fact",
+                 objects: Mapping[str, str] | None = None) -> Atom:
     """Return `atom` with object names checked and value arguments in canonical form.
+
+    Args:
+        domain: the domain declaring the predicate.
+        world: the world whose objects the atom names.
+        atom: the atom to check.
+        where: what the atom is, for messages ("goal", "world fact").
+        objects: `world_objects(domain, world)`, when the caller has it already.
 
     Raises:
         CapabilityError: for an unknown predicate or object, a wrong arity or a wrong type.
@@ -122,7 +131,8 @@ def resolve_atom(domain: Domain, world: World, atom: Atom, where: str = "fact") 
         raise CapabilityError(f"{where} {atom}: predicate {pred.name!r} takes "
                               f"{len(pred.args)} argument(s), got {len(atom.args)}",
                               fix=f"write {pred.name}({', '.join(pred.args)})")
-    objects = world_objects(domain, world)
+    if objects is None:
+        objects = world_objects(domain, world)
     args: list[str] = []
     for arg, want in zip(atom.args, pred.args):
         if want in VALUE_TYPES:
@@ -165,9 +175,10 @@ def resolve_goals(domain: Domain, world: World,
         CapabilityError: for the first bad literal, or an empty stage.
     """
     resolved = []
+    objects = world_objects(domain, world)
     for stage in stages:
-        lits = tuple(Literal(resolve_atom(domain, world, lit.atom, where="goal"), lit.positive)
-                     for lit in stage)
+        lits = tuple(Literal(resolve_atom(domain, world, lit.atom, where="goal", objects=objects),
+                             lit.positive) for lit in stage)
         if not lits:
             raise CapabilityError("a goal stage is empty", fix="give at least one fact")
         positive = {lit.atom for lit in lits if lit.positive}
