@@ -56,14 +56,14 @@ def main() -> None:
     for n in (int(s) for s in args.sizes.split(",")):
         task = scaled_task(n)
 
-        def ours() -> None:
+        def ours(task=task) -> None:  # type: ignore[no-untyped-def]
             encoded = encode_task(task)
             write_domain_pddl(encoded)
             write_problem_pddl(encoded)
 
         problem = to_up_problem(encode_task(task))
 
-        def theirs() -> None:
+        def theirs(problem=problem) -> None:  # type: ignore[no-untyped-def]
             writer = PDDLWriter(problem)
             writer.get_domain()
             writer.get_problem()

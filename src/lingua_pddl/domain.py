@@ -11,8 +11,8 @@ domain is built, so that a bad file fails with the capability, the field and the
 from __future__ import annotations
 
 import difflib
-from functools import cached_property
 from collections.abc import Iterable, Mapping
+from functools import cached_property
 from typing import Annotated, Any
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
