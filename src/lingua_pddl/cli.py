@@ -248,15 +248,20 @@ def _cmd_export(args: argparse.Namespace) -> int:
             "names.json": json.dumps(name_map_json(encoded), indent=2) + "\n",
         }
         for name, text in files.items():
-            tmp = out / f".{name}.tmp"
-            tmp.write_text(text, encoding="utf-8")
-            tmp.replace(out / name)
+            _write_atomically(out / name, text)
     except OSError as e:
         raise CapabilityError(f"cannot write: {e.strerror}", source=str(out),
                               fix="choose a writable folder") from None
     for name in files:
         print(out / name)
     return ExitCode.OK
+
+
+def _write_atomically(path: Path, text: str) -> None:
+    """Write through a temporary file, so that a failure never leaves half a file behind."""
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(path)
 
 
 def name_map_json(encoded: Any) -> dict[str, Any]:
@@ -291,7 +296,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
         sys.stdout.write(text)
         if args.plan_file:
             try:
-                Path(args.plan_file).write_text(text, encoding="utf-8")
+                _write_atomically(Path(args.plan_file), text)
             except OSError as e:
                 raise CapabilityError(f"cannot write: {e.strerror}", source=args.plan_file,
                                       fix="choose a writable path") from None
