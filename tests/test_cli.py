@@ -68,7 +68,7 @@ def test_text_plan_shows_prerequisites(capsys):
     (["plan", "--domain", "humanoid"], ["no goal given"]),
     (["plan", "--domain", "humanoid", "--goal", "x", "--tags", "flying"], ["unknown tag"]),
     (["plan", "--domain", "humanoid", "--timeout", "soon"], ["invalid float value"]),
-    (["plan", "go to the table", "--domain", "humanoid"], ["language front end"]),
+    (["plan", "go to the table", "--domain", "humanoid", "--goal", "waved"], ["not both"]),
     (["validate", "--domain", "humanoid", "--goal", "waved", "/nonexistent/plan.txt"],
      ["cannot read plan"]),
 ])

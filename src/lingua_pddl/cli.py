@@ -26,6 +26,8 @@ from lingua_pddl.exit_codes import ExitCode
 logger = logging.getLogger("lingua_pddl")
 
 DEFAULT_TIMEOUT = 60.0
+# `plan` and `chat` try an optimal search this long before the fast one (`solve` does not).
+OPTIMAL_FIRST = 1.0
 
 
 class _Parser(argparse.ArgumentParser):
@@ -63,7 +65,8 @@ def _build_parser() -> argparse.ArgumentParser:
                        help=f"seconds for the planner (default {DEFAULT_TIMEOUT:g})")
 
     plan = sub.add_parser("plan", help="plan for goal facts")
-    plan.add_argument("text", nargs="?", help="an instruction (needs the language front end)")
+    plan.add_argument("text", nargs="?", help="an instruction, e.g. 'go to the table and pick "
+                      "up the bottle' (or give --goal facts)")
     task_args(plan)
     planner_args(plan)
     plan.add_argument("--json", action="store_true", help="print one JSON object")
@@ -93,6 +96,14 @@ def _build_parser() -> argparse.ArgumentParser:
     check.add_argument("--problem")
     check.add_argument("--json", action="store_true")
 
+    chat = sub.add_parser("chat", help="one instruction per line; the world carries over")
+    chat.add_argument("--domain", required=True)
+    chat.add_argument("--problem")
+    chat.add_argument("--tags")
+    chat.add_argument("--all-tags", action="store_true")
+    planner_args(chat)
+    chat.add_argument("--json", action="store_true", help="one JSON object per input line")
+
     sub.add_parser("domains", help="list the bundled domains")
     return parser
 
@@ -100,6 +111,9 @@ def _build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run lingua-plan; return the exit code (see ExitCode)."""
     parser = _build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv and not argv[0].startswith("-") and argv[0] not in _COMMANDS:
+        argv = ["plan", *argv]  # lingua-plan "go to the table" --domain humanoid
     try:
         args = parser.parse_args(argv)
     except CapabilityError as e:
@@ -167,43 +181,105 @@ def _number(x: float) -> int | float:
 
 
 def _cmd_plan(args: argparse.Namespace) -> int:
-    from lingua_pddl.pipeline import find_plan
+    from lingua_pddl.pipeline import InstructionResult, find_plan
+
+    if args.text and args.goal:
+        raise CapabilityError("give an instruction or --goal facts, not both",
+                              fix="drop one of them")
+    if args.text:
+        outcome = _plan_text(args, args.text, None)
+    else:
+        from lingua_pddl.goals.spec import GoalSpec, GoalStatus
+
+        task = _load_task(args)
+        result = find_plan(task, planner=args.planner, optimal=args.optimal,
+                           timeout=args.timeout, optimal_first=OPTIMAL_FIRST)
+        outcome = InstructionResult(spec=GoalSpec(status=GoalStatus.PLANNED, stages=task.stages),
+                                    task=task, plan=result)
+    if args.json:
+        print(json.dumps(instruction_json(outcome, args.text or None)))
+    else:
+        _print_outcome(outcome)
+    return _exit_code(outcome, quiet=args.json)
+
+
+def _exit_code(outcome: Any, quiet: bool) -> int:
     from lingua_pddl.planners.base import PlanStatus
 
-    if args.text:
-        raise CapabilityError("planning from an instruction needs the language front end, "
-                              "which this build does not have yet",
-                              fix='give the goal as facts: --goal "holding(bottle)"')
-    task = _load_task(args)
-    result = find_plan(task, planner=args.planner, optimal=args.optimal, timeout=args.timeout)
-    if args.json:
-        print(json.dumps(plan_json(task, result, args.text)))
-    else:
-        _print_plan(task, result)
-    if result.status is PlanStatus.PLANNED:
+    if outcome.plan is None:
+        return ExitCode.NOT_PLANNED
+    if outcome.plan.status is PlanStatus.PLANNED:
         return ExitCode.OK
-    if result.status is PlanStatus.ERROR:
-        if not args.json:
-            print(f"error: {result.reason}", file=sys.stderr)
+    if outcome.plan.status is PlanStatus.ERROR:
+        if not quiet:
+            print(f"error: {outcome.plan.reason}", file=sys.stderr)
         return ExitCode.ENVIRONMENT
     return ExitCode.NOT_PLANNED
 
 
-def plan_json(task: Any, result: Any, instruction: str | None = None) -> dict[str, Any]:
-    """The JSON object of the command-line contract for a plan result."""
+def _load_world_for(args: argparse.Namespace) -> tuple[Any, Any]:
+    from lingua_pddl.loading import load_domain, load_world
+
+    bundle = load_domain(args.domain)
+    world = load_world(args.problem, bundle.domain) if args.problem else bundle.world
+    if world is None:
+        raise CapabilityError(f"domain {bundle.domain.name!r} has no world",
+                              source=bundle.source, fix="give --problem FILE")
+    return bundle.domain, world
+
+
+def _tags(args: argparse.Namespace, domain: Any) -> tuple[str, ...]:
+    tags = tuple(t.strip() for t in (args.tags or "").split(",") if t.strip())
+    if args.tags is not None and not tags:
+        raise CapabilityError("--tags is empty", fix="give tags such as --tags locomotion")
+    known = {t for c in domain.capabilities for t in c.tags}
+    for tag in tags:
+        if tag not in known:
+            raise CapabilityError(f"unknown tag {tag!r}",
+                                  fix=f"tags of {domain.name}: {', '.join(sorted(known))}")
+    return tags
+
+
+def _plan_text(args: argparse.Namespace, text: str, context: Any,
+               loaded: tuple[Any, Any] | None = None) -> Any:
+    from lingua_pddl.pipeline import plan_from_text
+
+    domain, world = loaded or _load_world_for(args)
+    if context is not None:
+        world = context.world
+    return plan_from_text(text, domain, world, context=context, tags=_tags(args, domain),
+                          match_all=args.all_tags, planner=args.planner, optimal=args.optimal,
+                          timeout=args.timeout, optimal_first=OPTIMAL_FIRST)
+
+
+def instruction_json(outcome: Any, instruction: str | None = None) -> dict[str, Any]:
+    """The JSON object of the command-line contract for one instruction or goal."""
+    spec, plan = outcome.spec, outcome.plan
+    reason = plan.reason if plan is not None else spec.reason
+    stages = outcome.task.stages if outcome.task is not None else spec.stages
     return {
         "instruction": instruction,
-        "status": result.status.value,
-        "reason": result.reason,
-        "goals": [[str(lit) for lit in stage] for stage in task.stages],
-        "bindings": {},
-        "ambiguous": [],
-        "steps": [s.to_json() for s in result.steps],
-        "cost": _number(result.cost),
-        "planner": result.planner,
-        "backend": None,
-        "optimal": result.optimal,
+        "status": outcome.status,
+        "reason": reason,
+        "goals": [[str(lit) for lit in stage] for stage in stages],
+        "bindings": dict(spec.bindings),
+        "ambiguous": [a.to_json() for a in spec.ambiguous],
+        "steps": [s.to_json() for s in plan.steps] if plan is not None else [],
+        "cost": _number(plan.cost) if plan is not None else 0,
+        "planner": plan.planner if plan is not None else None,
+        "backend": "rules" if instruction else None,
+        "optimal": plan.optimal if plan is not None else False,
     }
+
+
+def _print_outcome(outcome: Any) -> None:
+    if outcome.plan is None:
+        print(f"{outcome.spec.status.value}: {outcome.spec.reason}")
+        return
+    if outcome.spec.bindings:
+        shown = ", ".join(f"{k} → {v}" for k, v in outcome.spec.bindings.items())
+        print(f"bindings: {shown}")
+    _print_plan(outcome.task, outcome.plan)
 
 
 def _print_plan(task: Any, result: Any) -> None:
@@ -421,8 +497,48 @@ def _cmd_domains(args: argparse.Namespace) -> int:
     return ExitCode.OK
 
 
+def _cmd_chat(args: argparse.Namespace) -> int:
+    from lingua_pddl.goals.context import DialogueContext
+
+    loaded = _load_world_for(args)
+    domain, world = loaded
+    context = DialogueContext(world=world)
+    worst = int(ExitCode.OK)
+    for line in sys.stdin:
+        text = line.strip()
+        if not text:
+            continue
+        outcome = _plan_text(args, text, context, loaded)
+        if args.json:
+            print(json.dumps(instruction_json(outcome, text)), flush=True)
+        else:
+            print(f"> {text}")
+            _print_outcome(outcome)
+        code = _exit_code(outcome, quiet=args.json)
+        if code != ExitCode.OK:
+            worst = max(worst, code)
+        _carry_over(domain, context, outcome)
+    return worst
+
+
+def _carry_over(domain: Any, context: Any, outcome: Any) -> None:
+    """After a planned turn: the simulated world, and where the robot stood before it moved."""
+    from lingua_pddl.goals.rules import RulesInterpreter
+
+    plan = outcome.plan
+    if plan is None or not plan.planned or plan.validation is None:
+        return
+    reader = RulesInterpreter(domain, context.world)
+    before = reader.robot_location(context.world)
+    context.world = context.world.with_facts(plan.validation.states[-1])
+    after = reader.robot_location(context.world)
+    if before is not None and after != before:
+        context.previous_location = before
+
+
 _COMMANDS = {
     "plan": _cmd_plan,
+    "chat": _cmd_chat,
     "export": _cmd_export,
     "solve": _cmd_solve,
     "validate": _cmd_validate,

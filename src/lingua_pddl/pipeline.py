@@ -19,10 +19,12 @@ Flow: PlanningTask -> encode_task -> Planner.solve -> decode -> validate_plan ->
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from lingua_pddl.domain import ArgValue, Capability, Domain
 from lingua_pddl.errors import CapabilityError
@@ -34,6 +36,10 @@ from lingua_pddl.planners.base import PlanStatus, SearchResult, get_planner
 from lingua_pddl.task import CHAIN_ACTION, ChainTarget, EncodedTask, PlanningTask, encode_task
 from lingua_pddl.validation import ValidationReport, validate_plan
 from lingua_pddl.world import World, world_objects
+
+if TYPE_CHECKING:
+    from lingua_pddl.goals.context import DialogueContext
+    from lingua_pddl.goals.spec import GoalSpec
 
 logger = logging.getLogger(__name__)
 
@@ -132,7 +138,7 @@ def plan_cost(domain: Domain, steps: list[Step]) -> float:
 
 
 def find_plan(task: PlanningTask, *, planner: str = "auto", optimal: bool = False,
-              timeout: float | None = None) -> PlanResult:
+              timeout: float | None = None, optimal_first: float = 0.0) -> PlanResult:
     """Plan for a task and validate the plan by simulation.
 
     Args:
@@ -140,6 +146,9 @@ def find_plan(task: PlanningTask, *, planner: str = "auto", optimal: bool = Fals
         planner: a planner name (see PLANNERS) or a unified-planning engine name.
         optimal: return a cheapest plan.
         timeout: seconds for the planner; it is stopped when they run out.
+        optimal_first: without `optimal`, first try an optimal search for this many seconds
+            (robot instructions are small: users expect the shortest plan), then fall back to
+            the fast satisficing search for the time left.
 
     Returns:
         PlanResult. UNSOLVABLE carries an explanation in domain terms; a plan the validator
@@ -157,7 +166,15 @@ def find_plan(task: PlanningTask, *, planner: str = "auto", optimal: bool = Fals
     logger.info("planning with %s (optimal=%s, timeout=%s): %d capabilities, %d objects",
                 engine.name, optimal, timeout, len(encoded.domain.capabilities),
                 len(encoded.objects))
-    result = engine.solve(encoded, optimal=optimal, timeout=timeout)
+    result = None
+    if not optimal and optimal_first > 0:
+        budget = optimal_first if timeout is None else min(optimal_first, timeout)
+        first = engine.solve(encoded, optimal=True, timeout=budget)
+        if first.status in (PlanStatus.PLANNED, PlanStatus.UNSOLVABLE):
+            result = first
+    if result is None:
+        left = None if timeout is None else max(0.1, timeout - (time.monotonic() - start))
+        result = engine.solve(encoded, optimal=optimal, timeout=left)
     elapsed = time.monotonic() - start
     if result.status is not PlanStatus.PLANNED:
         status, reason = result.status, result.reason
@@ -215,3 +232,85 @@ def chain(domain: Domain, world: World, capability: str,
     task = make_task(domain, world, (), chain=ChainTarget(capability=capability,
                                                           args=dict(args or {})))
     return find_plan(task, planner=planner, optimal=optimal, timeout=timeout)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class InstructionResult:
+    """What one instruction gave: its interpretation and, when it asked for goals, the plan."""
+
+    spec: GoalSpec
+    task: PlanningTask | None = None
+    plan: PlanResult | None = None
+
+    @property
+    def status(self) -> str:
+        """The contract's status: the plan's when there is one, else the interpretation's."""
+        if self.plan is not None:
+            return self.plan.status.value
+        return self.spec.status.value
+
+
+def apply_values(domain: Domain, steps: tuple[Step, ...],
+                 values: Mapping[str, Mapping[str, ArgValue]]) -> tuple[Step, ...]:
+    """Set the parameter values the words fixed ("with your left hand") on matching steps.
+
+    Raises:
+        CapabilityError: when a value does not fit its parameter.
+    """
+    out = []
+    for step in steps:
+        fixed = values.get(step.capability)
+        cap = domain.capability(step.capability)
+        if fixed and cap is not None:
+            args = dict(step.args)
+            for name, value in fixed.items():
+                param = cap.param(name)
+                if param is not None and param.is_value and name not in {
+                        p.name for p in cap.pddl_parameters()}:
+                    args[name] = param.check_value(value)
+            step = Step(capability=step.capability, args=args, planning_args=step.planning_args,
+                        prerequisite=step.prerequisite)
+        out.append(step)
+    return tuple(out)
+
+
+def plan_from_text(text: str, domain: Domain, world: World, *,
+                   context: DialogueContext | None = None, tags: tuple[str, ...] = (),
+                   match_all: bool = False, planner: str = "auto", optimal: bool = False,
+                   timeout: float | None = None, optimal_first: float = 0.0) -> InstructionResult:
+    """Interpret an instruction and plan for it.
+
+    Args:
+        text: the instruction.
+        domain: the full domain (the tag filter applies to the planner).
+        world: the world now (the context's world, in a dialogue).
+        context: dialogue context; updated with what this instruction mentioned.
+        tags: restrict the capabilities the planner may use.
+        match_all: require every tag rather than any.
+        planner: a planner name.
+        optimal: return a cheapest plan.
+        timeout: seconds for the planner.
+        optimal_first: see find_plan.
+
+    Returns:
+        InstructionResult; `plan` is None unless the interpretation has goals.
+
+    Raises:
+        BackendUnavailableError: when the planner is not installed.
+    """
+    from lingua_pddl.goals.context import DialogueContext
+    from lingua_pddl.goals.rules import RulesInterpreter
+    from lingua_pddl.goals.spec import GoalStatus
+    from lingua_pddl.task import make_task
+
+    allowed = domain.restricted(tags, match_all) if tags else domain
+    context = context or DialogueContext(world=world)
+    spec = RulesInterpreter(allowed, world).interpret(text, context)
+    if spec.status is not GoalStatus.PLANNED:
+        return InstructionResult(spec=spec)
+    task = make_task(domain, world, spec.stages, tags=tags, match_all=match_all)
+    result = find_plan(task, planner=planner, optimal=optimal, timeout=timeout,
+                       optimal_first=optimal_first)
+    if result.planned:
+        result = dataclasses.replace(result, steps=apply_values(domain, result.steps, spec.values))
+    return InstructionResult(spec=spec, task=task, plan=result)

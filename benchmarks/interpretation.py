@@ -1,0 +1,173 @@
+"""Score the installed `lingua-plan` on the dev instructions and dialogues, and time the rules
+interpreter.
+
+Each printed plan is judged by simulation: it must be valid, reach every expected goal stage in
+order (a fact of a later stage counts only when it became true after the earlier stage, or held
+from the start), and be as short as the shortest plan that does (found by our optimal planner).
+Messages match when the expected words are contained in what the robot says.
+
+Usage: python benchmarks/interpretation.py [--data benchmarks/data]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from lingua_pddl.facts import Atom, Literal, parse_literal
+from lingua_pddl.goals import DialogueContext, RulesInterpreter
+from lingua_pddl.loading import load_domain
+from lingua_pddl.pipeline import find_plan
+from lingua_pddl.plan import Step
+from lingua_pddl.task import make_task
+from lingua_pddl.validation import validate_plan
+from lingua_pddl.world import world_objects
+
+HERE = Path(__file__).resolve().parent
+INFEASIBLE = {"not_understood", "unsolvable"}
+TEXT_FACTS = {"said", "spoken"}
+
+
+def norm(text: object) -> str:
+    return " ".join(re.sub(r"[^a-z0-9 ]", " ", str(text).lower()).split())
+
+
+def run_cli(args: list[str], stdin: str | None = None) -> tuple[int, str]:
+    proc = subprocess.run(["lingua-plan", *args], input=stdin, capture_output=True, text=True,
+                          timeout=120)
+    return proc.returncode, proc.stdout
+
+
+def expected_stages(stages: list[list[str]]) -> tuple[tuple[Literal, ...], ...]:
+    return tuple(tuple(parse_literal(f) for f in stage) for stage in stages)
+
+
+def judge_plan(domain_name: str, obj: dict, stages, args_expect, world) -> tuple[bool, str]:
+    if obj.get("status") != "planned":
+        return False, f"status {obj.get('status')} ({obj.get('reason')})"
+    bundle = load_domain(domain_name)
+    domain = bundle.domain
+    goals = expected_stages(stages)
+    wanted_text = [norm(lit.atom.args[0]) for st in goals for lit in st
+                   if lit.atom.predicate in TEXT_FACTS]
+    steps = []
+    for s in obj.get("steps") or []:
+        args = dict(s.get("args", {}))
+        cap = domain.capability(s["capability"])
+        for p in (cap.parameters if cap else ()):
+            if p.type == "text" and p.name in args and not p.choices:
+                said = norm(args[p.name])
+                args[p.name] = next((w for w in wanted_text if w in said), said)
+        steps.append(Step(capability=s["capability"], args=args))
+    goals = tuple(tuple(Literal(Atom(lit.atom.predicate, tuple(norm(a) if lit.atom.predicate
+                                                               in TEXT_FACTS else a
+                                                               for a in lit.atom.args)),
+                                lit.positive) for lit in st) for st in goals)
+    report = validate_plan(domain, world_objects(domain, world), world.facts, steps, goals)
+    if not report.valid:
+        return False, report.message
+    best = find_plan(make_task(domain, world, goals), optimal=True, timeout=60)
+    if best.planned and len(steps) > len(best.steps):
+        return False, f"{len(steps)} steps, shortest is {len(best.steps)}"
+    for cap, want in args_expect or []:
+        if not any(s.capability == cap and all(_same(s.args.get(k), v) for k, v in want.items())
+                   for s in steps):
+            return False, f"no {cap} step with {want}"
+    return True, f"{len(steps)} steps"
+
+
+def _same(a: object, b: object) -> bool:
+    if isinstance(b, (int, float)) and not isinstance(b, bool):
+        try:
+            return abs(float(a) - float(b)) < 1e-6  # type: ignore[arg-type]
+        except (TypeError, ValueError):
+            return False
+    return str(a).lower() == str(b).lower()
+
+
+def judge_case(case: dict) -> tuple[bool, str]:
+    domain = case["domain"]
+    rc, out = run_cli(["plan", case["text"], "--domain", domain, "--json"])
+    try:
+        obj = json.loads(out)
+    except json.JSONDecodeError:
+        return False, f"no JSON (exit {rc})"
+    want, got = case["status"], obj.get("status")
+    if want == "planned":
+        return judge_plan(domain, obj, case["stages"], case.get("args"), load_domain(domain).world)
+    if want == "infeasible":
+        return got in INFEASIBLE and not obj.get("steps"), f"status {got}"
+    if want == "ambiguous":
+        cands = {c for a in obj.get("ambiguous") or [] for c in a.get("candidates", [])}
+        return got == "ambiguous" and set(case["candidates"]) <= cands, f"status {got}"
+    return got == want, f"status {got}"
+
+
+def judge_dialogue(case: dict) -> tuple[bool, str]:
+    domain = case["domain"]
+    rc, out = run_cli(["chat", "--domain", domain, "--json"], "\n".join(case["turns"]) + "\n")
+    objs = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
+    if len(objs) != len(case["turns"]):
+        return False, f"{len(objs)} answers for {len(case['turns'])} turns (exit {rc})"
+    bundle = load_domain(domain)
+    world = bundle.world
+    for obj in objs[:-1]:
+        steps = [Step(capability=s["capability"], args=s["args"]) for s in obj["steps"]]
+        report = validate_plan(bundle.domain, world_objects(bundle.domain, world), world.facts,
+                               steps, ())
+        if not report.valid:
+            return False, f"earlier turn: {report.message}"
+        world = world.with_facts(report.states[-1])
+    return judge_plan(domain, objs[-1], case["stages"], None, world)
+
+
+def interpreter_ms(cases: list[dict]) -> float:
+    total, n = 0.0, 0
+    for name in ("humanoid", "household"):
+        bundle = load_domain(name)
+        interpreter = RulesInterpreter(bundle.domain, bundle.world)
+        for case in cases:
+            if case["domain"] != name:
+                continue
+            start = time.perf_counter()
+            interpreter.interpret(case["text"], DialogueContext(world=bundle.world))
+            total += time.perf_counter() - start
+            n += 1
+    return 1000 * total / max(n, 1)
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--data", default=str(HERE / "data"))
+    args = parser.parse_args()
+    data = Path(args.data)
+    cases = [json.loads(l) for l in (data / "dev_instructions.jsonl").open() if l.strip()]
+    dialogues = [json.loads(l) for l in (data / "dev_dialogues.jsonl").open() if l.strip()]
+    misses = []
+    ok = 0
+    for case in cases:
+        good, why = judge_case(case)
+        ok += good
+        if not good:
+            misses.append(f"{case['id']} {case['text']!r}: {why}")
+    dok = 0
+    for case in dialogues:
+        good, why = judge_dialogue(case)
+        dok += good
+        if not good:
+            misses.append(f"{case['id']} {case['turns']!r}: {why}")
+    for miss in misses:
+        print("miss:", miss)
+    print(f"instructions {ok}/{len(cases)} = {ok / len(cases):.0%}; dialogues "
+          f"{dok}/{len(dialogues)}; rules interpreter {interpreter_ms(cases):.2f} ms per "
+          "instruction")
+    return 0 if ok / len(cases) >= 0.95 and dok == len(dialogues) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
