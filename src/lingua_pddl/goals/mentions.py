@@ -30,6 +30,7 @@ class Mention:
     end: int
     text: str
     candidates: tuple[str, ...]
+    plural: bool = False  # "the cups": every candidate is meant
 
 
 class ObjectIndex:
@@ -69,10 +70,15 @@ class ObjectIndex:
         for length in range(min(_MAX_WORDS, len(words) - start), 0, -1):
             phrase = tuple(words[start:start + length])
             found = self.phrases.get(phrase)
+            plural = False
             if not found and length == 1:
                 found = self.phrases.get(("~", stem(phrase[0])))
+                plural = bool(found) and phrase[0].endswith("s")
+            if not found and length > 1 and phrase[-1].endswith("s"):
+                found = self.phrases.get((*phrase[:-1], phrase[-1][:-1]))  # "red cups"
+                plural = bool(found)
             if found:
                 best = max(found.values())
                 names = tuple(sorted(n for n, s in found.items() if s == best))
-                return Mention(start, start + length, " ".join(phrase), names)
+                return Mention(start, start + length, " ".join(phrase), names, plural)
         return None

@@ -160,6 +160,7 @@ class RulesInterpreter:
         previous_intent: str | None = None
         kinds: list[str | None] = []  # the intent of each stage
         location = self.robot_location(context.world)
+        start = location
         for clause in clauses:
             self._find_verb(clause)
             if clause.intent == "stop":
@@ -177,7 +178,8 @@ class RulesInterpreter:
                 else:
                     unknown += leftovers or clause.words
                     continue
-            stage, why = self._goal(clause, context, location, values)
+            stage, why = self._state_goal(clause, context) if clause.intent == "state" else \
+                self._goal(clause, context, location, values, start)
             if stage is None:
                 unknown += [w for w in leftovers if w not in unknown]
                 problems.append(why)
@@ -228,6 +230,16 @@ class RulesInterpreter:
 
     def _find_verb(self, clause: _Clause) -> None:
         words = clause.words
+        for n, opener in enumerate((("make", "sure"), ("ensure",), ("see", "to", "it"),
+                                    ("check", "that"))):
+            if tuple(words[:len(opener)]) == opener and (n < 3 or len(words) > 2):
+                clause.intent, clause.verb_end = "state", len(opener)
+                state_words = {"that", "is", "are", "be", "not", "no", "longer", "isn't",
+                               "aren't", "still", "stays", "remains", "you", "holding", "have",
+                               "hold", "carrying", "should", "must", "never"}
+                clause.used |= set(range(len(opener))) | {
+                    i for i, w in enumerate(words) if w in state_words}
+                return
         i = 0
         while i < len(words):
             found = self._match_verb(words, i)
@@ -280,7 +292,14 @@ class RulesInterpreter:
             clause.used |= set(range(mention.start, mention.end))
             if i > 0 and words[i - 1] in self.index.attribute_words:
                 clause.used.add(i - 1)
-            if len(candidates) > 1:
+            if len(candidates) > 1 and mention.plural:
+                for name in candidates:  # "bring the cups to the table": each of them
+                    bindings[f"{text} ({name})"] = name
+                    if self._is_item(name):
+                        clause.items.append((text, name))
+                    else:
+                        clause.places.append((role, text, name))
+            elif len(candidates) > 1:
                 ambiguous.append(Ambiguity(mention=text, candidates=candidates))
             elif candidates:
                 name = candidates[0]
@@ -397,7 +416,8 @@ class RulesInterpreter:
         return None
 
     def _goal(self, clause: _Clause, context: DialogueContext, location: str | None,
-              values: dict[str, dict[str, ArgValue]]) -> tuple[tuple[Literal, ...] | None, str]:
+              values: dict[str, dict[str, ArgValue]],
+              start: str | None = None) -> tuple[tuple[Literal, ...] | None, str]:
         intent = clause.intent or ""
         item = self._resolve_item(clause, context)
         destinations = [name for role, _, name in clause.places if role == "to" and name]
@@ -411,11 +431,16 @@ class RulesInterpreter:
                 item = None
         if intent in ("go", "pick") and item and destinations and self._says_to(clause):
             intent = "bring"  # "take X to Y", "move X to Y", "get X to Y"
+        if intent == "pick" and clause.words[clause.verb_end:clause.verb_end + 1] in (
+                ["me"], ["us"]) and destinations:
+            intent = "bring"  # "get me the red cup"
         if intent == "return":
             if destinations:
                 intent = "go"
             else:
-                target = context.previous_location or self._home()
+                # Back to where this instruction started, or where the last one did.
+                moved = start is not None and location != start
+                target = start if moved else context.previous_location or self._home()
                 if target is None:
                     return None, "where is back?"
                 destinations, intent = [target], "go"
@@ -445,12 +470,18 @@ class RulesInterpreter:
                     return self._effect_goal("pick", {"item": item}, clause, values)
                 else:
                     return None, f"where to put {item}?"
-            goal = self._effect_goal("bring", {"item": item, "place": destinations[0]}, clause,
-                                     values)
-            if goal[0] is None:
-                goal = self._effect_goal("put", {"item": item, "place": destinations[0]},
+            facts: list[Literal] = []
+            items = [n for _, n in clause.items if n] or [item]
+            for one in dict.fromkeys(items):
+                goal = self._effect_goal("bring", {"item": one, "place": destinations[0]},
                                          clause, values)
-            return goal
+                if goal[0] is None:
+                    goal = self._effect_goal("put", {"item": one, "place": destinations[0]},
+                                             clause, values)
+                if goal[0] is None:
+                    return goal
+                facts += goal[0]
+            return tuple(facts), ""
         if intent == "look":
             if item is None:
                 return None, "what to look at?"
@@ -467,6 +498,31 @@ class RulesInterpreter:
             return self._effect_goal("wait", {"value": duration}, clause, values)
         return self._effect_goal(intent, {}, clause, values)
 
+    def _state_goal(self, clause: _Clause, context: DialogueContext) -> tuple[
+            tuple[Literal, ...] | None, str]:
+        """ "make sure the cup is (not) on the table", "ensure you are holding the book"."""
+        words = clause.words
+        negated = any(w in ("not", "no", "isn't", "aren't", "never") for w in words) or \
+            "no longer" in " ".join(words)
+        item = self._resolve_item(clause, context)
+        places = [name for _, _, name in clause.places if name]
+        slots: dict[str, object] = {}
+        intent = "go"
+        if item and places:
+            slots, intent = {"item": item, "place": places[0]}, "put"
+        elif item and any(w in ("holding", "hold", "have", "carrying", "carry") for w in words):
+            slots, intent = {"item": item}, "pick"
+        elif places and not item:
+            slots = {"place": places[0]}
+        else:
+            return None, "what should hold?"
+        goal, why = self._effect_goal(intent, slots, clause, {})
+        if goal is None and intent == "put":
+            goal, why = self._effect_goal("bring", slots, clause, {})
+        if goal is None:
+            return None, why
+        return tuple(Literal(lit.atom, positive=not negated) for lit in goal), ""
+
     def _says_to(self, clause: _Clause) -> bool:
         return any(w in ("to", "into", "onto") for w in clause.words[clause.verb_end:])
 
@@ -482,6 +538,9 @@ class RulesInterpreter:
 
     def _message(self, clause: _Clause) -> str:
         text = " ".join(clause.original[clause.verb_end:])
+        if clause.words[clause.verb_end - 1:clause.verb_end] in (["tell"], ["greet"]):
+            text = re.sub(r"^(?:me|us|them|him|her|you|everyone|everybody|all|the (?:user|team|"
+                          r"people|guests|room|visitors?))\s+", "", text, flags=re.I)
         text = re.sub(r"^(?:that|out loud|aloud|the words?|the message)\s+", "", text, flags=re.I)
         text = re.sub(r"\s+(?:out loud|aloud)$", "", text, flags=re.I)
         return text.strip(" \"'")
