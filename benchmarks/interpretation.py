@@ -146,8 +146,10 @@ def main() -> int:
     parser.add_argument("--data", default=str(HERE / "data"))
     args = parser.parse_args()
     data = Path(args.data)
-    cases = [json.loads(l) for l in (data / "dev_instructions.jsonl").open() if l.strip()]
-    dialogues = [json.loads(l) for l in (data / "dev_dialogues.jsonl").open() if l.strip()]
+    cases = [json.loads(line) for line in
+             (data / "dev_instructions.jsonl").read_text().splitlines() if line.strip()]
+    dialogues = [json.loads(line) for line in
+                 (data / "dev_dialogues.jsonl").read_text().splitlines() if line.strip()]
     misses = []
     ok = 0
     for case in cases:

@@ -90,7 +90,7 @@ world:
     shelf: {type: place}
     coffee_table: {type: place}
     counter: {type: place}
-    user: {type: place, aliases: [me, you], description: the person giving the instruction}
+    user: {type: place, aliases: [me], description: the person giving the instruction}
     red_cup: {type: item, aliases: [cup], attributes: {colour: red, kind: cup}}
     white_cup: {type: item, aliases: [cup], attributes: {colour: white, kind: cup}}
     blue_book: {type: item, aliases: [book], attributes: {colour: blue, kind: book}}

@@ -305,7 +305,57 @@ def test_readme_python_snippet_runs(capsys):
 def test_readme_example_output_is_what_the_cli_prints(capsys):
     readme = (ROOT / "README.md").read_text()
     shown = re.findall(r"The first command prints:\n\n```\n(.*?)```", readme, re.S)[0]
-    code, out, _ = run(capsys, "plan", "--domain", "humanoid", "--goal", "item_at(cup,shelf)",
-                       "--optimal")
+    code, out, _ = run(capsys, "go to the table and pick up the bottle", "--domain", "humanoid")
     assert code == 0 and out == shown
 
+
+
+def test_plan_from_text_without_the_plan_word(capsys):
+    code, out, _ = run(capsys, "go to the table and pick up the bottle", "--domain", "humanoid",
+                       "--json")
+    obj = json.loads(out)
+    assert code == 0 and obj["backend"] == "rules"
+    assert obj["instruction"] == "go to the table and pick up the bottle"
+    assert obj["bindings"] == {"the table": "table", "the bottle": "bottle"}
+    assert [(s["capability"], s["prerequisite"]) for s in obj["steps"]] == [
+        ("stabilize_robot", True), ("navigate_to_location", False), ("pick_up_object", False)]
+
+
+def test_ambiguous_text_exits_10(capsys):
+    code, out, _ = run(capsys, "plan", "pick up the cup", "--domain", "household", "--json")
+    obj = json.loads(out)
+    assert code == 10 and obj["status"] == "ambiguous" and obj["steps"] == []
+    assert obj["ambiguous"] == [{"mention": "the cup", "candidates": ["red_cup", "white_cup"]}]
+    assert obj["reason"] == "Which cup: red_cup or white_cup?"
+
+
+@pytest.mark.parametrize(("text", "status"), [("fly to the moon", "not_understood"),
+                                              ("stop", "stop")])
+def test_text_statuses(capsys, text, status):
+    code, out, _ = run(capsys, text, "--domain", "humanoid", "--json")
+    assert code == 10 and json.loads(out)["status"] == status
+
+
+def test_bring_me_the_red_cup_is_five_steps(capsys):
+    code, out, _ = run(capsys, "bring me the red cup", "--domain", "household", "--json")
+    assert code == 0 and len(json.loads(out)["steps"]) == 5
+
+
+def test_values_reach_the_steps(capsys):
+    code, out, _ = run(capsys, "wave with your left hand", "--domain", "humanoid", "--json")
+    assert code == 0
+    assert json.loads(out)["steps"][-1] == {"capability": "wave_hand", "args": {"hand": "left"},
+                                            "prerequisite": False}
+
+
+def test_chat_carries_the_world_over(capsys, monkeypatch):
+    import io
+
+    monkeypatch.setattr("sys.stdin", io.StringIO("grab the cup\nnow put it on the shelf\n"))
+    code = cli.main(["chat", "--domain", "humanoid", "--json"])
+    lines = capsys.readouterr().out.splitlines()
+    assert code == 0
+    assert len(lines) == 2
+    second = json.loads(lines[1])
+    assert second["goals"] == [["item_at(cup,shelf)"]]
+    assert [s["capability"] for s in second["steps"]] == ["navigate_to_location", "place_object"]

@@ -57,11 +57,11 @@ class ObjectIndex:
                 self._add((kind.lower(),), obj.name, _KIND)
             if len(words) > 1:
                 self._add((words[-1],), obj.name, _PART)
-            for word in words:
-                self._add((stem(word),), obj.name, _STEM, stemmed=True)
+            # Inflected forms of the head noun: "cups", "tables".
+            self._add((stem(words[-1]),), obj.name, _STEM, stemmed=True)
 
     def _add(self, phrase: tuple[str, ...], name: str, score: int, stemmed: bool = False) -> None:
-        key = ("~",) + phrase if stemmed else phrase
+        key = ("~", *phrase) if stemmed else phrase
         if self.phrases[key].get(name, 0) < score:
             self.phrases[key][name] = score
 

@@ -29,8 +29,8 @@ from lingua_pddl.goals.mentions import Mention, ObjectIndex
 from lingua_pddl.goals.spec import Ambiguity, GoalSpec, GoalStatus
 from lingua_pddl.world import World
 
-_SPLIT = re.compile(r"\s*(?:[,;.!?]+|\b(?:and then|and afterwards|and after that|after that|"
-                    r"afterwards|then|and|next|finally)\b)\s*", re.I)
+_SPLIT = re.compile(r"\s*(?:[,;!?]+|(?<!\d)\.(?!\d)|\b(?:and then|and afterwards|"
+                    r"and after that|after that|afterwards|then|and|next|finally)\b)\s*", re.I)
 _WORD = re.compile(r"[A-Za-z0-9]+(?:['.][A-Za-z0-9]+)*|%")
 _HELD_PHRASES = ("what you are holding", "what you're holding", "the object you are holding",
                  "the thing you are holding", "the item you are holding",
@@ -77,10 +77,14 @@ class RulesInterpreter:
             assert cap is not None
             intents = sorted(self.intent_of_capability(cap))
             for verb in verbs:
-                if any(verb[:n] in builtin for n in range(1, len(verb) + 1)):
-                    continue  # the built-in lexicon reads it ("wave hello" starts with "wave")
-                # A verb only this domain uses ("recharge"): it means this capability.
-                phrases.setdefault(verb, intents[0] if intents else "cap:" + name)
+                if verb in builtin:
+                    continue  # the built-in lexicon reads it
+                if any(verb[:n] in builtin for n in range(1, len(verb))):
+                    # A longer phrase this domain gives a common verb ("take off", "go home"):
+                    # it means this capability.
+                    phrases.setdefault(verb, "cap:" + name)
+                else:  # a verb only this domain uses ("fly", "recharge")
+                    phrases.setdefault(verb, intents[0] if intents else "cap:" + name)
         self.verb_phrases = sorted({**phrases, **builtin}.items(), key=lambda vi: -len(vi[0]))
         # Words a clause may contain without naming an object: value choices ("left"),
         # and the words of speed and time expressions.
@@ -175,6 +179,7 @@ class RulesInterpreter:
                         w in self.index.attribute_words or self._is_stem_mention(w, clause)
                         for w in leftovers):
                     clause.intent = "go"  # "charge at the dock": a bare destination
+                    leftovers = []
                 else:
                     unknown += leftovers or clause.words
                     continue
@@ -355,6 +360,7 @@ class RulesInterpreter:
                     caps[0] if caps else None)
 
     def robot_location(self, world: World) -> str | None:
+        """Where the robot is in `world` (the object of the going capability's effect)."""
         cap = self._go_capability()
         if cap is None:
             return None
@@ -483,9 +489,10 @@ class RulesInterpreter:
                 facts += goal[0]
             return tuple(facts), ""
         if intent == "look":
-            if item is None:
+            target = item or next((name for _, _, name in clause.places if name), None)
+            if target is None:
                 return None, "what to look at?"
-            return self._effect_goal("look", {"item": item}, clause, values)
+            return self._effect_goal("look", {"item": target}, clause, values)
         if intent == "say":
             message = self._message(clause)
             if not message:
@@ -500,7 +507,7 @@ class RulesInterpreter:
 
     def _state_goal(self, clause: _Clause, context: DialogueContext) -> tuple[
             tuple[Literal, ...] | None, str]:
-        """ "make sure the cup is (not) on the table", "ensure you are holding the book"."""
+        """Goals stated as facts: "make sure the cup is not on the table"."""
         words = clause.words
         negated = any(w in ("not", "no", "isn't", "aren't", "never") for w in words) or \
             "no longer" in " ".join(words)
