@@ -30,7 +30,16 @@ VERBS: dict[str, tuple[str, ...]] = {
 }
 
 # Words that carry no meaning of their own in an instruction.
-FILLERS = frozenset(["a", "an", "the", "please", "now", "then", "and", "also", "next", "finally", "afterwards", "after", "that", "first", "could", "can", "would", "will", "you", "your", "yourself", "i", "want", "need", "to", "robot", "kindly", "just", "quickly", "slowly", "carefully", "gently", "right", "away", "immediately", "soon", "there", "it", "its", "of", "for", "with", "at", "on", "in", "into", "onto", "from", "by", "up", "down", "over", "some", "one", "me", "my", "us", "our", "them", "this", "those", "these", "be", "is", "are", "am", "was", "were", "please,", "go", "ok", "okay", "hey", "so", "let", "lets", "let's", "back", "straight", "towards", "toward", "inside"])
+FILLERS = frozenset({
+    "a", "an", "the", "please", "now", "then", "and", "also", "next", "finally", "afterwards",
+    "after", "that", "first", "could", "can", "would", "will", "you", "your", "yourself", "i",
+    "want", "need", "to", "robot", "kindly", "just", "quickly", "slowly", "carefully",
+    "gently", "right", "away", "immediately", "soon", "there", "it", "its", "of", "for",
+    "with", "at", "on", "in", "into", "onto", "from", "by", "up", "down", "over", "some",
+    "one", "me", "my", "us", "our", "them", "this", "those", "these", "be", "is", "are", "am",
+    "was", "were", "please,", "go", "ok", "okay", "hey", "so", "let", "lets", "let's", "back",
+    "straight", "towards", "toward", "inside",
+})
 
 PREPOSITIONS_TO = frozenset({"to", "into", "onto", "on", "in", "at", "towards", "toward",
                              "inside", "next"})
