@@ -291,7 +291,8 @@ def test_readme_commands_are_the_ones_ci_runs():
     assert "pytest" in tests
     ci = (ROOT / ".ci" / "run").read_text()
     for part in tests.strip().split("&&"):
-        assert part.strip().replace("-e '", "--quiet -e '") in ci or part.strip() in ci, part
+        part = part.strip()
+        assert part.replace("pip install -e", "pip install --quiet -e") in ci or part in ci, part
 
 
 def test_readme_python_snippet_runs(capsys):

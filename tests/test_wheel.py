@@ -15,7 +15,8 @@ def test_wheel_ships_domains_prompts_and_types(tmp_path):
                    "lingua_pddl/domains/warehouse.yaml", "lingua_pddl/domains/drone.yaml",
                    "lingua_pddl/domains/blocksworld/domain.pddl",
                    "lingua_pddl/domains/blocksworld/problem.pddl",
-                   "lingua_pddl/prompts/README.md", "lingua_pddl/py.typed",
+                   "lingua_pddl/prompts/system.j2", "lingua_pddl/prompts/repair.j2",
+                   "lingua_pddl/py.typed",
                    "lingua_pddl/cli.py"]:
         assert needed in names, needed
     metadata = next(n for n in names if n.endswith("METADATA"))

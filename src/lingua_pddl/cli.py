@@ -13,10 +13,13 @@ Examples (executed by the tests):
 from __future__ import annotations
 
 import argparse
+import contextlib
+import itertools
 import json
 import logging
 import sys
-from collections.abc import Sequence
+import threading
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -64,11 +67,25 @@ def _build_parser() -> argparse.ArgumentParser:
         p.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT,
                        help=f"seconds for the planner (default {DEFAULT_TIMEOUT:g})")
 
-    plan = sub.add_parser("plan", help="plan for goal facts")
+    def backend_args(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--backend", default="rules",
+                       help="rules (default), auto (Ollama when it has the model, else rules), "
+                       "ollama, openai, anthropic, llamacpp, scripted, or rules+NAME")
+        p.add_argument("--model", help="the model name (llamacpp: a GGUF path)")
+        p.add_argument("--base-url", help="OpenAI-compatible or Anthropic server URL")
+        p.add_argument("--host", help="Ollama server (default $OLLAMA_HOST)")
+        p.add_argument("--replies", help="scripted backend: a JSON list of recorded replies")
+        p.add_argument("--repairs", type=int, default=2,
+                       help="repair turns for an invalid model reply (default 2)")
+        p.add_argument("--llm-timeout", type=float, default=30.0,
+                       help="seconds per model call (default 30)")
+
+    plan = sub.add_parser("plan", help="plan for an instruction or for goal facts")
     plan.add_argument("text", nargs="?", help="an instruction, e.g. 'go to the table and pick "
                       "up the bottle' (or give --goal facts)")
     task_args(plan)
     planner_args(plan)
+    backend_args(plan)
     plan.add_argument("--json", action="store_true", help="print one JSON object")
 
     export = sub.add_parser("export", help="write domain.pddl, problem.pddl and names.json")
@@ -102,6 +119,7 @@ def _build_parser() -> argparse.ArgumentParser:
     chat.add_argument("--tags")
     chat.add_argument("--all-tags", action="store_true")
     planner_args(chat)
+    backend_args(chat)
     chat.add_argument("--json", action="store_true", help="one JSON object per input line")
 
     sub.add_parser("domains", help="list the bundled domains")
@@ -112,8 +130,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run lingua-plan; return the exit code (see ExitCode)."""
     parser = _build_parser()
     argv = list(sys.argv[1:] if argv is None else argv)
-    if argv and not argv[0].startswith("-") and argv[0] not in _COMMANDS:
-        argv = ["plan", *argv]  # lingua-plan "go to the table" --domain humanoid
+    lead = 0
+    while lead < len(argv) and argv[lead] in ("-v", "-vv", "--verbose"):
+        lead += 1
+    if lead < len(argv) and not argv[lead].startswith("-") and argv[lead] not in _COMMANDS:
+        argv.insert(lead, "plan")  # lingua-plan "go to the table" --domain humanoid
     try:
         args = parser.parse_args(argv)
     except CapabilityError as e:
@@ -247,9 +268,50 @@ def _plan_text(args: argparse.Namespace, text: str, context: Any,
     domain, world = loaded or _load_world_for(args)
     if context is not None:
         world = context.world
-    return plan_from_text(text, domain, world, context=context, tags=_tags(args, domain),
-                          match_all=args.all_tags, planner=args.planner, optimal=args.optimal,
-                          timeout=args.timeout, optimal_first=OPTIMAL_FIRST)
+    options = {"model": args.model, "timeout": args.llm_timeout}
+    if args.backend.endswith(("openai", "anthropic")):
+        options["base_url"] = args.base_url
+    if args.backend.endswith(("ollama", "auto")):
+        options["host"] = args.host
+    if args.backend.endswith("scripted"):
+        if not args.replies:
+            raise CapabilityError("the scripted backend needs --replies FILE",
+                                  fix="give a JSON list of recorded replies")
+        options = {"replies": args.replies}
+    if args.backend.endswith("llamacpp") and not args.model:
+        raise CapabilityError("the llamacpp backend needs --model PATH.gguf",
+                              fix="give the path of a GGUF model file")
+    with _spinner(args.backend not in ("rules",) and not args.json):
+        return plan_from_text(text, domain, world, context=context, tags=_tags(args, domain),
+                              match_all=args.all_tags, planner=args.planner,
+                              optimal=args.optimal, timeout=args.timeout,
+                              optimal_first=OPTIMAL_FIRST, backend=args.backend,
+                              backend_options=options, repairs=args.repairs)
+
+
+@contextlib.contextmanager
+def _spinner(show: bool) -> Iterator[None]:
+    """A spinner on stderr while a model answers (only on a terminal)."""
+    if not show or not sys.stderr.isatty():
+        yield
+        return
+    done = threading.Event()
+
+    def spin() -> None:
+        for frame in itertools.cycle("|/-\\"):
+            if done.wait(0.1):
+                break
+            sys.stderr.write(f"\r{frame} interpreting...")
+            sys.stderr.flush()
+        sys.stderr.write("\r" + " " * 20 + "\r")
+
+    thread = threading.Thread(target=spin, daemon=True)
+    thread.start()
+    try:
+        yield
+    finally:
+        done.set()
+        thread.join()
 
 
 def instruction_json(outcome: Any, instruction: str | None = None) -> dict[str, Any]:
@@ -267,7 +329,7 @@ def instruction_json(outcome: Any, instruction: str | None = None) -> dict[str, 
         "steps": [s.to_json() for s in plan.steps] if plan is not None else [],
         "cost": _number(plan.cost) if plan is not None else 0,
         "planner": plan.planner if plan is not None else None,
-        "backend": "rules" if instruction else None,
+        "backend": outcome.backend if instruction else None,
         "optimal": plan.optimal if plan is not None else False,
     }
 

@@ -80,3 +80,35 @@ class PlanningError(LinguaPddlError):
 
 class ExecutionError(LinguaPddlError):
     """An executor failure that cannot be recovered from."""
+
+
+class HallucinationError(InterpretationError):
+    """An interpretation that names predicates, objects or capabilities the domain lacks."""
+
+
+class BackendError(LinguaPddlError):
+    """A language-model backend failed to answer (transient: it may be retried)."""
+
+
+class BackendTimeoutError(BackendError):
+    """The backend did not answer within the timeout."""
+
+
+class RateLimitError(BackendError):
+    """The backend refused for now (HTTP 429)."""
+
+
+class ModelNotFoundError(BackendUnavailableError):
+    """The backend answers but does not have the model; never retried. `install` has the fix."""
+
+
+class UnsatisfiablePreconditionError(PlanningError):
+    """A step whose preconditions cannot be made true (used by executors)."""
+
+
+class StepTimeoutError(ExecutionError):
+    """A step that ran past its timeout."""
+
+
+class StepFailedError(ExecutionError):
+    """A step that the robot reported as failed."""

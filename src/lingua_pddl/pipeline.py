@@ -241,6 +241,7 @@ class InstructionResult:
     spec: GoalSpec
     task: PlanningTask | None = None
     plan: PlanResult | None = None
+    backend: str = "rules"  # the interpreter that read the words
 
     @property
     def status(self) -> str:
@@ -274,43 +275,86 @@ def apply_values(domain: Domain, steps: tuple[Step, ...],
     return tuple(out)
 
 
+def interpret_text(text: str, domain: Domain, world: World, *,
+                   context: DialogueContext | None = None, backend: str = "rules",
+                   backend_options: Mapping[str, object] | None = None,
+                   repairs: int = 2) -> tuple[GoalSpec, str]:
+    """Interpret an instruction with the named backend; return the spec and who read it.
+
+    `backend` is `rules`, `auto` (Ollama when a server answers with the model, else rules), a
+    model backend (`ollama`, `openai`, `anthropic`, `llamacpp`, `scripted`), or `rules+NAME`
+    (the rules first; the model only when they do not understand).
+
+    Raises:
+        BackendUnavailableError: for a backend that is missing, unreachable or lacks the model.
+        BackendError: when a model backend keeps failing after retries.
+    """
+    from lingua_pddl.goals.backend import get_backend, interpret_with_model
+    from lingua_pddl.goals.context import DialogueContext
+    from lingua_pddl.goals.rules import RulesInterpreter
+    from lingua_pddl.goals.spec import GoalStatus
+
+    options = dict(backend_options or {})
+    context = context or DialogueContext(world=world)
+    if backend == "auto":
+        from lingua_pddl.goals.ollama import DEFAULT_MODEL, has_model
+
+        model = str(options.get("model") or DEFAULT_MODEL)
+        host = options.get("host")
+        backend = "ollama" if has_model(str(host) if host else None, model) else "rules"
+        logger.warning("backend auto: using %s", backend if backend == "rules"
+                       else f"ollama ({model})")
+    first, _, then = backend.partition("+")
+    if first == "rules":
+        spec = RulesInterpreter(domain, world).interpret(text, context)
+        if not then or spec.status is not GoalStatus.NOT_UNDERSTOOD:
+            return spec, "rules"
+        backend = then
+    engine = get_backend(backend, **options)
+    return interpret_with_model(engine, text, domain, world, repairs=repairs), backend
+
+
 def plan_from_text(text: str, domain: Domain, world: World, *,
                    context: DialogueContext | None = None, tags: tuple[str, ...] = (),
                    match_all: bool = False, planner: str = "auto", optimal: bool = False,
-                   timeout: float | None = None, optimal_first: float = 0.0) -> InstructionResult:
+                   timeout: float | None = None, optimal_first: float = 0.0,
+                   backend: str = "rules", backend_options: Mapping[str, object] | None = None,
+                   repairs: int = 2) -> InstructionResult:
     """Interpret an instruction and plan for it.
 
     Args:
         text: the instruction.
-        domain: the full domain (the tag filter applies to the planner).
+        domain: the full domain (a tag filter restricts the interpreter and the planner).
         world: the world now (the context's world, in a dialogue).
         context: dialogue context; updated with what this instruction mentioned.
-        tags: restrict the capabilities the planner may use.
+        tags: restrict the capabilities the interpreter and the planner may use.
         match_all: require every tag rather than any.
         planner: a planner name.
         optimal: return a cheapest plan.
         timeout: seconds for the planner.
         optimal_first: see find_plan.
+        backend: see interpret_text.
+        backend_options: model, base_url, host, timeout, replies (scripted).
+        repairs: repair turns for an invalid model reply.
 
     Returns:
         InstructionResult; `plan` is None unless the interpretation has goals.
 
     Raises:
-        BackendUnavailableError: when the planner is not installed.
+        BackendUnavailableError: when the planner or backend is not installed or reachable.
+        BackendError: when a model backend keeps failing.
     """
-    from lingua_pddl.goals.context import DialogueContext
-    from lingua_pddl.goals.rules import RulesInterpreter
     from lingua_pddl.goals.spec import GoalStatus
     from lingua_pddl.task import make_task
 
     allowed = domain.restricted(tags, match_all) if tags else domain
-    context = context or DialogueContext(world=world)
-    spec = RulesInterpreter(allowed, world).interpret(text, context)
+    spec, used = interpret_text(text, allowed, world, context=context, backend=backend,
+                                backend_options=backend_options, repairs=repairs)
     if spec.status is not GoalStatus.PLANNED:
-        return InstructionResult(spec=spec)
+        return InstructionResult(spec=spec, backend=used)
     task = make_task(domain, world, spec.stages, tags=tags, match_all=match_all)
     result = find_plan(task, planner=planner, optimal=optimal, timeout=timeout,
                        optimal_first=optimal_first)
     if result.planned:
         result = dataclasses.replace(result, steps=apply_values(domain, result.steps, spec.values))
-    return InstructionResult(spec=spec, task=task, plan=result)
+    return InstructionResult(spec=spec, task=task, plan=result, backend=used)

@@ -1,0 +1,106 @@
+# SPDX-License-Identifier: MIT
+"""Prompts: jinja2 templates from the packaged prompts/ folder, rendered with StrictUndefined.
+
+The domain is rendered compactly (one line per capability); the few-shot examples are the
+domain's own phrases filled with objects of the right type, each with the reply the rules
+interpreter gives for it, so a new domain brings its own examples.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from lingua_pddl.domain import Domain
+from lingua_pddl.registry import render_capabilities
+from lingua_pddl.world import World, world_objects
+
+MAX_EXAMPLES = 8
+
+
+def prompts_dir() -> Path:
+    """The folder of prompt templates: inside the installed package, or the checkout's."""
+    packaged = Path(str(resources.files("lingua_pddl"))) / "prompts"
+    if packaged.is_dir():
+        return packaged
+    return Path(__file__).resolve().parents[3] / "prompts"
+
+
+@lru_cache(maxsize=1)
+def _environment() -> Any:
+    import jinja2
+
+    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(prompts_dir())),
+                              undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
+                              autoescape=False)
+
+
+def render(template: str, **values: Any) -> str:
+    """Render one template of prompts/ (e.g. "system.j2")."""
+    return str(_environment().get_template(template).render(**values))
+
+
+def few_shot_examples(domain: Domain, world: World) -> list[tuple[str, str]]:
+    """(instruction, reply JSON) pairs made from the domain's phrases."""
+    from lingua_pddl.goals.context import DialogueContext
+    from lingua_pddl.goals.rules import RulesInterpreter
+    from lingua_pddl.goals.schema import spec_to_json
+    from lingua_pddl.goals.spec import GoalStatus
+
+    objects = world_objects(domain, world)
+    interpreter = RulesInterpreter(domain, world)
+    samples = {"text": "hello", "float": "5", "int": "2", "bool": "true"}
+    out: list[tuple[str, str]] = []
+    for cap in domain.capabilities:
+        for phrase in cap.phrases[:1]:
+            text = phrase
+            for name in re.findall(r"\{(\w+)\}", phrase):
+                param = cap.param(name)
+                if param is None:
+                    break
+                if param.is_value:
+                    value = str(param.default if param.default is not None
+                                else samples.get(param.type, "1"))
+                else:
+                    pool = sorted(o for o, t in objects.items()
+                                  if domain.is_subtype(t, param.type))
+                    if not pool:
+                        break
+                    value = pool[0].replace("_", " ")
+                text = text.replace("{" + name + "}", value)
+            if "{" in text:
+                continue
+            spec = interpreter.interpret(text, DialogueContext(world=world))
+            if spec.status is GoalStatus.PLANNED:
+                out.append((text, json.dumps(spec_to_json(spec), separators=(",", ":"))))
+    return out[:MAX_EXAMPLES]
+
+
+def system_prompt(domain: Domain, world: World, examples: bool = True) -> str:
+    """The system prompt for a domain (already restricted by any tag filter) and world."""
+    objects = world_objects(domain, world)
+    by_type: dict[str, list[str]] = {}
+    for name, type_name in sorted(objects.items()):
+        by_type.setdefault(type_name, []).append(name)
+    return render("system.j2", domain=domain, capabilities=render_capabilities(domain),
+                  objects=sorted(by_type.items()), facts=[str(f) for f in world.facts],
+                  examples=few_shot_examples(domain, world) if examples else [])
+
+
+def repair_prompt(issues: tuple[str, ...] | list[str]) -> str:
+    """The message that sends every problem of a reply back to the model."""
+    return render("repair.j2", issues=list(issues))
+
+
+def user_prompt(text: str) -> str:
+    """The message carrying the instruction."""
+    return render("user.j2", text=text)
+
+
+def estimate_tokens(text: str) -> int:
+    """A tokenizer-free estimate: about four characters per token for English text."""
+    return max(1, round(len(text) / 4))
