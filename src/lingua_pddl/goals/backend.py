@@ -7,6 +7,7 @@ checked again; invalid replies go back to the model in repair turns.
 
 from __future__ import annotations
 
+import functools
 import logging
 import random
 import time
@@ -96,8 +97,7 @@ def interpret_with_model(backend: GoalBackend, text: str, domain: Domain, world:
                                {"role": "user", "content": user_prompt(text)}]
     issues: tuple[str, ...] = ()
     for turn in range(repairs + 1):
-        chat = list(messages)
-        reply = with_retries(lambda: backend.complete(chat, schema), policy)
+        reply = with_retries(functools.partial(backend.complete, list(messages), schema), policy)
         try:
             return parse_goal_json(reply, domain, world)
         except InterpretationError as e:
