@@ -25,9 +25,9 @@ from lingua_pddl.goals.lexicon import (
     VERBS,
     parse_number,
 )
-from lingua_pddl.goals.mentions import Mention, ObjectIndex
+from lingua_pddl.goals.mentions import Mention, ObjectIndex, stem
 from lingua_pddl.goals.spec import Ambiguity, GoalSpec, GoalStatus
-from lingua_pddl.world import World
+from lingua_pddl.world import World, WorldObject
 
 _SPLIT = re.compile(r"\s*(?:[,;!?]+|(?<!\d)\.(?!\d)|\b(?:and then|and afterwards|"
                     r"and after that|after that|afterwards|then|and|next|finally)\b)\s*", re.I)
@@ -46,7 +46,6 @@ class _Clause:
     original: list[str]  # as typed
     intent: str | None = None
     verb_end: int = 0
-    capability: Capability | None = None
     items: list[tuple[str, str]] = field(default_factory=list)  # (mention text, object)
     places: list[tuple[str, str, str]] = field(default_factory=list)  # (role, text, object)
     used: set[int] = field(default_factory=set)
@@ -57,13 +56,11 @@ class RulesInterpreter:
 
     def __init__(self, domain: Domain, world: World) -> None:
         self.domain = domain
-        self.index = ObjectIndex(world.objects)
-        for const in domain.constants:
-            if const.name not in self.index.types:
-                from lingua_pddl.world import WorldObject
-
-                self.index = ObjectIndex([*world.objects,
-                                          WorldObject(name=const.name, type=const.type)])
+        # Constants the world does not list (home) can be mentioned too.
+        listed = {o.name for o in world.objects}
+        self.index = ObjectIndex([*world.objects, *(
+            WorldObject(name=c.name, type=c.type) for c in domain.constants
+            if c.name not in listed)])
         self.capability_verbs = self._capability_verbs()
         self.phrase_words = {w for c in domain.capabilities for p in c.phrases
                              for w in _WORD.findall(p.lower())}
@@ -347,8 +344,6 @@ class RulesInterpreter:
         return out
 
     def _is_stem_mention(self, word: str, clause: _Clause) -> bool:
-        from lingua_pddl.goals.mentions import stem
-
         return any(stem(word) == stem(part) for _, _, name in clause.places
                    for part in name.split("_"))
 
@@ -569,8 +564,6 @@ class RulesInterpreter:
                          tuple[Literal, ...] | None, str]:
         """The effect of the first capability for `intent` that can take the slots."""
         caps = self.capabilities_for(intent)
-        if not caps and clause.capability is not None:
-            caps = [clause.capability]
         for cap in caps:
             goal = self._bind_effect(cap, slots)
             if goal is not None:
