@@ -57,6 +57,15 @@ def _as_tuple(value: Any) -> Any:
 Strings = Annotated[tuple[str, ...], BeforeValidator(_as_tuple)]
 
 
+def named_entries(mapping: Mapping[str, Any], key: str) -> tuple[dict[str, Any], ...]:
+    """Read the file shorthand `{name: value}` or `{name: {fields}}` into a list of entries.
+
+    `{table: location}` becomes `({"name": "table", key: "location"},)`.
+    """
+    return tuple({"name": k, key: v} if isinstance(v, str) else {"name": k, **(v or {})}
+                 for k, v in mapping.items())
+
+
 class _Frozen(BaseModel):
     model_config = ConfigDict(frozen=True, extra="forbid")
 
@@ -246,9 +255,7 @@ class Capability(_Frozen):
         name = str(data.get("name", "?"))
         params = data.get("parameters")
         if isinstance(params, Mapping):  # {location_name: location, speed: {type: float, ...}}
-            data["parameters"] = tuple(
-                {"name": k, "type": v} if isinstance(v, str) else {"name": k, **v}
-                for k, v in params.items())
+            data["parameters"] = named_entries(params, "type")
         if "postconditions" in data:  # the predecessor's name for add effects
             data.setdefault("effects", [])
             data["effects"] = [*data["effects"], *data.pop("postconditions")]
@@ -338,9 +345,7 @@ class Domain(_Frozen):
         data.pop("world", None)
         types = data.get("types")
         if isinstance(types, Mapping):  # {location: object, item: object}
-            data["types"] = tuple(
-                {"name": k, "parent": v} if isinstance(v, str) else {"name": k, **(v or {})}
-                for k, v in types.items())
+            data["types"] = named_entries(types, "parent")
         elif isinstance(types, (list, tuple)):
             data["types"] = tuple({"name": t} if isinstance(t, str) else t for t in types)
         preds = data.get("predicates")
@@ -352,7 +357,7 @@ class Domain(_Frozen):
             data["predicates"] = tuple(_predicate_entry(p) for p in preds)
         consts = data.get("constants")
         if isinstance(consts, Mapping):
-            data["constants"] = tuple({"name": k, "type": v} for k, v in consts.items())
+            data["constants"] = named_entries(consts, "type")
         return data
 
     @model_validator(mode="after")

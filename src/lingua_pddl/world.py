@@ -9,7 +9,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from lingua_pddl.domain import VALUE_TYPES, ArgValue, Domain, value_label
+from lingua_pddl.domain import VALUE_TYPES, ArgValue, Domain, named_entries, value_label
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Literal, parse_atom, parse_literal
 from lingua_pddl.names import check_name
@@ -44,9 +44,7 @@ class World(BaseModel):
         data = dict(data)
         objects = data.get("objects")
         if isinstance(objects, Mapping):  # {table: location, red_cup: {type: item, ...}}
-            data["objects"] = tuple(
-                {"name": k, "type": v} if isinstance(v, str) else {"name": k, **v}
-                for k, v in objects.items())
+            data["objects"] = named_entries(objects, "type")
         data["facts"] = tuple(parse_atom(f) if isinstance(f, str) else f
                               for f in data.get("facts") or ())
         goal = data.pop("goal", None)
