@@ -144,6 +144,62 @@ def apply_step(cap: Capability, binding: Mapping[str, str],
     return frozenset((state - deleted) | added)
 
 
+class StageTracker:
+    """Which goal stages a sequence of states has reached, in order.
+
+    From the second stage on, a fact counts only when it became true after the previous stage
+    was reached, or was true from the start: saying hello before walking to the door does not
+    satisfy "go to the door and say hello". Executors use the same tracker on observed states.
+    """
+
+    def __init__(self, stages: Sequence[Sequence[Literal]], initial: frozenset[Atom]) -> None:
+        self.stages = stages
+        self.initial = initial
+        # Step index at which each stage was reached (0: before any step).
+        self.reached: list[int] = []
+        # Step at which each fact last became true (was false before it, true after).
+        self.last_added: dict[Atom, int] = {}
+        self._advance(initial, 0)
+
+    @property
+    def done(self) -> bool:
+        """True when every stage has been reached."""
+        return len(self.reached) == len(self.stages)
+
+    def remaining(self) -> tuple[tuple[Literal, ...], ...]:
+        """The stages not reached yet."""
+        return tuple(tuple(stage) for stage in self.stages[len(self.reached):])
+
+    def step(self, before: frozenset[Atom], after: frozenset[Atom], index: int) -> None:
+        """Record step `index` (1-based) that turned `before` into `after`."""
+        for atom in after - before:
+            self.last_added[atom] = index
+        self._advance(after, index)
+
+    def _holds(self, k: int, state: frozenset[Atom]) -> bool:
+        for lit in self.stages[k]:
+            if not _holds(lit, state):
+                return False
+            if (k > 0 and lit.positive and lit.atom not in self.initial
+                    and self.last_added.get(lit.atom, -1) <= self.reached[k - 1]):
+                return False
+        return True
+
+    def _advance(self, state: frozenset[Atom], index: int) -> None:
+        while not self.done and self._holds(len(self.reached), state):
+            self.reached.append(index)
+
+    def missing(self, state: frozenset[Atom]) -> tuple[Literal, str]:
+        """The first fact that keeps the next stage from being reached, and why."""
+        k = len(self.reached)
+        for lit in self.stages[k]:
+            if not _holds(lit, state):
+                return lit, f"{lit} does not hold"
+        lit = next(lit for lit in self.stages[k] if lit.positive and lit.atom not in
+                   self.initial and self.last_added.get(lit.atom, -1) <= self.reached[k - 1])
+        return lit, f"{lit} did not become true after goal stage {k} was reached"
+
+
 def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
                   steps: Sequence[Step],
                   stages: Sequence[Sequence[Literal]] = ()) -> ValidationReport:
@@ -160,30 +216,9 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
         A ValidationReport naming the first failing step and the violated fact, if any.
     """
     state = frozenset(init)
-    initial = state
     states = [state]
     bindings: list[Mapping[str, str]] = []
-    reached: list[int] = []
-    # Step at which each fact last became true (was false before it, true after).
-    last_added: dict[Atom, int] = {}
-
-    def stage_holds(k: int, i: int) -> bool:
-        for lit in stages[k]:
-            if not _holds(lit, state):
-                return False
-            # From the second stage on, a fact must become true after the previous stage was
-            # reached (unless it held from the start): saying hello before walking to the door
-            # does not satisfy "go to the door and say hello".
-            if (k > 0 and lit.positive and lit.atom not in initial
-                    and last_added.get(lit.atom, -1) <= reached[k - 1]):
-                return False
-        return True
-
-    def advance(i: int) -> None:
-        while len(reached) < len(stages) and stage_holds(len(reached), i):
-            reached.append(i)
-
-    advance(0)
+    tracker = StageTracker(stages, state)
     for i, step in enumerate(steps, start=1):
         cap = domain.capability(step.capability)
         try:
@@ -193,7 +228,7 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
                       else ValidationReason.BAD_ARGUMENT)
             return ValidationReport(valid=False, reason=reason, failed_step=i,
                                     message=f"step {i} {step.capability}: {e.detail}",
-                                    states=tuple(states), stage_steps=tuple(reached),
+                                    states=tuple(states), stage_steps=tuple(tracker.reached),
                                     bindings=tuple(bindings))
         assert cap is not None
         violated = violated_precondition(cap, binding, state)
@@ -201,29 +236,20 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
             return ValidationReport(
                 valid=False, reason=ValidationReason.INAPPLICABLE_STEP, failed_step=i,
                 fact=violated, message=f"step {i} {_describe(cap, binding)}: precondition "
-                f"{violated} does not hold", states=tuple(states), stage_steps=tuple(reached),
-                bindings=tuple(bindings))
+                f"{violated} does not hold", states=tuple(states),
+                stage_steps=tuple(tracker.reached), bindings=tuple(bindings))
         before = state
         state = apply_step(cap, binding, state)
-        for atom in state - before:
-            last_added[atom] = i
+        tracker.step(before, state, i)
         states.append(state)
         bindings.append(binding)
-        advance(i)
-    if len(reached) < len(stages):
-        k = len(reached)
-        missing = next((lit for lit in stages[k] if not _holds(lit, state)), None)
-        if missing is None:
-            missing = next(lit for lit in stages[k] if lit.positive and lit.atom not in initial
-                           and last_added.get(lit.atom, -1) <= reached[k - 1])
-            why = f"{missing} did not become true after goal stage {k} was reached"
-        else:
-            why = f"{missing} does not hold"
+    if not tracker.done:
+        missing, why = tracker.missing(state)
         return ValidationReport(
             valid=False, reason=ValidationReason.GOAL_NOT_REACHED, fact=str(missing),
-            message=f"goal stage {k + 1} is not reached: {why}", states=tuple(states),
-            stage_steps=tuple(reached), bindings=tuple(bindings))
-    return ValidationReport(valid=True, states=tuple(states), stage_steps=tuple(reached),
+            message=f"goal stage {len(tracker.reached) + 1} is not reached: {why}",
+            states=tuple(states), stage_steps=tuple(tracker.reached), bindings=tuple(bindings))
+    return ValidationReport(valid=True, states=tuple(states), stage_steps=tuple(tracker.reached),
                             bindings=tuple(bindings))
 
 
