@@ -360,3 +360,66 @@ def test_chat_carries_the_world_over(capsys, monkeypatch):
     second = json.loads(lines[1])
     assert second["goals"] == [["item_at(cup,shelf)"]]
     assert [s["capability"] for s in second["steps"]] == ["navigate_to_location", "place_object"]
+
+
+def test_execute_sim_recovers_from_a_failed_pick(capsys):
+    code, out, _ = run(capsys, "plan", "bring the cup to the shelf", "--domain", "humanoid",
+                       "--execute", "sim", "--fail", "pick_up_object:1", "--json")
+    execution = json.loads(out)["execution"]
+    events = [e["event"] for e in execution["events"]]
+    assert code == 0 and execution["status"] == "completed"
+    assert "step_failed" in events and ("retrying" in events or "replanning" in events)
+    assert "item_at(cup,shelf)" in execution["final_state"]
+
+
+def test_execute_sim_unrecoverable_exits_11(capsys):
+    code, out, _ = run(capsys, "plan", "bring the cup to the shelf", "--domain", "humanoid",
+                       "--execute", "sim", "--fail", "place_object:999", "--json")
+    execution = json.loads(out)["execution"]
+    assert code == 11 and execution["status"] == "failed"
+    assert "place_object failed" in execution["reason"] and execution["replans"] == 3
+
+
+def test_events_stream_as_jsonl(capsys):
+    code, out, _ = run(capsys, "plan", "go to the table", "--domain", "humanoid",
+                       "--execute", "sim", "--events", "jsonl")
+    events = [json.loads(line)["event"] for line in out.splitlines()]
+    assert code == 0 and events[0] == "plan_started" and events[-1] == "completed"
+
+
+def test_fail_needs_execute(capsys):
+    code, _, err = run(capsys, "plan", "go to the table", "--domain", "humanoid",
+                       "--fail", "stabilize_robot")
+    assert code == 2 and "--execute sim" in err
+
+
+def test_ctrl_c_cancels_a_running_plan_cleanly():
+    import signal
+    import time
+
+    proc = subprocess.Popen([sys.executable, "-m", "lingua_pddl.cli", "plan", "go to the table",
+                             "--domain", "humanoid", "--execute", "sim", "--step-duration", "30",
+                             "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(2.0)
+    start = time.monotonic()
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=20)
+    assert time.monotonic() - start < 10
+    execution = json.loads(out)["execution"]
+    assert execution["status"] == "cancelled" and proc.returncode == 11
+    assert "Traceback" not in err
+
+
+def test_confirmation_without_a_terminal_declines(tmp_path, capsys):
+    import yaml
+
+    data = yaml.safe_load((ROOT / "domains" / "humanoid.yaml").read_text())
+    for cap in data["capabilities"]:
+        if cap["name"] == "wave_hand":
+            cap["requires_confirmation"] = True
+    file = tmp_path / "humanoid.yaml"
+    file.write_text(yaml.safe_dump(data, sort_keys=False))
+    code, out, err = run(capsys, "plan", "wave", "--domain", str(file), "--execute", "sim",
+                         "--json")
+    assert code == 11 and json.loads(out)["execution"]["status"] == "cancelled"
+    assert "needs confirmation" in err

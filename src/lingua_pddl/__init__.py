@@ -11,7 +11,17 @@ from lingua_pddl.errors import (
     PddlSyntaxError,
     PlanningError,
 )
+from lingua_pddl.executors import (
+    CallbackExecutor,
+    ExecutionReport,
+    RecoveryPolicy,
+    SimulatedExecutor,
+    StepPolicy,
+    dry_run,
+    execute_plan,
+)
 from lingua_pddl.facts import Atom, Equality, Literal, parse_goal, parse_literal
+from lingua_pddl.goals import DialogueContext, GoalSpec, GoalStatus, RulesInterpreter
 from lingua_pddl.loading import DomainBundle, bundled_domains, load_domain, load_world
 from lingua_pddl.pddl_text import (
     read_domain_pddl,
@@ -19,7 +29,14 @@ from lingua_pddl.pddl_text import (
     write_domain_pddl,
     write_problem_pddl,
 )
-from lingua_pddl.pipeline import PlanResult, chain, find_plan, validate_task_plan
+from lingua_pddl.pipeline import (
+    InstructionResult,
+    PlanResult,
+    chain,
+    find_plan,
+    plan_from_text,
+    validate_task_plan,
+)
 from lingua_pddl.plan import Step
 from lingua_pddl.planners.base import PLANNERS, PlanStatus, available_planners, get_planner
 from lingua_pddl.registry import CapabilityRegistry
@@ -31,15 +48,21 @@ __all__ = [
     "PLANNERS",
     "Atom",
     "BackendUnavailableError",
+    "CallbackExecutor",
     "Capability",
     "CapabilityError",
     "CapabilityRegistry",
     "Constant",
+    "DialogueContext",
     "Domain",
     "DomainBundle",
     "EncodedTask",
     "Equality",
     "ExecutionError",
+    "ExecutionReport",
+    "GoalSpec",
+    "GoalStatus",
+    "InstructionResult",
     "InterpretationError",
     "Invocation",
     "LinguaPddlError",
@@ -51,7 +74,11 @@ __all__ = [
     "PlanningError",
     "PlanningTask",
     "Predicate",
+    "RecoveryPolicy",
+    "RulesInterpreter",
+    "SimulatedExecutor",
     "Step",
+    "StepPolicy",
     "TypeDef",
     "ValidationReason",
     "ValidationReport",
@@ -60,7 +87,9 @@ __all__ = [
     "available_planners",
     "bundled_domains",
     "chain",
+    "dry_run",
     "encode_task",
+    "execute_plan",
     "find_plan",
     "get_planner",
     "load_domain",
@@ -68,6 +97,7 @@ __all__ = [
     "make_task",
     "parse_goal",
     "parse_literal",
+    "plan_from_text",
     "read_domain_pddl",
     "read_problem_pddl",
     "validate_plan",

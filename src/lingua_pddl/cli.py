@@ -19,6 +19,7 @@ import json
 import logging
 import sys
 import threading
+import time
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
@@ -87,6 +88,19 @@ def _build_parser() -> argparse.ArgumentParser:
     planner_args(plan)
     backend_args(plan)
     plan.add_argument("--json", action="store_true", help="print one JSON object")
+    plan.add_argument("--execute", choices=["sim"], help="run the plan (sim: simulated robot)")
+    plan.add_argument("--fail", action="append", default=[], metavar="CAPABILITY[:N]",
+                      help="with --execute sim: the first N attempts (default 1) of this "
+                      "capability fail; repeatable")
+    plan.add_argument("--retries", type=int, default=1, help="retries per failed step (1)")
+    plan.add_argument("--replans", type=int, default=3, help="replan budget of the run (3)")
+    plan.add_argument("--fallback", help="a capability to run when replanning cannot help")
+    plan.add_argument("--step-timeout", type=float, default=30.0,
+                      help="seconds per step (30)")
+    plan.add_argument("--step-duration", type=float, default=0.0,
+                      help="with --execute sim: seconds each simulated step takes (0)")
+    plan.add_argument("--events", choices=["jsonl"],
+                      help="stream one JSON event per line on stdout as they happen")
 
     export = sub.add_parser("export", help="write domain.pddl, problem.pddl and names.json")
     task_args(export)
@@ -207,6 +221,8 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     if args.text and args.goal:
         raise CapabilityError("give an instruction or --goal facts, not both",
                               fix="drop one of them")
+    if (args.fail or args.events) and not args.execute:
+        raise CapabilityError("--fail and --events need --execute sim", fix="add --execute sim")
     if args.text:
         outcome = _plan_text(args, args.text, None)
     else:
@@ -217,11 +233,124 @@ def _cmd_plan(args: argparse.Namespace) -> int:
                            timeout=args.timeout, optimal_first=OPTIMAL_FIRST)
         outcome = InstructionResult(spec=GoalSpec(status=GoalStatus.PLANNED, stages=task.stages),
                                     task=task, plan=result)
+    report = None
+    if args.execute and outcome.plan is not None and outcome.plan.planned:
+        if not args.json and not args.events:
+            _print_outcome(outcome)
+        report = _execute(args, outcome)
     if args.json:
-        print(json.dumps(instruction_json(outcome, args.text or None)))
-    else:
+        obj = instruction_json(outcome, args.text or None)
+        if report is not None:
+            obj["execution"] = report.to_json()
+        print(json.dumps(obj))
+    elif report is None:
         _print_outcome(outcome)
-    return _exit_code(outcome, quiet=args.json)
+    code = _exit_code(outcome, quiet=args.json)
+    if report is not None and report.status.value != "completed":
+        return ExitCode.EXECUTION_FAILED
+    return code
+
+
+def _fail_spec(items: list[str], domain: Any) -> dict[str, int]:
+    out: dict[str, int] = {}
+    for item in items:
+        name, _, count = item.partition(":")
+        if domain.capability(name) is None:
+            names = ", ".join(c.name for c in domain.capabilities)
+            raise CapabilityError(f"--fail {item}: no capability {name!r}",
+                                  fix=f"use one of: {names}")
+        try:
+            out[name] = int(count) if count else 1
+        except ValueError:
+            raise CapabilityError(f"--fail {item}: {count!r} is not a count",
+                                  fix="write CAPABILITY:N") from None
+    return out
+
+
+def _execute(args: argparse.Namespace, outcome: Any) -> Any:
+    """Run the plan on the simulated robot with live progress; Ctrl-C cancels cleanly."""
+    from lingua_pddl.executors import (
+        RecoveryPolicy,
+        SimulatedExecutor,
+        StepPolicy,
+        execute_plan,
+    )
+
+    task = outcome.task
+    domain = task.full_domain or task.domain
+    fails = _fail_spec(args.fail, domain)
+    if args.fallback and domain.capability(args.fallback) is None:
+        raise CapabilityError(f"--fallback: no capability {args.fallback!r}",
+                              fix="name a capability of the domain")
+    policy = RecoveryPolicy(default=StepPolicy(timeout=args.step_timeout, retries=args.retries),
+                            replan_budget=args.replans, fallback=args.fallback)
+    subscribers = []
+    if args.events:
+        def stream(event: Any) -> None:
+            print(json.dumps(event.to_json()), flush=True)
+
+        subscribers.append(stream)
+    elif not args.json:
+        subscribers.append(_progress_printer())
+    cancel = threading.Event()
+    finished = threading.Event()
+    box: dict[str, Any] = {}
+
+    def work() -> None:
+        try:
+            durations = {c.name: args.step_duration for c in domain.capabilities}
+            executor = SimulatedExecutor(fail_first=fails, durations=durations)
+            box["report"] = execute_plan(task, outcome.plan.steps, executor, policy=policy,
+                                         subscribers=subscribers, cancel=cancel, confirm=_ask,
+                                         planner=args.planner, planner_timeout=args.timeout)
+        finally:
+            finished.set()
+
+    threading.Thread(target=work, daemon=True).start()
+    # Wait on an event, not Thread.join: a join interrupted by Ctrl-C can return early later.
+    try:
+        while not finished.wait(0.1):
+            pass
+    except KeyboardInterrupt:
+        cancel.set()
+        finished.wait(10)
+    report = box["report"]
+    if not args.json and not args.events:
+        print(f"execution: {report.status.value}" + (f" ({report.reason})" if report.reason
+                                                      else "") + f", {report.replans} replans")
+    return report
+
+
+def _ask(step: Any) -> bool:
+    """Confirmation in the CLI: a yes/no prompt on a terminal; without one, the answer is no."""
+    if not sys.stdin.isatty():
+        print(f"{step} needs confirmation and there is no terminal to ask: not run",
+              file=sys.stderr)
+        return False
+    answer = input(f"run {step}? [y/N] ").strip().lower()
+    return answer in ("y", "yes")
+
+
+def _progress_printer() -> Any:
+    """Live progress on stderr: the current step, elapsed time, retries and replans."""
+    start = time.monotonic()
+    counts = {"retries": 0, "replans": 0}
+
+    def show(event: Any) -> None:
+        kind = event.kind.value
+        if kind == "retrying":
+            counts["retries"] += 1
+        if kind == "replanning":
+            counts["replans"] += 1
+        what = f"{kind.replace('_', ' ')}"
+        if event.capability:
+            what += f" {event.step_index or ''} {event.capability}"
+        if event.error and kind != "step_progress":
+            what += f": {event.error}"
+        print(f"  [{time.monotonic() - start:6.2f} s | retries {counts['retries']} | replans "
+              f"{counts['replans']}] {what}", file=sys.stderr, flush=True)
+
+    return show
 
 
 def _exit_code(outcome: Any, quiet: bool) -> int:
