@@ -152,12 +152,15 @@ def _bindings(cap: Capability, index: _Index, typed: Mapping[str, set[str]],
     yield from join(0, {})
 
 
-def ground_task(task: EncodedTask, deadline: float | None = None) -> GroundTask:
+def ground_task(task: EncodedTask, deadline: float | None = None,
+                prune: bool = True) -> GroundTask:
     """Ground an encoded task into a STRIPS task.
 
     Args:
         task: the encoded task.
         deadline: a `time.monotonic()` value after which grounding stops.
+        prune: drop the actions that cannot contribute to the goal (backward relevance);
+            off for questions about the whole domain (lint).
 
     Raises:
         GroundingTimeout: when the deadline passes.
@@ -196,7 +199,7 @@ def ground_task(task: EncodedTask, deadline: float | None = None) -> GroundTask:
         if not new_atoms:
             break
         reachable |= new_atoms
-    return _strips(task, list(made.values()), init_atoms, frozenset(reachable), static)
+    return _strips(task, list(made.values()), init_atoms, frozenset(reachable), static, prune)
 
 
 def _subst(atom: Atom, binding: Mapping[str, str]) -> Atom:
@@ -232,7 +235,7 @@ def _instantiate(cap: Capability, binding: Mapping[str, str], args: tuple[str, .
 
 
 def _strips(task: EncodedTask, actions: list[GroundAction], init_atoms: set[Atom],
-            reachable: frozenset[Atom], static: frozenset[str]) -> GroundTask:
+            reachable: frozenset[Atom], static: frozenset[str], prune: bool) -> GroundTask:
     goal: set[str] = set()
     unreachable: list[Literal] = []
     for lit in task.goal:
@@ -254,11 +257,32 @@ def _strips(task: EncodedTask, actions: list[GroundAction], init_atoms: set[Atom
     if negated:
         init |= {negation_text(f) for f in negated if f not in init}
         actions = [_with_complements(a, negated) for a in actions]
+    if prune:
+        actions = _relevant(actions, goal)
     facts = set(init) | goal
     for a in actions:
         facts |= a.pre | a.add | a.delete
     return GroundTask(facts=frozenset(facts), init=frozenset(init), goal=frozenset(goal),
                       actions=tuple(actions), reachable=reachable, unreachable=tuple(unreachable))
+
+
+def _relevant(actions: list[GroundAction], goal: set[str]) -> list[GroundAction]:
+    """Keep the actions that can contribute to the goal (backward relevance, as pyperplan's
+    grounder does): an action is relevant when it adds a relevant fact; the preconditions of a
+    relevant action are relevant facts."""
+    relevant = set(goal)
+    kept: set[int] = set()
+    changed = True
+    while changed:
+        changed = False
+        for i, action in enumerate(actions):
+            if i not in kept and action.add & relevant:
+                kept.add(i)
+                new = action.pre - relevant
+                if new:
+                    relevant |= new
+                    changed = True
+    return [a for i, a in enumerate(actions) if i in kept]
 
 
 def _with_complements(action: GroundAction, negated: set[str]) -> GroundAction:

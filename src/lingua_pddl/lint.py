@@ -74,7 +74,7 @@ def _never_applies(domain: Domain, world: World) -> list[Finding]:
                           if p.type in VALUE_TYPES})
     encoded = dataclasses.replace(encoded, objects=(
         *encoded.objects, *((f"{_ANY_VALUE}-{t}", t) for t in value_types)))
-    ground = ground_task(encoded)
+    ground = ground_task(encoded, prune=False)
     applies = {a.capability for a in ground.actions}
     out = []
     for cap in domain.capabilities:
