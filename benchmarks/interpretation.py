@@ -196,10 +196,18 @@ def main() -> int:
             misses.append(f"{case['id']} {case['turns']!r}: {why}")
     for miss in misses:
         print("miss:", miss)
-    print(f"instructions {ok}/{len(cases)} = {ok / len(cases):.0%}; dialogues "
-          f"{dok}/{len(dialogues)}; rules interpreter {interpreter_ms(cases):.2f} ms per "
-          "instruction")
-    print(prompt_tokens())
+    summary = (f"instructions {ok}/{len(cases)} = {ok / len(cases):.0%}; dialogues "
+               f"{dok}/{len(dialogues)}; rules interpreter {interpreter_ms(cases):.2f} ms per "
+               "instruction")
+    tokens = prompt_tokens()
+    print(summary)
+    print(tokens)
+    from common import RESULTS, machine
+
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    (RESULTS / "interpretation.md").write_text(
+        "# Interpretation (rules backend)\n\n" + f"Machine: {machine()}.\n\n- {summary}\n- "
+        + tokens + "\n" + "".join(f"- miss: {m}\n" for m in misses))
     return 0 if ok / len(cases) >= 0.95 and dok == len(dialogues) else 1
 
 

@@ -16,7 +16,7 @@ from itertools import combinations
 from lingua_pddl.grounding import GroundTask
 
 # Above this many (action x fact) pairs the analysis is skipped: it would cost more than it saves.
-MAX_WORK = 3_000_000
+MAX_WORK = 250_000
 
 
 def is_small_enough(ground: GroundTask) -> bool:
