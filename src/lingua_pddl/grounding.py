@@ -267,9 +267,11 @@ def _strips(task: EncodedTask, actions: list[GroundAction], init_atoms: set[Atom
 
 
 def _relevant(actions: list[GroundAction], goal: set[str]) -> list[GroundAction]:
-    """Keep the actions that can contribute to the goal (backward relevance, as pyperplan's
-    grounder does): an action is relevant when it adds a relevant fact; the preconditions of a
-    relevant action are relevant facts."""
+    """Keep the actions that can contribute to the goal (backward relevance).
+
+    An action is relevant when it adds a relevant fact; the preconditions of a relevant action
+    are relevant facts. pyperplan's grounder prunes the same way.
+    """
     relevant = set(goal)
     kept: set[int] = set()
     changed = True
