@@ -97,7 +97,7 @@ world:
     table: {type: location}
     door: {type: location}
     shelf: {type: location}
-    charging_dock: {type: location, aliases: [dock, charger]}
+    charging_dock: {type: location, aliases: [dock, charger, charging station]}
     home: {type: location}
     kitchen: {type: location}
     window: {type: location}

@@ -63,6 +63,15 @@ def stages(spec):
     # negated goals
     ("humanoid", "make sure the cup is not on the table", [["not item_at(cup,table)"]]),
     ("household", "ensure you are holding the blue book", [["holding(blue_book)"]]),
+    # "go and get", recipients of messages, "come here", shared destinations
+    ("humanoid", "go and get the cup", [["holding(cup)"]]),
+    ("household", "say hi to me", [["spoken(hi)"]]),
+    ("household", "come here", [["robot_at(user)"]]),
+    ("household", "bring me the book and the bottle",
+     [["item_at(blue_book,user)"], ["item_at(green_bottle,user)"]]),
+    ("household", "bring the blue book to the bedroom, then come back",
+     [["item_at(blue_book,bedroom)"], ["robot_at(living_room)"]]),
+    ("humanoid", "go to the charging station", [["robot_at(charging_dock)"]]),
     # the domain's own phrases and verbs, no code for them
     ("humanoid", "stand up straight and balance", [["robot_is_balanced"]]),
     ("drone", "take off", [["flying"]]),

@@ -142,6 +142,8 @@ class RulesInterpreter:
             A GoalSpec: planned stages, or ambiguous / not_understood / stop with a reason.
         """
         context = context or DialogueContext(world=World())
+        # "go and get the cup" is one request, not "go" and then "get the cup".
+        text = re.sub(r"\b(go|come|run|hurry|please)\s+and\s+", r"\1 ", text, flags=re.I)
         pieces = [p for p in _SPLIT.split(text) if p and p.strip()]
         for held in _HELD_PHRASES:
             pieces = [re.sub(re.escape(held), " it ", p, flags=re.I) for p in pieces]
@@ -159,6 +161,7 @@ class RulesInterpreter:
         ambiguous: list[Ambiguity] = []
         problems: list[str] = []
         previous_intent: str | None = None
+        previous_places: list[tuple[str, str, str]] = []
         kinds: list[str | None] = []  # the intent of each stage
         location = self.robot_location(context.world)
         start = location
@@ -166,9 +169,12 @@ class RulesInterpreter:
             self._find_verb(clause)
             if clause.intent == "stop":
                 return GoalSpec(status=GoalStatus.STOP, reason="stop requested")
-            if clause.intent is None and previous_intent is not None:
+            inherited = clause.intent is None and previous_intent is not None
+            if inherited:
                 clause.intent = previous_intent  # "go to the bedroom and then the kitchen"
             amb = self._find_mentions(clause, context, bindings)
+            if inherited and clause.items and not clause.places:
+                clause.places = list(previous_places)  # "bring me the book and the bottle"
             ambiguous += amb
             leftovers = self._leftovers(clause)
             if clause.intent is None:
@@ -200,9 +206,15 @@ class RulesInterpreter:
                     if arg in self.index.types:
                         context.mention(arg)
             moved = self._destination(stage)
+            if moved is None and clause.intent in ("put", "bring"):
+                # Putting or bringing something somewhere leaves the robot there.
+                places = [a for a in stage[-1].atom.args
+                          if a in self.index.types and not self._is_item(a)]
+                moved = places[-1] if places else None
             if moved is not None:
                 location = moved
             previous_intent = clause.intent
+            previous_places = clause.places
         if ambiguous:
             return GoalSpec(status=GoalStatus.AMBIGUOUS, bindings=bindings,
                             ambiguous=tuple(ambiguous),
@@ -446,6 +458,8 @@ class RulesInterpreter:
                     return None, "where is back?"
                 destinations, intent = [target], "go"
         if intent == "go":
+            if not destinations and here and self._user():
+                destinations = [self._user() or ""]  # "come here": to the person speaking
             if not destinations:
                 home = self._home() if "home" in clause.words else None
                 if home is None:
@@ -545,6 +559,8 @@ class RulesInterpreter:
                           r"people|guests|room|visitors?))\s+", "", text, flags=re.I)
         text = re.sub(r"^(?:that|out loud|aloud|the words?|the message)\s+", "", text, flags=re.I)
         text = re.sub(r"\s+(?:out loud|aloud)$", "", text, flags=re.I)
+        text = re.sub(r"\s+to (?:me|us|them|him|her|you|everyone|everybody|all|the (?:user|team|"
+                      r"people|guests|room|visitors?))$", "", text, flags=re.I)
         return text.strip(" \"'")
 
     def _duration(self, clause: _Clause) -> float | None:
