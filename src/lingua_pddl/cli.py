@@ -2,6 +2,9 @@
 """lingua-plan: argument parsing, logging set-up, and exceptions mapped to exit codes.
 
 Examples (executed by the tests):
+  lingua-plan "go to the table and pick up the bottle" --domain humanoid
+  lingua-plan "bring me the red cup" --domain household --json
+  lingua-plan "bring the cup to the shelf" --domain humanoid --execute sim --fail pick_up_object:1
   lingua-plan plan --domain humanoid --goal "item_at(cup,shelf)" --optimal
   lingua-plan plan --domain household --goal "item_at(red_cup,user)" --json
   lingua-plan plan --domain humanoid --goal "robot_at(door)" --goal "said(hello)"
