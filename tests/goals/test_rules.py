@@ -60,6 +60,8 @@ def stages(spec):
     ("household", "wait ten seconds", [["waited(10)"]]),
     ("household", "wait for two minutes", [["waited(120)"]]),
     ("household", "pause for 2.5 seconds", [["waited(2.5)"]]),
+    ("household", "wait half a minute", [["waited(30)"]]),
+    ("household", "wait a minute", [["waited(60)"]]),
     # negated goals
     ("humanoid", "make sure the cup is not on the table", [["not item_at(cup,table)"]]),
     ("household", "ensure you are holding the blue book", [["holding(blue_book)"]]),

@@ -570,6 +570,8 @@ class RulesInterpreter:
             if found is None:
                 continue
             value, used = found
+            while i + used < len(words) and words[i + used] in ("a", "an", "of"):
+                used += 1  # "half a minute", "a couple of seconds"
             unit = words[i + used] if i + used < len(words) else "seconds"
             scale = UNIT_SECONDS.get(unit, 1) or 1
             return value * scale
