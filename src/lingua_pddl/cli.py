@@ -191,27 +191,14 @@ def _configure_logging(verbosity: int) -> None:
 
 def _load_task(args: argparse.Namespace, *, need_goal: bool = True) -> Any:
     from lingua_pddl.facts import parse_goal
-    from lingua_pddl.loading import load_domain, load_world
     from lingua_pddl.task import make_task
 
-    bundle = load_domain(args.domain)
-    world = load_world(args.problem, bundle.domain) if args.problem else bundle.world
-    if world is None:
-        raise CapabilityError(f"domain {bundle.domain.name!r} has no world",
-                              source=bundle.source, fix="give --problem FILE")
+    domain, world = _load_world_for(args)
     stages = tuple(parse_goal(g) for g in args.goal) or world.goals
     if not stages and need_goal:
         raise CapabilityError("no goal given", fix='give --goal "FACT", e.g. --goal '
                               '"holding(bottle)" (or a goal: in the world file)')
-    tags = tuple(t.strip() for t in (args.tags or "").split(",") if t.strip())
-    if args.tags is not None and not tags:
-        raise CapabilityError("--tags is empty", fix="give tags such as --tags locomotion")
-    known = {t for c in bundle.domain.capabilities for t in c.tags}
-    for tag in tags:
-        if tag not in known:
-            raise CapabilityError(f"unknown tag {tag!r}",
-                                  fix=f"tags of {bundle.domain.name}: {', '.join(sorted(known))}")
-    return make_task(bundle.domain, world, stages, tags=tags, match_all=args.all_tags)
+    return make_task(domain, world, stages, tags=_tags(args, domain), match_all=args.all_tags)
 
 
 def _number(x: float) -> int | float:

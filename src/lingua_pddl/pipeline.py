@@ -67,8 +67,7 @@ class PlanResult:
 def decode_actions(encoded: EncodedTask, result: SearchResult) -> list[Step]:
     """Turn a planner's actions into Steps, dropping checkpoints and naming the chain target.
 
-    Raises:
-        PlanningError: never; unknown action names become steps the validator rejects.
+    An unknown action name becomes a step without arguments, which the validator rejects.
     """
     domain = encoded.task.domain
     steps: list[Step] = []

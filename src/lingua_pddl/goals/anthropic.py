@@ -7,14 +7,7 @@ import json
 import os
 from typing import Any
 
-from lingua_pddl.errors import (
-    BackendError,
-    BackendTimeoutError,
-    BackendUnavailableError,
-    ModelNotFoundError,
-    RateLimitError,
-)
-from lingua_pddl.goals.backend import Message, import_client
+from lingua_pddl.goals.backend import Message, import_client, sdk_error
 
 DEFAULT_MODEL = "claude-3-5-haiku-latest"
 TOOL = "set_goal"
@@ -47,24 +40,9 @@ class AnthropicGoalBackend:
                 tools=[{"name": TOOL, "description": "Record the goal of the instruction.",
                         "input_schema": schema}],
                 tool_choice={"type": "tool", "name": TOOL})
-        except anthropic.NotFoundError as e:
-            raise ModelNotFoundError(f"model {self.model!r} not found at {where}: {e.message}",
-                                     install="check --model") from None
-        except anthropic.RateLimitError as e:
-            raise RateLimitError(f"{where} is rate limiting: {e.message}") from None
-        except anthropic.APITimeoutError:
-            raise BackendTimeoutError(f"{where} did not answer in time") from None
-        except anthropic.AuthenticationError as e:
-            raise BackendUnavailableError(f"{where} refused the API key: {e.message}",
-                                          install="set ANTHROPIC_API_KEY") from None
-        except anthropic.APIConnectionError:
-            raise BackendUnavailableError(f"cannot reach {where}",
-                                          install="check the network or --base-url") from None
-        except anthropic.APIStatusError as e:
-            if e.status_code >= 500:
-                raise BackendError(f"{where} failed with HTTP {e.status_code}") from None
-            raise BackendUnavailableError(f"{where} refused the request: HTTP {e.status_code}",
-                                          install="check the request") from None
+        except anthropic.APIError as e:
+            raise sdk_error(anthropic, e, where, model=self.model, key_env="ANTHROPIC_API_KEY",
+                            unreachable_fix="check the network or --base-url") from None
         for block in response.content:
             if block.type == "tool_use":
                 return json.dumps(block.input)

@@ -21,6 +21,7 @@ from lingua_pddl.errors import (
     BackendTimeoutError,
     BackendUnavailableError,
     InterpretationError,
+    ModelNotFoundError,
     RateLimitError,
 )
 from lingua_pddl.goals.spec import GoalSpec, GoalStatus
@@ -162,6 +163,33 @@ def get_backend(name: str, **options: Any) -> GoalBackend:
         raise BackendUnavailableError(f"unknown backend {name!r}",
                                       install=f"use one of: rules, auto, {', '.join(BACKENDS)}")
     return factory(**{k: v for k, v in options.items() if v is not None})
+
+
+def sdk_error(sdk: Any, error: Exception, where: str, *, model: str, key_env: str,
+              unreachable_fix: str) -> Exception:
+    """Our error for a failure of an official Stainless-generated client (openai, anthropic).
+
+    Both clients raise the same families: not found, rate limit, timeout, authentication,
+    connection, other HTTP status. Timeouts, rate limits and 5xx are retried by the caller.
+    """
+    message = getattr(error, "message", str(error))
+    if isinstance(error, sdk.NotFoundError):
+        return ModelNotFoundError(f"model {model!r} not found at {where}: {message}",
+                                  install="check --model, or load the model on the server")
+    if isinstance(error, sdk.RateLimitError):
+        return RateLimitError(f"{where} is rate limiting: {message}")
+    if isinstance(error, sdk.APITimeoutError):  # a subclass of APIConnectionError: first
+        return BackendTimeoutError(f"{where} did not answer in time")
+    if isinstance(error, sdk.AuthenticationError):
+        return BackendUnavailableError(f"{where} refused the API key: {message}",
+                                       install=f"set {key_env}")
+    if isinstance(error, sdk.APIConnectionError):
+        return BackendUnavailableError(f"cannot reach {where}", install=unreachable_fix)
+    status = getattr(error, "status_code", 0)
+    if status >= 500:
+        return BackendError(f"{where} failed with HTTP {status}")
+    return BackendUnavailableError(f"{where} refused the request: HTTP {status} {message}",
+                                   install="check the server and the request")
 
 
 def import_client(module: str, extra: str) -> Any:

@@ -10,14 +10,7 @@ from __future__ import annotations
 import os
 from typing import Any
 
-from lingua_pddl.errors import (
-    BackendError,
-    BackendTimeoutError,
-    BackendUnavailableError,
-    ModelNotFoundError,
-    RateLimitError,
-)
-from lingua_pddl.goals.backend import Message, import_client
+from lingua_pddl.goals.backend import Message, import_client, sdk_error
 
 DEFAULT_MODEL = "gpt-4o-mini"
 
@@ -46,24 +39,7 @@ class OpenAIGoalBackend:
                 model=self.model, messages=messages, temperature=0,
                 response_format={"type": "json_schema",
                                  "json_schema": {"name": "goal_spec", "schema": schema}})
-        except openai.NotFoundError as e:
-            raise ModelNotFoundError(f"model {self.model!r} not found at {where}: {e.message}",
-                                     install="check --model, or load the model on the server"
-                                     ) from None
-        except openai.RateLimitError as e:
-            raise RateLimitError(f"{where} is rate limiting: {e.message}") from None
-        except openai.APITimeoutError:
-            raise BackendTimeoutError(f"{where} did not answer in time") from None
-        except openai.AuthenticationError as e:
-            raise BackendUnavailableError(f"{where} refused the API key: {e.message}",
-                                          install="set OPENAI_API_KEY") from None
-        except openai.APIConnectionError:
-            raise BackendUnavailableError(f"cannot reach {where}",
-                                          install="start the server or check --base-url"
-                                          ) from None
-        except openai.APIStatusError as e:
-            if e.status_code >= 500:
-                raise BackendError(f"{where} failed with HTTP {e.status_code}") from None
-            raise BackendUnavailableError(f"{where} refused the request: HTTP {e.status_code} "
-                                          f"{e.message}", install="check the server") from None
+        except openai.APIError as e:
+            raise sdk_error(openai, e, where, model=self.model, key_env="OPENAI_API_KEY",
+                            unreachable_fix="start the server or check --base-url") from None
         return response.choices[0].message.content or ""
