@@ -11,6 +11,9 @@ Examples (executed by the tests):
   lingua-plan export --domain humanoid --goal "holding(bottle)" --out /tmp/humanoid-pddl
   lingua-plan check --domain humanoid
   lingua-plan domains
+
+ROS 2 (with lingua-pddl[ros]): 'ros demo' in one terminal, then in another
+  ros send "go to the table and pick up the bottle" --json
 """
 
 from __future__ import annotations
@@ -140,6 +143,12 @@ def _build_parser() -> argparse.ArgumentParser:
     chat.add_argument("--json", action="store_true", help="one JSON object per input line")
 
     sub.add_parser("domains", help="list the bundled domains")
+
+    from lingua_pddl.ros.commands import add_arguments
+
+    ros = sub.add_parser("ros", help="ROS 2: planning node, executor, mock robot, demo, send "
+                         "(needs lingua-pddl[ros])")
+    add_arguments(ros, _Parser, backend_args)
     return parser
 
 
@@ -241,18 +250,19 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     return code
 
 
-def _fail_spec(items: list[str], domain: Any) -> dict[str, int]:
+def capability_counts(items: list[str], domain: Any, option: str = "--fail") -> dict[str, int]:
+    """Read `CAPABILITY[:N]` options (N defaults to 1), checking the capability exists."""
     out: dict[str, int] = {}
     for item in items:
         name, _, count = item.partition(":")
         if domain.capability(name) is None:
             names = ", ".join(c.name for c in domain.capabilities)
-            raise CapabilityError(f"--fail {item}: no capability {name!r}",
+            raise CapabilityError(f"{option} {item}: no capability {name!r}",
                                   fix=f"use one of: {names}")
         try:
             out[name] = int(count) if count else 1
         except ValueError:
-            raise CapabilityError(f"--fail {item}: {count!r} is not a count",
+            raise CapabilityError(f"{option} {item}: {count!r} is not a count",
                                   fix="write CAPABILITY:N") from None
     return out
 
@@ -268,7 +278,7 @@ def _execute(args: argparse.Namespace, outcome: Any) -> Any:
 
     task = outcome.task
     domain = task.full_domain or task.domain
-    fails = _fail_spec(args.fail, domain)
+    fails = capability_counts(args.fail, domain)
     if args.fallback and domain.capability(args.fallback) is None:
         raise CapabilityError(f"--fallback: no capability {args.fallback!r}",
                               fix="name a capability of the domain")
@@ -717,6 +727,12 @@ def _carry_over(domain: Any, context: Any, outcome: Any) -> None:
         context.previous_location = before
 
 
+def _cmd_ros(args: argparse.Namespace) -> int:
+    from lingua_pddl.ros.commands import run_command
+
+    return run_command(args)
+
+
 _COMMANDS = {
     "plan": _cmd_plan,
     "chat": _cmd_chat,
@@ -725,6 +741,7 @@ _COMMANDS = {
     "validate": _cmd_validate,
     "check": _cmd_check,
     "domains": _cmd_domains,
+    "ros": _cmd_ros,
 }
 
 

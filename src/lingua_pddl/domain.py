@@ -185,14 +185,89 @@ class Param(_Frozen):
         return f"{opening}{low}, {high}{closing}"
 
 
+def _pairs(value: Any) -> Any:
+    if isinstance(value, Mapping):
+        return tuple((str(k), str(v)) for k, v in value.items())
+    return value
+
+
+# A mapping kept as pairs in declaration order, so that a frozen domain stays hashable.
+Pairs = Annotated[tuple[tuple[str, str], ...], BeforeValidator(_pairs)]
+
+
+class FieldMap(_Frozen):
+    """Where one argument goes in a goal or request: a field path, and optional enum codes.
+
+    `codes` maps argument values to the integers an enum-like field expects (`{left: 0,
+    right: 1}`, waypoint ids); without codes the value is written as it is.
+    """
+
+    arg: str
+    field: str
+    codes: tuple[tuple[str, int], ...] = ()
+
+    def code_of(self, value: object) -> int | None:
+        """The code for `value`, or None when it has none."""
+        return next((c for v, c in self.codes if v == str(value)), None)
+
+    def value_of(self, code: int) -> str | None:
+        """The value whose code is `code`, or None."""
+        return next((v for v, c in self.codes if c == code), None)
+
+
+def _field_maps(value: Any) -> Any:
+    if not isinstance(value, Mapping):
+        return value
+    out = []
+    for arg, target in value.items():
+        if isinstance(target, Mapping):
+            codes = target.get("codes") or {}
+            out.append({"arg": str(arg), "field": target.get("field", ""),
+                        "codes": tuple(codes.items()) if isinstance(codes, Mapping) else codes})
+        else:
+            out.append({"arg": str(arg), "field": target})
+    return tuple(out)
+
+# Keys of `Invocation.result`: where the robot's answer says success, the facts it saw, an error.
+RESULT_KEYS = ("success", "facts", "error")
+# A `goal` key that sends every robot argument as one JSON object in a string field.
+ALL_ARGS = "*"
+
+
 class Invocation(_Frozen):
-    """How the robot runs a capability: a ROS 2 action or service, or a Python callable."""
+    """How the robot runs a capability: a ROS 2 action or service, or a Python callable.
+
+    For ROS 2, `interface` is the type (`nav2_msgs/action/NavigateToPose`, `std_srvs/srv/Trigger`),
+    `goal` maps step arguments to goal or request fields (dotted paths, or `{field: path, codes:
+    {value: int}}` for enum-like integer fields; `"*"` puts every robot argument as JSON in one
+    string field), `result` maps `success`, `facts` and `error` to result
+    or response fields, and `feedback` names the feedback field reported as progress.
+    """
 
     ros_action: str | None = None
     ros_service: str | None = None
     interface: str | None = None  # e.g. "nav2_msgs/action/NavigateToPose"
+    goal: Annotated[tuple[FieldMap, ...], BeforeValidator(_field_maps)] = ()
+    result: Pairs = ()  # (success|facts|error, field path)
+    feedback: str | None = None
     python: str | None = None  # "package.module:function"
     timeout: float | None = Field(default=None, gt=0)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _aliases(cls, data: Any) -> Any:
+        if isinstance(data, dict):  # services speak of requests and responses
+            data = dict(data)
+            if "request" in data:
+                data["goal"] = data.pop("request")
+            if "response" in data:
+                data["result"] = data.pop("response")
+        return data
+
+    @property
+    def ros_target(self) -> str | None:
+        """The action or service name, whichever is declared."""
+        return self.ros_action or self.ros_service
 
 
 def _split_conditions(items: Iterable[Any], field: str, cap: str) -> tuple[
@@ -343,6 +418,7 @@ class Domain(_Frozen):
             return data
         data = dict(data)
         data.pop("world", None)
+        data.pop("codes", None)  # a place for YAML anchors of enum codes (see humanoid.yaml)
         types = data.get("types")
         if isinstance(types, Mapping):  # {location: object, item: object}
             data["types"] = named_entries(types, "parent")
@@ -582,6 +658,8 @@ def _check_capability(domain: Domain, cap: Capability, predicates: Mapping[str, 
                 raise CapabilityError(f"{where} field 'preconditions': {eq} names {side!r}, "
                                       "which is neither a parameter nor a constant",
                                       fix="compare parameters or constants")
+    if cap.invoke is not None:
+        _check_invocation(cap, params)
     if domain.from_pddl:
         return
     used = cap.used_names()
@@ -595,6 +673,58 @@ def _check_capability(domain: Domain, cap: Capability, predicates: Mapping[str, 
             raise CapabilityError(f"{where} parameter {p.name!r} has no default and no fact "
                                   "mentions it, so nothing can choose its value",
                                   fix="give it a default, or use it in an effect")
+
+
+def _check_invocation(cap: Capability, params: Mapping[str, Param]) -> None:
+    inv = cap.invoke
+    assert inv is not None
+    where = f"capability {cap.name!r} field 'invoke'"
+    if inv.ros_action and inv.ros_service:
+        raise CapabilityError(f"{where}: both ros_action and ros_service are given",
+                              fix="a capability is one action or one service")
+    if inv.interface is not None:
+        parts = inv.interface.split("/")
+        kind = "action" if inv.ros_action else "srv" if inv.ros_service else None
+        if len(parts) != 3 or not all(parts) or parts[1] not in ("action", "srv"):
+            raise CapabilityError(f"{where}: interface {inv.interface!r} is not a ROS 2 type "
+                                  "name", fix="write package/action/Name or package/srv/Name")
+        if kind is None:
+            raise CapabilityError(f"{where}: an interface without ros_action or ros_service",
+                                  fix="name the action or service the interface belongs to")
+        if parts[1] != kind:
+            what = "an action" if kind == "action" else "a service"
+            raise CapabilityError(f"{where}: interface {inv.interface!r} is not {what} type",
+                                  fix=f"use a package/{kind}/Name type")
+    if (inv.goal or inv.result or inv.feedback) and inv.interface is None:
+        raise CapabilityError(f"{where}: goal/result fields without an interface type",
+                              fix="add interface: package/action/Name")
+    robot = {p.name for p in params.values() if not p.planning_only}
+    for entry in inv.goal:
+        arg, path = entry.arg, entry.field
+        if entry.codes and arg == ALL_ARGS:
+            raise CapabilityError(f"{where} goal: '*' cannot have codes",
+                                  fix="give codes to single arguments")
+        param = params.get(arg)
+        if param is not None and param.choices is not None and entry.codes:
+            missing = [str(c) for c in param.choices if entry.code_of(c) is None]
+            if missing:
+                raise CapabilityError(f"{where} goal {arg}: no code for {', '.join(missing)}",
+                                      fix="give every choice a code")
+        if arg != ALL_ARGS and arg not in robot:
+            raise CapabilityError(f"{where} goal: {arg!r} is not a parameter sent to the robot"
+                                  f"{_suggest(arg, robot)}",
+                                  fix=f"map parameters ({', '.join(sorted(robot)) or 'none'}) "
+                                  f"or {ALL_ARGS!r} to fields")
+        if not path or any(not part.isidentifier() for part in path.split(".")):
+            raise CapabilityError(f"{where} goal: {path!r} is not a field path",
+                                  fix="write field or field.subfield")
+    for key, path in inv.result:
+        if key not in RESULT_KEYS:
+            raise CapabilityError(f"{where} result: unknown key {key!r}",
+                                  fix=f"use {', '.join(RESULT_KEYS)}")
+        if not path or any(not part.isidentifier() for part in path.split(".")):
+            raise CapabilityError(f"{where} result: {path!r} is not a field path",
+                                  fix="write field or field.subfield")
 
 
 def first_error_message(error: ValueError) -> str:

@@ -83,7 +83,7 @@ def parse_domain_data(data: dict[str, Any], source: str) -> DomainBundle:
         CapabilityError: naming the file, the item, the field and the fix.
     """
     try:
-        domain = build_domain(**{k: v for k, v in data.items() if k != "world"})
+        domain = build_domain(**{k: v for k, v in data.items() if k not in ("world", "codes")})
     except CapabilityError as e:
         raise e.with_source(source) from None
     world = None
