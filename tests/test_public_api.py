@@ -22,13 +22,32 @@ def test_the_default_path_does_not_import_unified_planning():
     assert proc.stderr.strip().splitlines()[-1] == "False False"
 
 
+def test_the_core_never_imports_rclpy():
+    code = ("import sys, lingua_pddl.cli as c; "
+            "c.main(['plan', 'go to the table', '--domain', 'humanoid', '--json']); "
+            "print('rclpy' in sys.modules, file=sys.stderr)")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr.strip().splitlines()[-1] == "False"
+
+
+def test_ros_commands_without_rclpy_say_how_to_install_it():
+    code = ("import sys; sys.modules['rclpy'] = None; import lingua_pddl.cli as c; "
+            "sys.exit(c.main(['ros', 'send', 'go to the table']))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert proc.returncode == 3
+    assert proc.stderr.strip() == ("error: ROS 2 is not installed (rclpy: import of rclpy "
+                                   "halted; None in sys.modules) (pip install "
+                                   "'lingua-pddl[ros]')")
+
+
 def test_library_modules_never_print():
     import pathlib
 
     src = pathlib.Path(importlib.util.find_spec("lingua_pddl").origin).parent
     for path in src.rglob("*.py"):
-        if path.name == "cli.py":
-            continue
+        if path.name == "cli.py" or path.relative_to(src).as_posix() == "ros/commands.py":
+            continue  # the command line (and its `ros` part) prints
         text = path.read_text()
         assert "print(" not in text, path
         assert "sys.exit" not in text, path

@@ -75,20 +75,57 @@ def get_field(message: Any, path: str, where: str) -> Any:
     return getattr(node, last)
 
 
+_INT_BITS = {"int8": 8, "int16": 16, "int32": 32, "int64": 64, "octet": 8, "char": 8}
+
+
+def _converted(kind: str, value: Any) -> Any:
+    """`value` as the field type wants it; ValueError (with the reason) when it does not fit.
+
+    The generated setters check types only when ROS_PYTHON_CHECK_FIELDS is set, so this is
+    what stops a wrong value from going out silently truncated or garbled.
+    """
+    if kind == "boolean":
+        if not isinstance(value, bool):
+            raise ValueError("not a bool")
+        return value
+    if kind == "string":
+        if not isinstance(value, str):
+            raise ValueError("not a string")
+        return value
+    if kind in ("float", "double"):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ValueError("not a number")
+        if value != value or value in (float("inf"), float("-inf")):
+            raise ValueError("not finite")
+        return float(value)
+    unsigned = kind.startswith("uint") or kind in ("octet", "char")
+    bits = _INT_BITS.get(kind.removeprefix("u"))
+    if bits is not None:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ValueError("not an integer")
+        low, high = (0, 2 ** bits - 1) if unsigned else (-(2 ** (bits - 1)), 2 ** (bits - 1) - 1)
+        if not low <= value <= high:
+            raise ValueError(f"out of range [{low}, {high}]")
+        return bytes([value]) if kind == "octet" else value
+    if kind.startswith("sequence<string"):
+        if not isinstance(value, (list, tuple)) or not all(isinstance(v, str) for v in value):
+            raise ValueError("not a list of strings")
+        return list(value)
+    raise ValueError(f"fields of type {kind} are not supported")
+
+
 def set_field(message: Any, path: str, value: Any, where: str) -> None:
-    """Set the field at a dotted path, converting a value to the field's type.
+    """Set the field at a dotted path, checking the value against the field's type and range.
 
     Raises:
         CapabilityError: when the value does not fit the field (type or range).
     """
     node, last = _walk(message, path, where)
     kind = str(node.get_fields_and_field_types()[last])
-    if kind in ("float", "double") and isinstance(value, int) and not isinstance(value, bool):
-        value = float(value)
     try:
-        setattr(node, last, value)
+        setattr(node, last, _converted(kind, value))
     except (AssertionError, TypeError, ValueError) as e:
-        detail = str(e).splitlines()[0] if str(e) else f"{value!r} does not fit"
+        detail = str(e).splitlines()[0] if str(e) else "does not fit"
         raise CapabilityError(f"{where}: field {path} ({kind}) cannot hold {value!r}: {detail}",
                               fix="map the argument to a field of its type") from None
 

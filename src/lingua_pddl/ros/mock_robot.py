@@ -14,7 +14,6 @@ from __future__ import annotations
 import functools
 import json
 import logging
-import sys
 import threading
 import time
 from collections.abc import Mapping
@@ -41,8 +40,8 @@ def make_mock_robot(domain: Domain, world: World, *, namespace: str = "",
                     node_name: str = "mock_robot", duration: float = 0.3,
                     durations: Mapping[str, float] | None = None,
                     fail_first: Mapping[str, int] | None = None,
-                    down: frozenset[str] = frozenset()) -> Any:
-    """Build the mock robot node (rclpy must be initialised)."""
+                    down: frozenset[str] = frozenset(), context: Any = None) -> Any:
+    """Build the mock robot node (rclpy must be initialised, or `context` given)."""
     from rclpy.node import Node
 
     class MockRobot(CapabilityMixin, Node):
@@ -50,7 +49,7 @@ def make_mock_robot(domain: Domain, world: World, *, namespace: str = "",
             from rclpy.action.server import ActionServer, CancelResponse, GoalResponse
             from rclpy.callback_groups import ReentrantCallbackGroup
 
-            super().__init__(node_name, namespace=namespace)
+            super().__init__(node_name, namespace=namespace, context=context)
             self.domain = domain
             self.objects = world_objects(domain, world)
             self.state = frozenset(world.facts)
@@ -82,9 +81,9 @@ def make_mock_robot(domain: Domain, world: World, *, namespace: str = "",
                                       facts=lambda: [str(a) for a in sorted(self.state)])
 
         def _say(self, text: str) -> None:
-            # What the robot does goes to stderr, one line each, so that a person (or a test
-            # reading the process output) sees it.
-            print(f"[{self.get_fully_qualified_name()}] {text}", file=sys.stderr, flush=True)
+            # What the robot does goes to the ROS log (stderr), one line each, so that a person
+            # (or a test reading the process output) sees it.
+            self.get_logger().info(text)
 
         def _begin(self, cap: Capability, message: Any) -> tuple[Step, dict[str, str]]:
             args = read_goal(cap, message)
