@@ -708,11 +708,11 @@ def _cmd_chat(args: argparse.Namespace) -> int:
         code = _exit_code(outcome, quiet=args.json)
         if code != ExitCode.OK:
             worst = max(worst, code)
-        _carry_over(domain, context, outcome)
+        carry_over(domain, context, outcome)
     return worst
 
 
-def _carry_over(domain: Any, context: Any, outcome: Any) -> None:
+def carry_over(domain: Any, context: Any, outcome: Any) -> None:
     """After a planned turn: the simulated world, and where the robot stood before it moved."""
     from lingua_pddl.goals.rules import RulesInterpreter
 

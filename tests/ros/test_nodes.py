@@ -71,6 +71,11 @@ def test_send_plans_dispatches_and_the_world_follows(nodes, client):
     assert "execution: completed" in done.stdout
     assert "stabilize_robot" not in done.stdout  # already balanced, as the world now says
     wait_for(lambda: "item_at(bottle,shelf)" in world_facts(client), what="the world update")
+    # The planning node keeps the conversation, as chat does: "back" is where the last
+    # instruction started.
+    done = nodes.send("go back", "--json")
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["steps"][0]["args"]["location_name"] == "table"
 
 
 def test_a_restarted_planning_node_gets_the_capabilities_and_facts_again(nodes, client):

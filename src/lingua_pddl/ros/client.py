@@ -21,7 +21,6 @@ from lingua_pddl.ros.protocol import (
     GET_WORLD,
     PLAN,
     SCHEMA,
-    STATUS_HISTORY,
     STATUS_TOPIC,
     CancelRequest,
     Message,
@@ -39,18 +38,17 @@ class PlannerClient:
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.node import Node
-        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
         from std_msgs.msg import String
         from test_msgs.srv import BasicTypes
+
+        from lingua_pddl.ros.qos import status
 
         self.context = rclpy.Context()
         rclpy.init(context=self.context)
         self.node = Node(f"lingua_client_{os.getpid()}", namespace=namespace,
                          context=self.context)
         self.statuses: queue.Queue[StatusMessage] = queue.Queue()
-        qos = QoSProfile(depth=STATUS_HISTORY, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                         reliability=ReliabilityPolicy.RELIABLE)
-        self.node.create_subscription(String, STATUS_TOPIC, self._on_status, qos)
+        self.node.create_subscription(String, STATUS_TOPIC, self._on_status, status())
         self.clients: dict[str, Any] = {name: self.node.create_client(BasicTypes, name)
                         for name in (PLAN, GET_WORLD, CANCEL)}
         self.executor = SingleThreadedExecutor(context=self.context)

@@ -148,32 +148,34 @@ class RosExecutor:
             time.sleep(POLL)
         return "done"
 
-    def _ready(self, is_ready: Callable[[], bool], deadline: float,
-               cancel: threading.Event) -> bool:
+    def _connect(self, cap: Capability, args: dict[str, Any], server: str,
+                 is_ready: Callable[[], bool], make: Callable[[], Any], deadline: float,
+                 cancel: threading.Event) -> Any:
+        """The filled goal or request once the server answers; else the failed outcome."""
         limit = min(deadline, time.monotonic() + self.connect_timeout)
         while not is_ready():
-            if cancel.is_set() or time.monotonic() >= limit:
-                return False
+            if cancel.is_set():
+                return StepOutcome(success=False, cancelled=True, error="cancelled")
+            if time.monotonic() >= limit:
+                return StepOutcome(success=False, error=f"{server} is not available (no answer "
+                                   f"within {self.connect_timeout:g} s; is the robot node "
+                                   "running?)")
             time.sleep(POLL * 5)
-        return True
+        try:
+            return fill_goal(cap, args, make())
+        except CapabilityError as e:
+            return StepOutcome(success=False, error=str(e))
 
     def _run_action(self, cap: Capability, args: dict[str, Any], client: Any, cls: Any,
                     deadline: float, cancel: threading.Event,
                     progress: Callable[[str], None]) -> StepOutcome:
         inv = cap.invoke
-        assert inv is not None
-        target = self.node.resolve_topic_name(inv.ros_action) if hasattr(
-            self.node, "resolve_topic_name") else inv.ros_action
-        if not self._ready(client.server_is_ready, deadline, cancel):
-            if cancel.is_set():
-                return StepOutcome(success=False, cancelled=True, error="cancelled")
-            return StepOutcome(success=False, error=f"action server {target} is not available "
-                               f"(no answer within {self.connect_timeout:g} s; is the robot "
-                               "node running?)")
-        try:
-            goal = fill_goal(cap, args, cls.Goal())
-        except CapabilityError as e:
-            return StepOutcome(success=False, error=str(e))
+        assert inv is not None and inv.ros_action is not None
+        target = self.node.resolve_topic_name(inv.ros_action)
+        goal = self._connect(cap, args, f"action server {target}", client.server_is_ready,
+                             cls.Goal, deadline, cancel)
+        if isinstance(goal, StepOutcome):
+            return goal
 
         def on_feedback(message: Any) -> None:
             if inv.feedback:
@@ -227,19 +229,12 @@ class RosExecutor:
     def _run_service(self, cap: Capability, args: dict[str, Any], client: Any, cls: Any,
                      deadline: float, cancel: threading.Event) -> StepOutcome:
         inv = cap.invoke
-        assert inv is not None
-        target = self.node.resolve_service_name(inv.ros_service) if hasattr(
-            self.node, "resolve_service_name") else inv.ros_service
-        if not self._ready(client.service_is_ready, deadline, cancel):
-            if cancel.is_set():
-                return StepOutcome(success=False, cancelled=True, error="cancelled")
-            return StepOutcome(success=False, error=f"service {target} is not available (no "
-                               f"answer within {self.connect_timeout:g} s; is the robot node "
-                               "running?)")
-        try:
-            request = fill_goal(cap, args, cls.Request())
-        except CapabilityError as e:
-            return StepOutcome(success=False, error=str(e))
+        assert inv is not None and inv.ros_service is not None
+        target = self.node.resolve_service_name(inv.ros_service)
+        request = self._connect(cap, args, f"service {target}", client.service_is_ready,
+                                cls.Request, deadline, cancel)
+        if isinstance(request, StepOutcome):
+            return request
         future = client.call_async(request)
         state = self._wait(future, deadline, cancel)
         if state != "done":

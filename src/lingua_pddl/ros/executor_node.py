@@ -28,7 +28,6 @@ from lingua_pddl.ros.protocol import (
     CANCEL,
     CAPABILITIES_TOPIC,
     PLAN_TOPIC,
-    STATUS_HISTORY,
     STATUS_TOPIC,
     CancelRequest,
     CapabilitiesMessage,
@@ -93,15 +92,12 @@ def make_executor_node(*, namespace: str = "", node_name: str = "lingua_executor
     """Build the executor node (rclpy must be initialised)."""
     from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
     from rclpy.node import Node
-    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
     from std_msgs.msg import String
     from test_msgs.srv import BasicTypes
 
-    latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                         reliability=ReliabilityPolicy.RELIABLE)
-    status_qos = QoSProfile(depth=STATUS_HISTORY, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                            reliability=ReliabilityPolicy.RELIABLE)
-    reliable = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+    from lingua_pddl.ros import qos
+
+    latched, status_qos, reliable = qos.latched(), qos.status(), qos.reliable()
 
     class ExecutorNode(Node):
         def __init__(self) -> None:

@@ -63,9 +63,10 @@ class CapabilityMixin:
             facts: returns the node's current facts of those predicates.
             period: seconds between checks that the declaration is current.
         """
-        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
         from std_msgs.msg import String
         from test_msgs.srv import BasicTypes
+
+        from lingua_pddl.ros.qos import latched
 
         node: Any = self
         self._lingua_caps = absolute_targets(node, capabilities)
@@ -77,10 +78,8 @@ class CapabilityMixin:
         self._lingua_register = node.create_client(BasicTypes, REGISTER)
         self._lingua_set_facts = node.create_client(BasicTypes, SET_FACTS)
         self._lingua_unregister = node.create_client(BasicTypes, UNREGISTER)
-        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                             reliability=ReliabilityPolicy.RELIABLE)
         self._lingua_sub = node.create_subscription(String, CAPABILITIES_TOPIC,
-                                                    self._lingua_on_capabilities, latched)
+                                                    self._lingua_on_capabilities, latched())
         self._lingua_timer = node.create_timer(period, self._lingua_tick)
 
     def _lingua_name(self) -> str:

@@ -20,6 +20,7 @@ from typing import Any
 from lingua_pddl.domain import Domain
 from lingua_pddl.errors import CapabilityError, LinguaPddlError
 from lingua_pddl.facts import parse_literal
+from lingua_pddl.goals.context import DialogueContext
 from lingua_pddl.ros.protocol import (
     CAPABILITIES_TOPIC,
     GET_WORLD,
@@ -27,7 +28,6 @@ from lingua_pddl.ros.protocol import (
     PLAN_TOPIC,
     REGISTER,
     SET_FACTS,
-    STATUS_HISTORY,
     STATUS_TOPIC,
     UNREGISTER,
     FactsRequest,
@@ -48,10 +48,14 @@ logger = logging.getLogger(__name__)
 
 
 def plan_request(state: PlannerState, request: PlanRequest, *, backend: str, planner: str,
-                 timeout: float, backend_options: Mapping[str, object] | None = None
-                 ) -> tuple[dict[str, Any], Any]:
-    """Plan for a request on the current snapshot: (the CLI's JSON object, the outcome)."""
-    from lingua_pddl.cli import OPTIMAL_FIRST, instruction_json
+                 timeout: float, backend_options: Mapping[str, object] | None = None,
+                 context: DialogueContext | None = None) -> tuple[dict[str, Any], Any]:
+    """Plan for a request on the current snapshot: (the CLI's JSON object, the outcome).
+
+    With a dialogue `context`, text requests carry over what `chat` carries over: mentions
+    ("it", "the cup" just named) and where the robot stood before it moved ("go back").
+    """
+    from lingua_pddl.cli import OPTIMAL_FIRST, carry_over, instruction_json
     from lingua_pddl.goals.spec import GoalSpec, GoalStatus
     from lingua_pddl.pipeline import InstructionResult, find_plan, plan_from_text
     from lingua_pddl.task import make_task
@@ -59,11 +63,15 @@ def plan_request(state: PlannerState, request: PlanRequest, *, backend: str, pla
     domain, world = state.snapshot()
     tags = tuple(request.tags)
     if request.text:
-        outcome = plan_from_text(request.text, domain, world, tags=tags, planner=planner,
-                                 optimal=request.optimal, timeout=timeout,
+        if context is not None:
+            context.world = world  # what the robots report now, not what the last plan said
+        outcome = plan_from_text(request.text, domain, world, context=context, tags=tags,
+                                 planner=planner, optimal=request.optimal, timeout=timeout,
                                  optimal_first=OPTIMAL_FIRST,
                                  backend=request.backend or backend,
                                  backend_options=backend_options)
+        if context is not None:
+            carry_over(domain, context, outcome)
     elif request.goals:
         stages = tuple(tuple(parse_literal(f) for f in stage) for stage in request.goals)
         task = make_task(domain, world, stages, tags=tags)
@@ -95,15 +103,12 @@ def make_planning_node(domain: Domain, world: World, *, namespace: str = "",
     """
     from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
     from rclpy.node import Node
-    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
     from std_msgs.msg import String
     from test_msgs.srv import BasicTypes
 
-    latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                         reliability=ReliabilityPolicy.RELIABLE)
-    status_qos = QoSProfile(depth=STATUS_HISTORY, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                            reliability=ReliabilityPolicy.RELIABLE)
-    reliable = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+    from lingua_pddl.ros import qos
+
+    latched, status_qos, reliable = qos.latched(), qos.status(), qos.reliable()
 
     class PlanningNode(Node):
         def __init__(self) -> None:
@@ -113,6 +118,8 @@ def make_planning_node(domain: Domain, world: World, *, namespace: str = "",
             self.running: str | None = None  # the plan sent to the executor and not finished
             self.sent: set[str] = set()
             self.lock = threading.Lock()
+            self.conversation = DialogueContext(world=world)  # one per robot
+            self.dialogue = threading.Lock()  # text requests read and update it in turn
             fast = MutuallyExclusiveCallbackGroup()
             slow = ReentrantCallbackGroup()
             self.plan_pub = self.create_publisher(String, PLAN_TOPIC, reliable)
@@ -182,8 +189,11 @@ def make_planning_node(domain: Domain, world: World, *, namespace: str = "",
                 if request.execute and self.running is not None:
                     raise CapabilityError(f"plan {self.running} is still running",
                                           fix="wait for it, or cancel it (lingua/cancel)")
-            obj, outcome = plan_request(self.state, request, backend=backend, planner=planner,
-                                        timeout=timeout, backend_options=backend_options)
+            with self.dialogue:
+                obj, outcome = plan_request(self.state, request, backend=backend,
+                                            planner=planner, timeout=timeout,
+                                            backend_options=backend_options,
+                                            context=self.conversation)
             data: dict[str, Any] = {"result": obj, "plan_id": None,
                                     "session": self.state.session}
             if obj["status"] != "planned" or not request.execute:
