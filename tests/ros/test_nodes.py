@@ -128,6 +128,9 @@ def test_cancel_in_the_middle_of_a_step_reaches_the_action_server(nodes, client)
         client.follow(plan_id, lambda e: None, 40)))
     follower.start()
     wait_for(lambda: "executing stabilize_robot()" in nodes.log("robot"), what="the first step")
+    busy = client.call(PLAN, PlanRequest(goals=[["waved"]]), 20)
+    assert not busy.ok and busy.kind == "environment" and f"plan {plan_id} is still running" \
+        in busy.error
     cancelled = client.cancel(plan_id)
     assert cancelled.ok, cancelled.error
     follower.join(30)
@@ -181,6 +184,11 @@ def test_another_node_cannot_take_over_a_capability(nodes, client):
     reply = client.call(REGISTER, takeover, 10)
     assert not reply.ok and "registered by" in reply.error and "update: true" in reply.error
     assert registered(client)() is not None  # unchanged
+    # A goal that names an unknown object is bad input: exit 2, one line, nothing dispatched.
+    done = nodes.send("--goal", "robot_at(moon)")
+    assert done.returncode == 2, done.stderr
+    assert done.stderr.count("\n") == 1 and "moon" in done.stderr
+    assert "executing" not in nodes.log("robot")
 
 
 def test_a_slow_model_does_not_block_registrations_or_facts(nodes, client):

@@ -164,7 +164,7 @@ def _planner(args: argparse.Namespace) -> int:
     rclpy.init()
     node = make_planning_node(domain, world, namespace=args.namespace, backend=args.backend,
                               planner=args.planner, timeout=args.timeout,
-                              backend_options=options)
+                              backend_options=options, repairs=args.repairs)
     return _spin([node])
 
 
@@ -293,7 +293,7 @@ def _send(args: argparse.Namespace) -> int:
         reply = client.call(PLAN, request, max(1.0, deadline - time.monotonic()))
         if not reply.ok:
             print(f"error: {reply.error}", file=sys.stderr)
-            return ExitCode.BAD_INPUT if "plan request" in reply.error else ExitCode.ENVIRONMENT
+            return ExitCode.BAD_INPUT if reply.kind == "bad_input" else ExitCode.ENVIRONMENT
         obj = dict(reply.data["result"])
         obj["plan_id"] = reply.data.get("plan_id")
         if not args.json:

@@ -18,7 +18,7 @@ from collections.abc import Callable, Mapping
 from typing import Any
 
 from lingua_pddl.domain import Domain
-from lingua_pddl.errors import CapabilityError, LinguaPddlError
+from lingua_pddl.errors import BackendUnavailableError, CapabilityError, LinguaPddlError
 from lingua_pddl.facts import parse_literal
 from lingua_pddl.goals.context import DialogueContext
 from lingua_pddl.ros.protocol import (
@@ -49,7 +49,8 @@ logger = logging.getLogger(__name__)
 
 def plan_request(state: PlannerState, request: PlanRequest, *, backend: str, planner: str,
                  timeout: float, backend_options: Mapping[str, object] | None = None,
-                 context: DialogueContext | None = None) -> tuple[dict[str, Any], Any]:
+                 context: DialogueContext | None = None,
+                 repairs: int = 2) -> tuple[dict[str, Any], Any]:
     """Plan for a request on the current snapshot: (the CLI's JSON object, the outcome).
 
     With a dialogue `context`, text requests carry over what `chat` carries over: mentions
@@ -69,7 +70,7 @@ def plan_request(state: PlannerState, request: PlanRequest, *, backend: str, pla
                                  planner=planner, optimal=request.optimal, timeout=timeout,
                                  optimal_first=OPTIMAL_FIRST,
                                  backend=request.backend or backend,
-                                 backend_options=backend_options)
+                                 backend_options=backend_options, repairs=repairs)
         if context is not None:
             carry_over(domain, context, outcome)
     elif request.goals:
@@ -88,7 +89,8 @@ def plan_request(state: PlannerState, request: PlanRequest, *, backend: str, pla
 def make_planning_node(domain: Domain, world: World, *, namespace: str = "",
                        node_name: str = "lingua_planner", backend: str = "rules",
                        planner: str = "auto", timeout: float = 60.0,
-                       backend_options: Mapping[str, object] | None = None) -> Any:
+                       backend_options: Mapping[str, object] | None = None,
+                       repairs: int = 2) -> Any:
     """Build the planning node (rclpy must be initialised).
 
     Args:
@@ -100,6 +102,7 @@ def make_planning_node(domain: Domain, world: World, *, namespace: str = "",
         planner: the planner.
         timeout: planner seconds.
         backend_options: model, host, base_url... for the backend.
+        repairs: repair turns for an invalid model reply.
     """
     from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
     from rclpy.node import Node
@@ -143,7 +146,9 @@ def make_planning_node(domain: Domain, world: World, *, namespace: str = "",
                     reply = Reply(ok=True, data=data)
                 except LinguaPddlError as e:
                     self.get_logger().warning(f"{name}: {e}")
-                    reply = Reply(ok=False, error=str(e), data={"session": self.state.session})
+                    kind = "bad_input" if isinstance(e, CapabilityError) else "environment"
+                    reply = Reply(ok=False, error=str(e), kind=kind,
+                                  data={"session": self.state.session})
                 response.bool_value = reply.ok
                 response.string_value = encode(reply)
                 return response
@@ -187,21 +192,22 @@ def make_planning_node(domain: Domain, world: World, *, namespace: str = "",
                 if self.running is not None and self.plan_pub.get_subscription_count() == 0:
                     self.running = None  # the executor that ran it is gone
                 if request.execute and self.running is not None:
-                    raise CapabilityError(f"plan {self.running} is still running",
-                                          fix="wait for it, or cancel it (lingua/cancel)")
+                    raise BackendUnavailableError(f"plan {self.running} is still running",
+                                                  install="wait for it, or cancel it "
+                                                  "(lingua/cancel)")
             with self.dialogue:
                 obj, outcome = plan_request(self.state, request, backend=backend,
                                             planner=planner, timeout=timeout,
                                             backend_options=backend_options,
-                                            context=self.conversation)
+                                            context=self.conversation, repairs=repairs)
             data: dict[str, Any] = {"result": obj, "plan_id": None,
                                     "session": self.state.session}
             if obj["status"] != "planned" or not request.execute:
                 return data
             if self.plan_pub.get_subscription_count() == 0:
-                raise CapabilityError(f"no executor listens on "
-                                      f"{self.resolve_topic_name(PLAN_TOPIC)}",
-                                      fix="start one: lingua-plan ros executor")
+                raise BackendUnavailableError(f"no executor listens on "
+                                              f"{self.resolve_topic_name(PLAN_TOPIC)}",
+                                              install="start one: lingua-plan ros executor")
             task = outcome.task
             plan_id = next(self.ids)
             message = PlanMessage(plan_id=plan_id, session=self.state.session,

@@ -93,10 +93,15 @@ class CancelRequest(Message):
 
 
 class Reply(Message):
-    """A service reply: ok, a one-line error, and a payload."""
+    """A service reply: ok, a one-line error and its kind, and a payload.
+
+    `kind` is `bad_input` (the request, a capability or a fact is wrong: fix it and send again)
+    or `environment` (a node that is missing or busy: start it, or wait).
+    """
 
     ok: bool
     error: str = ""
+    kind: Literal["", "bad_input", "environment"] = ""
     data: dict[str, Any] = {}
 
 
