@@ -121,7 +121,7 @@ def main() -> int:
     parser.add_argument("--quick", action="store_true", help="a subset that runs in ~2 minutes")
     parser.add_argument("--timeout", type=float, default=None)
     args = parser.parse_args()
-    timeout = args.timeout or (20.0 if args.quick else 120.0)
+    timeout = args.timeout or (20.0 if args.quick else 60.0)
     RESULTS.mkdir(parents=True, exist_ok=True)
     rows: list[tuple[str, str, float, float, int | None, bool]] = []
     with tempfile.TemporaryDirectory(prefix="lingua-bench-") as tmp:
@@ -156,10 +156,35 @@ def main() -> int:
     return 0
 
 
+def target_lines(rows, by) -> list[str]:
+    """The speed targets: lingua-plan / the direct planner, where the direct one is not trivial."""
+    out = ["Targets (ratios measured in this run):", ""]
+    for name, direct, floor in (("lingua-plan (fast-downward)", "Fast Downward driver", 0.5),
+                                ("lingua-plan (pyperplan)", "pyperplan CLI", 0.5)):
+        pairs = [(r[0], r[2] / by[(r[0], direct)][2]) for r in rows
+                 if r[1] == name and not r[5] and (r[0], direct) in by
+                 and not by[(r[0], direct)][5]]
+        big = [(label, x) for label, x in pairs if by[(label, direct)][2] >= floor]
+        small = [x for label, x in pairs if by[(label, direct)][2] < floor]
+        if big:
+            worst = max(big, key=lambda p: p[1])
+            met = sum(x <= 1.1 for _, x in big)
+            out.append(f"- {name} / {direct}, where {direct} takes >= {floor:g} s: "
+                       f"{met}/{len(big)} within 1.1x (median "
+                       f"{sorted(x for _, x in big)[len(big) // 2]:.2f}x, worst {worst[1]:.2f}x "
+                       f"on {worst[0]})")
+        if small:
+            out.append(f"- {name} / {direct}, where {direct} takes < {floor:g} s: median "
+                       f"{sorted(small)[len(small) // 2]:.2f}x over {len(small)} instances "
+                       "(a fixed start-up cost dominates, see below)")
+    return out
+
+
 def write_results(rows, timeout: float, quick: bool) -> None:
     by = {(r[0], r[1]): r for r in rows}
     lines = [f"# Planning ({'quick' if quick else 'full'} run)", "", f"Machine: {machine()}; "
              f"timeout {timeout:g} s per run; every cell is a separate process.", "",
+             *target_lines(rows, by), "",
              "| instance | method | wall (s) | peak (MB) | plan length | ratio to direct |",
              "|---|---|---:|---:|---:|---:|"]
     for label, name, wall, peak, length, timed_out in rows:

@@ -1,13 +1,13 @@
 """Gather benchmarks/results/*.md into benchmarks/RESULTS.md.
 
-Usage: python benchmarks/report.py  (after planning.py, startup.py, interpretation.py)
+Usage: python benchmarks/report.py  (after the other scripts)
 """
 
 from __future__ import annotations
 
 from common import RESULTS, ROOT
 
-ORDER = ["startup.md", "interpretation.md", "planning.md"]
+ORDER = ["startup.md", "interpretation.md", "external.md", "pddl_writing.md", "planning.md"]
 
 
 def main() -> None:

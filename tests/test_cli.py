@@ -423,3 +423,55 @@ def test_confirmation_without_a_terminal_declines(tmp_path, capsys):
                          "--json")
     assert code == 11 and json.loads(out)["execution"]["status"] == "cancelled"
     assert "needs confirmation" in err
+
+
+def _copy_ipc(tmp_path, folder, problem):
+    import shutil
+
+    for name in ("domain.pddl", f"{problem}.pddl"):
+        shutil.copyfile(IPC / folder / name, tmp_path / name)
+    return tmp_path / "domain.pddl", tmp_path / f"{problem}.pddl"
+
+
+@pytest.mark.parametrize("planner", ["pyperplan", "fast-downward"])
+def test_solve_hands_the_files_to_the_planner_and_leaves_nothing_behind(capsys, tmp_path,
+                                                                       planner):
+    domain, prob = _copy_ipc(tmp_path, "gripper", "prob01")
+    code, out, _ = run(capsys, "solve", str(domain), str(prob), "--planner", planner)
+    assert code == 0 and len(read_ipc_plan(out)) >= 11  # 11 is the optimum
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["domain.pddl", "prob01.pddl"]
+    assert _up_validates(domain, prob, read_ipc_plan(out))
+
+
+def test_solve_uses_our_search_when_pyperplans_command_line_fails(capsys, tmp_path,
+                                                                  monkeypatch):
+    import subprocess as sp
+
+    from lingua_pddl.planners import pyperplan_cli
+
+    started = []
+
+    def broken(folder, domain, problem, optimal):
+        started.append(domain)
+        return sp.Popen([sys.executable, "-c", "import sys; sys.exit(3)"],
+                        start_new_session=True, text=True)
+
+    monkeypatch.setattr(pyperplan_cli, "start_cli", broken)
+    domain, prob = _copy_ipc(tmp_path, "blocks", "probBLOCKS-4-0")
+    code, out, _ = run(capsys, "solve", str(domain), str(prob))
+    assert started and code == 0 and len(read_ipc_plan(out)) == 6
+
+
+def test_pyperplans_command_line_is_not_started_for_what_it_cannot_read(tmp_path):
+    from lingua_pddl.planners.pyperplan_cli import can_read
+
+    assert can_read(IPC / "gripper" / "domain.pddl")
+    d = tmp_path / "d.pddl"
+    d.write_text("(define (domain d) (:requirements :strips :negative-preconditions) "
+                 "(:predicates (p) (q)) (:action a :parameters () :precondition (not (p)) "
+                 ":effect (q)))")
+    assert not can_read(d)
+    (tmp_path / "p.pddl").write_text("(define (problem x) (:domain d) (:init) (:goal (q)))")
+    proc = subprocess.run([sys.executable, "-m", "lingua_pddl.cli", "solve", str(d),
+                           str(tmp_path / "p.pddl")], capture_output=True, text=True)
+    assert proc.returncode == 0 and proc.stdout.startswith("(a)")

@@ -543,18 +543,27 @@ def name_map_json(encoded: Any) -> dict[str, Any]:
 
 
 def _cmd_solve(args: argparse.Namespace) -> int:
-    from lingua_pddl.pddl_text import load_pddl_domain, load_pddl_problem
-    from lingua_pddl.pipeline import find_plan
-    from lingua_pddl.planners.base import PlanStatus
-    from lingua_pddl.task import make_task
+    early = _start_early(args)
+    try:
+        from lingua_pddl.pddl_text import load_pddl_domain, load_pddl_problem
+        from lingua_pddl.pipeline import find_plan
+        from lingua_pddl.planners.base import PlanStatus
+        from lingua_pddl.task import make_task
 
-    domain = load_pddl_domain(Path(args.domain_file))
-    world = load_pddl_problem(Path(args.problem_file), domain)
-    if not world.goals:
-        raise CapabilityError("the problem has no goal", source=args.problem_file,
-                              fix="add (:goal ...)")
-    task = make_task(domain, world.model_copy(update={"goals": ()}), world.goals)
-    result = find_plan(task, planner=args.planner, optimal=args.optimal, timeout=args.timeout)
+        domain = load_pddl_domain(Path(args.domain_file))
+        world = load_pddl_problem(Path(args.problem_file), domain)
+        if not world.goals:
+            raise CapabilityError("the problem has no goal", source=args.problem_file,
+                                  fix="add (:goal ...)")
+        task = make_task(domain, world.model_copy(update={"goals": ()}), world.goals)
+        result = _finish_early(early, task, args) if early is not None else None
+        early = None
+    finally:
+        if early is not None:  # bad input: the planner process is not needed any more
+            _stop_early(early)
+    if result is None:
+        result = find_plan(task, planner=args.planner, optimal=args.optimal,
+                           timeout=args.timeout)
     if result.status is PlanStatus.PLANNED:
         lines = [ipc_step(domain, s) for s in result.steps]
         unit = all(c.cost == 1 for c in domain.capabilities)
@@ -574,6 +583,118 @@ def _cmd_solve(args: argparse.Namespace) -> int:
         PlanStatus.UNSOLVED: ExitCode.UNSOLVED_INCOMPLETE,
         PlanStatus.TIMEOUT: ExitCode.OUT_OF_TIME,
     }.get(result.status, ExitCode.ENVIRONMENT)
+
+
+Early = tuple[str, Any, Path, float]  # (planner, process, scratch folder, start time)
+
+
+def _start_early(args: argparse.Namespace) -> Early | None:
+    """Start the planner's own program on the files as given, before our reader loads.
+
+    Fast Downward's driver runs alone (we then wait for it); pyperplan's command line races our
+    in-process search. Reading, checking and validating run beside it, so `solve` costs little
+    more than the planner itself. None when the files cannot be handed over as they are.
+    """
+    import tempfile
+
+    domain, problem = Path(args.domain_file).resolve(), Path(args.problem_file).resolve()
+    if not (domain.is_file() and problem.is_file()):
+        return None
+    if args.planner == "fast-downward":
+        from lingua_pddl.planners.fast_downward import start_driver
+
+        folder = Path(tempfile.mkdtemp(prefix="lingua-fd-"))
+        proc = start_driver(folder, args.optimal, str(domain), str(problem))
+        return "fast-downward", proc, folder, time.monotonic()
+    if args.planner in ("auto", "pyperplan"):
+        import importlib.util
+
+        from lingua_pddl.planners.pyperplan_cli import can_read, start_cli
+
+        if importlib.util.find_spec("pyperplan") is None or not can_read(domain):
+            return None
+        folder = Path(tempfile.mkdtemp(prefix="lingua-pyperplan-"))
+        return "pyperplan", start_cli(folder, domain, problem, args.optimal), folder, \
+            time.monotonic()
+    return None
+
+
+def _stop_early(early: Early) -> None:
+    import os
+    import shutil
+    import signal
+
+    _, proc, folder, _ = early
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGKILL)
+    proc.communicate()
+    shutil.rmtree(folder, ignore_errors=True)
+
+
+def _finish_early(early: Early, task: Any, args: argparse.Namespace) -> Any:
+    """The early planner's plan, decoded and validated like any planner's; None to plan again."""
+    from lingua_pddl.pipeline import PlanResult, decode_actions, plan_cost, validate_task_plan
+    from lingua_pddl.planners.base import PlanStatus
+    from lingua_pddl.task import encode_task
+
+    kind, proc, folder, start = early
+    left = None if args.timeout is None else max(0.1, args.timeout - (time.monotonic() - start))
+    encoded = encode_task(task)
+    try:
+        if kind == "fast-downward":
+            from lingua_pddl.planners.fast_downward import finish_driver
+
+            found = finish_driver(proc, folder, left, args.optimal, start)
+        else:
+            found = _race_pyperplan(proc, folder, encoded, left, args.optimal, start)
+    finally:
+        _stop_early(early)
+    if found is None or found.status in (PlanStatus.UNSOLVABLE, PlanStatus.UNSOLVED):
+        return None  # our own path explains why, in domain terms
+    if found.status is not PlanStatus.PLANNED:
+        return PlanResult(status=found.status, planner=found.planner, reason=found.reason,
+                          seconds=time.monotonic() - start)
+    try:
+        steps = decode_actions(encoded, found)
+    except (KeyError, ValueError, CapabilityError):
+        logger.info("the plan of %s does not decode against our reading; planning again", kind)
+        return None
+    report = validate_task_plan(task, steps)
+    if not report.valid:
+        return PlanResult(status=PlanStatus.ERROR, planner=found.planner, validation=report,
+                          reason=f"the planner returned an invalid plan: {report.message}",
+                          seconds=time.monotonic() - start)
+    return PlanResult(status=PlanStatus.PLANNED, steps=tuple(steps), planner=found.planner,
+                      cost=plan_cost(task.domain, steps), optimal=found.optimal,
+                      validation=report, seconds=time.monotonic() - start)
+
+
+def _race_pyperplan(proc: Any, folder: Path, encoded: Any, timeout: float | None,
+                    optimal: bool, start: float) -> Any:
+    """Pyperplan's command line against our search on our grounding: the first plan wins."""
+    from lingua_pddl.planners.pyperplan import PyperplanPlanner
+    from lingua_pddl.planners.pyperplan_cli import cli_result
+
+    cancel = threading.Event()
+    box: dict[str, Any] = {}
+
+    def ours() -> None:
+        box["result"] = PyperplanPlanner().solve(encoded, optimal=optimal, timeout=timeout,
+                                                 cancel=cancel)
+
+    thread = threading.Thread(target=ours, daemon=True)
+    thread.start()
+    cli_done = False
+    while thread.is_alive():
+        if not cli_done and proc.poll() is not None:
+            cli_done = True
+            found = cli_result(proc, folder, optimal, start)
+            if found is not None:
+                cancel.set()
+                thread.join()
+                return found
+        thread.join(0.005)
+    return box.get("result")
 
 
 def ipc_step(domain: Any, step: Any) -> str:

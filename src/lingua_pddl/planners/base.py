@@ -7,10 +7,12 @@ import enum
 import importlib.util
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 from lingua_pddl.errors import BackendUnavailableError
-from lingua_pddl.task import EncodedTask
+
+if TYPE_CHECKING:  # annotations only: importing this module stays cheap
+    from lingua_pddl.task import EncodedTask
 
 
 class PlanStatus(enum.Enum):

@@ -16,11 +16,13 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from lingua_pddl.errors import BackendUnavailableError
-from lingua_pddl.pddl_text import write_domain_pddl, write_problem_pddl
 from lingua_pddl.planners.base import PlanStatus, SearchResult
-from lingua_pddl.task import EncodedTask
+
+if TYPE_CHECKING:  # `lingua-plan solve` starts the driver before the domain model is loaded
+    from lingua_pddl.task import EncodedTask
 
 logger = logging.getLogger(__name__)
 
@@ -49,16 +51,65 @@ def driver_path() -> Path:
     return driver
 
 
-def driver_command(driver: Path, optimal: bool) -> list[str]:
-    """The driver call (run in the folder of domain.pddl and problem.pddl).
+def driver_command(driver: Path, optimal: bool, domain: str = "domain.pddl",
+                   problem: str = "problem.pddl") -> list[str]:
+    """The driver call (run in a scratch folder: it writes plan.txt and output.sas there).
 
     An alias is a driver option and goes before the input files; a search configuration is a
     component option and goes after them.
     """
     head = [sys.executable, str(driver), "--plan-file", "plan.txt"]
     if optimal:
-        return [*head, "domain.pddl", "problem.pddl", "--search", "astar(lmcut())"]
-    return [*head, "--alias", "lama-first", "domain.pddl", "problem.pddl"]
+        return [*head, domain, problem, "--search", "astar(lmcut())"]
+    return [*head, "--alias", "lama-first", domain, problem]
+
+
+def start_driver(folder: Path, optimal: bool, domain: str = "domain.pddl",
+                 problem: str = "problem.pddl") -> subprocess.Popen[str]:
+    """Start Fast Downward's driver in `folder` (its own process group, so it can be killed).
+
+    Raises:
+        BackendUnavailableError: when up-fast-downward is not installed.
+    """
+    cmd = driver_command(driver_path(), optimal, domain, problem)
+    logger.info("running %s", " ".join(cmd))
+    return subprocess.Popen(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True, start_new_session=True)
+
+
+def finish_driver(proc: subprocess.Popen[str], folder: Path, timeout: float | None,
+                  optimal: bool, start: float) -> SearchResult:
+    """Wait for a driver started by `start_driver` and read its outcome and plan."""
+    name = FastDownwardPlanner.name
+    try:
+        output, _ = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.communicate()
+        return SearchResult(status=PlanStatus.TIMEOUT, planner=name,
+                            reason=f"Fast Downward did not finish in {timeout:g} s")
+    stats = {"total_s": time.monotonic() - start}
+    code = proc.returncode
+    if code in _PLANNED:
+        plans = sorted(folder.glob("plan.txt*"))
+        if not plans:
+            return SearchResult(status=PlanStatus.ERROR, planner=name, stats=stats,
+                                reason="Fast Downward reported success but wrote no plan")
+        text = plans[-1].read_text(encoding="utf-8")
+        return SearchResult(status=PlanStatus.PLANNED, planner=name, stats=stats,
+                            actions=tuple(read_plan(text)), optimal=optimal)
+    if code in _UNSOLVABLE:
+        return SearchResult(status=PlanStatus.UNSOLVABLE, planner=name, stats=stats,
+                            reason="Fast Downward proved the task unsolvable", optimal=optimal)
+    if code in _UNSOLVED:
+        return SearchResult(status=PlanStatus.UNSOLVED, planner=name, stats=stats,
+                            reason="Fast Downward's search gave up without a proof")
+    if code in _TIMEOUT:
+        return SearchResult(status=PlanStatus.TIMEOUT, planner=name, stats=stats,
+                            reason="Fast Downward ran out of time")
+    tail = " | ".join(output.strip().splitlines()[-3:])
+    return SearchResult(status=PlanStatus.ERROR, planner=name, stats=stats,
+                        reason=f"Fast Downward failed with exit code {code}: {tail}")
 
 
 def read_plan(text: str) -> list[tuple[str, tuple[str, ...]]]:
@@ -85,43 +136,12 @@ class FastDownwardPlanner:
         Raises:
             BackendUnavailableError: when up-fast-downward is not installed.
         """
-        driver = driver_path()
+        from lingua_pddl.pddl_text import write_domain_pddl, write_problem_pddl
+
         start = time.monotonic()
         with tempfile.TemporaryDirectory(prefix="lingua-fd-") as tmp:
             folder = Path(tmp)
             (folder / "domain.pddl").write_text(write_domain_pddl(task), encoding="utf-8")
             (folder / "problem.pddl").write_text(write_problem_pddl(task), encoding="utf-8")
-            cmd = driver_command(driver, optimal)
-            logger.info("running %s", " ".join(cmd))
-            proc = subprocess.Popen(cmd, cwd=folder, stdout=subprocess.PIPE,
-                                    stderr=subprocess.STDOUT, text=True, start_new_session=True)
-            try:
-                output, _ = proc.communicate(timeout=timeout)
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
-                proc.communicate()
-                return SearchResult(status=PlanStatus.TIMEOUT, planner=self.name,
-                                    reason=f"Fast Downward did not finish in {timeout:g} s")
-            stats = {"total_s": time.monotonic() - start}
-            code = proc.returncode
-            if code in _PLANNED:
-                plans = sorted(folder.glob("plan.txt*"))
-                if not plans:
-                    return SearchResult(status=PlanStatus.ERROR, planner=self.name, stats=stats,
-                                        reason="Fast Downward reported success but wrote no plan")
-                text = plans[-1].read_text(encoding="utf-8")
-                return SearchResult(status=PlanStatus.PLANNED, planner=self.name, stats=stats,
-                                    actions=tuple(read_plan(text)), optimal=optimal)
-        if code in _UNSOLVABLE:
-            return SearchResult(status=PlanStatus.UNSOLVABLE, planner=self.name, stats=stats,
-                                reason="Fast Downward proved the task unsolvable",
-                                optimal=optimal)
-        if code in _UNSOLVED:
-            return SearchResult(status=PlanStatus.UNSOLVED, planner=self.name, stats=stats,
-                                reason="Fast Downward's search gave up without a proof")
-        if code in _TIMEOUT:
-            return SearchResult(status=PlanStatus.TIMEOUT, planner=self.name, stats=stats,
-                                reason="Fast Downward ran out of time")
-        tail = " | ".join(output.strip().splitlines()[-3:])
-        return SearchResult(status=PlanStatus.ERROR, planner=self.name, stats=stats,
-                            reason=f"Fast Downward failed with exit code {code}: {tail}")
+            proc = start_driver(folder, optimal)
+            return finish_driver(proc, folder, timeout, optimal, start)

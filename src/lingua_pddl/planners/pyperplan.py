@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import heapq
 import itertools
+import threading
 import time
 from collections.abc import Callable
 from typing import Any
@@ -30,14 +31,18 @@ class _Deadline(Exception):
 class _TimedHeuristic:
     """Wraps a pyperplan heuristic; raises _Deadline once the deadline has passed."""
 
-    def __init__(self, heuristic: Callable[[Any], float], deadline: float | None) -> None:
+    def __init__(self, heuristic: Callable[[Any], float], deadline: float | None,
+                 cancel: threading.Event | None = None) -> None:
         self.heuristic = heuristic
         self.deadline = deadline
+        self.cancel = cancel
         self.calls = 0
 
     def __call__(self, node: Any) -> float:
         self.calls += 1
         if self.deadline is not None and time.monotonic() > self.deadline:
+            raise _Deadline
+        if self.cancel is not None and self.cancel.is_set():
             raise _Deadline
         return self.heuristic(node)
 
@@ -56,8 +61,9 @@ class PyperplanPlanner:
     name = "pyperplan"
 
     def solve(self, task: EncodedTask, *, optimal: bool = False,
-              timeout: float | None = None) -> SearchResult:
-        """Search with pyperplan; see the Planner protocol.
+              timeout: float | None = None,
+              cancel: threading.Event | None = None) -> SearchResult:
+        """Search with pyperplan; see the Planner protocol (`cancel` stops it like a timeout).
 
         Raises:
             BackendUnavailableError: when pyperplan is not installed.
@@ -93,10 +99,10 @@ class PyperplanPlanner:
                 from pyperplan.search import astar_search, greedy_best_first_search
 
                 if optimal:
-                    h = _TimedHeuristic(LmCutHeuristic(ptask), deadline)
+                    h = _TimedHeuristic(LmCutHeuristic(ptask), deadline, cancel)
                     ops = astar_search(ptask, h)
                 else:
-                    h = _TimedHeuristic(hFFHeuristic(ptask), deadline)
+                    h = _TimedHeuristic(hFFHeuristic(ptask), deadline, cancel)
                     ops = greedy_best_first_search(ptask, h)
                 stats["evaluations"] = h.calls
                 plan_names = None if ops is None else [op.name for op in ops]
