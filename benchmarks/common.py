@@ -6,6 +6,7 @@ import os
 import platform
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -29,17 +30,22 @@ class Measure:
 
 
 def measure(cmd: list[str], timeout: float, cwd: Path | None = None) -> Measure:
-    """Run `cmd` under /usr/bin/time in its own process; kill it after `timeout` seconds."""
+    """Run `cmd` under /usr/bin/time in its own process group; after `timeout` seconds kill
+    the whole group (the planner too, not just `time`), so nothing keeps running into the
+    next measurement."""
     start = time.perf_counter()
+    proc = subprocess.Popen([TIME, "-f", "@@peak %M", *cmd], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, cwd=cwd, start_new_session=True)
     try:
-        proc = subprocess.run([TIME, "-f", "@@peak %M", *cmd], capture_output=True, text=True,
-                              timeout=timeout, cwd=cwd)
+        out, err = proc.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.communicate()
         return Measure(wall=timeout, peak_mb=float("nan"), code=-1, out="", timed_out=True)
     wall = time.perf_counter() - start
-    peak = re.search(r"@@peak (\d+)", proc.stderr)
+    peak = re.search(r"@@peak (\d+)", err)
     return Measure(wall=wall, peak_mb=int(peak.group(1)) / 1024 if peak else float("nan"),
-                   code=proc.returncode, out=proc.stdout + proc.stderr)
+                   code=proc.returncode, out=out + err)
 
 
 def machine() -> str:

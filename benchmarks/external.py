@@ -142,8 +142,9 @@ def vocabulary_only(path: Path, work: Path) -> Path:
 
 
 def lenient_world(problem: Path, domain: Domain, work: Path, score: Score) -> World:
-    """The problem's world; initial facts our checker refuses (EAI's VirtualHome problems name
-    objects of the wrong type, e.g. facing(floor, computer)) are dropped and counted."""
+    """The problem's world; facts our checker refuses (EAI's VirtualHome problems name objects of
+    the wrong type, e.g. facing(floor, computer)) are dropped and counted. EAI's ground truth
+    comes from its own file, so a dropped goal fact of the problem does not change the score."""
     text = problem.read_text()
     for _ in range(1000):
         copy = work / "lenient.pddl"
@@ -151,7 +152,7 @@ def lenient_world(problem: Path, domain: Domain, work: Path, score: Score) -> Wo
         try:
             return load_pddl_problem(copy, domain)
         except LinguaPddlError as e:
-            m = re.search(r"world fact (\w[\w-]*)\(([^)]*)\)", str(e))
+            m = re.search(r"(?:world fact|goal) (\w[\w-]*)\(([^)]*)\)", str(e))
             if m is None:
                 raise
             args = r"\s+".join(re.escape(a.strip()) for a in m.group(2).split(",") if a.strip())
@@ -209,8 +210,9 @@ def run_row(row: Row, args: argparse.Namespace, work: Path,
     score.f1.append(f1(predicted, wanted))
     same = {(lit.atom, lit.positive) for stage in spec.stages for lit in stage} == \
         {(lit.atom, lit.positive) for lit in truth}
-    if not row.plan:
+    if row.set != "planbench":  # a goal metric: the plan does not enter it
         score.correct = int(same)
+    if not row.plan:
         score.seconds = time.monotonic() - start
         return score, ""
     task = make_task(domain, world, spec.stages)
@@ -223,8 +225,6 @@ def run_row(row: Row, args: argparse.Namespace, work: Path,
         report = validate_plan(domain, world_objects(domain, world), world.facts, result.steps,
                                (tuple(truth),))
         score.correct = int(report.valid)
-    else:
-        score.correct = int(same)
     return score, ""
 
 

@@ -37,9 +37,13 @@ def norm(text: object) -> str:
     return " ".join(re.sub(r"[^a-z0-9 ]", " ", str(text).lower()).split())
 
 
+# Backend options for every instruction and dialogue (--backend, --model, --host, --base-url).
+BACKEND_ARGS: list[str] = []
+
+
 def run_cli(args: list[str], stdin: str | None = None) -> tuple[int, str]:
-    proc = subprocess.run(["lingua-plan", *args], input=stdin, capture_output=True, text=True,
-                          timeout=120)
+    proc = subprocess.run(["lingua-plan", *args, *BACKEND_ARGS], input=stdin,
+                          capture_output=True, text=True, timeout=600)
     return proc.returncode, proc.stdout
 
 
@@ -175,7 +179,17 @@ def prompt_tokens() -> str:
 def main() -> int:
     parser = argparse.ArgumentParser()
     parser.add_argument("--data", default=str(HERE / "data"))
+    parser.add_argument("--backend", default="rules", help="rules, or a model backend "
+                        "(ollama, openai, anthropic, llamacpp, rules+NAME)")
+    parser.add_argument("--model")
+    parser.add_argument("--host")
+    parser.add_argument("--base-url")
     args = parser.parse_args()
+    extra = ["--backend", args.backend]
+    for option in ("model", "host", "base_url"):
+        if getattr(args, option):
+            extra += [f"--{option.replace('_', '-')}", getattr(args, option)]
+    BACKEND_ARGS[:] = extra
     data = Path(args.data)
     cases = [json.loads(line) for line in
              (data / "dev_instructions.jsonl").read_text().splitlines() if line.strip()]
@@ -206,7 +220,8 @@ def main() -> int:
 
     RESULTS.mkdir(parents=True, exist_ok=True)
     (RESULTS / "interpretation.md").write_text(
-        "# Interpretation (rules backend)\n\n" + f"Machine: {machine()}.\n\n- {summary}\n- "
+        f"# Interpretation ({args.backend} backend{', ' + args.model if args.model else ''})"
+        "\n\n" + f"Machine: {machine()}.\n\n- {summary}\n- "
         + tokens + "\n" + "".join(f"- miss: {m}\n" for m in misses))
     return 0 if ok / len(cases) >= 0.95 and dok == len(dialogues) else 1
 

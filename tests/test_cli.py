@@ -459,7 +459,8 @@ def test_solve_uses_our_search_when_pyperplans_command_line_fails(capsys, tmp_pa
     monkeypatch.setattr(pyperplan_cli, "start_cli", broken)
     domain, prob = _copy_ipc(tmp_path, "blocks", "probBLOCKS-4-0")
     code, out, _ = run(capsys, "solve", str(domain), str(prob))
-    assert started and code == 0 and len(read_ipc_plan(out)) == 6
+    assert started and code == 0 and len(read_ipc_plan(out)) >= 6  # 6 is the optimum
+    assert _up_validates(domain, prob, read_ipc_plan(out))
 
 
 def test_pyperplans_command_line_is_not_started_for_what_it_cannot_read(tmp_path):
@@ -475,3 +476,32 @@ def test_pyperplans_command_line_is_not_started_for_what_it_cannot_read(tmp_path
     proc = subprocess.run([sys.executable, "-m", "lingua_pddl.cli", "solve", str(d),
                            str(tmp_path / "p.pddl")], capture_output=True, text=True)
     assert proc.returncode == 0 and proc.stdout.startswith("(a)")
+
+
+@pytest.mark.parametrize("planner", ["pyperplan", "fast-downward"])
+def test_a_killed_solve_leaves_no_planner_running(tmp_path, planner):
+    import os
+    import signal
+    import time
+
+    domain, prob = _copy_ipc(tmp_path, "visitall-sat11-strips", "problem50")
+    proc = subprocess.Popen([sys.executable, "-m", "lingua_pddl.cli", "solve", str(domain),
+                             str(prob), "--planner", planner], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    marker = "pyperplan" if planner == "pyperplan" else "downward"
+
+    def children():
+        out = subprocess.run(["pgrep", "-f", f"{marker}.*{tmp_path.name}"], capture_output=True,
+                             text=True).stdout.split()
+        return [int(p) for p in out if int(p) != proc.pid]
+
+    deadline = time.monotonic() + 20
+    while not children() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert children(), "the planner's own program did not start"
+    os.kill(proc.pid, signal.SIGKILL)  # no chance to clean up
+    proc.wait()
+    deadline = time.monotonic() + 5
+    while children() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert children() == []

@@ -110,3 +110,22 @@ def require_module(module: str, install: str) -> None:
     """Raise BackendUnavailableError naming `install` when `module` cannot be imported."""
     if importlib.util.find_spec(module) is None:
         raise BackendUnavailableError(f"{module} is not installed", install=install)
+
+
+def planner_process_setup() -> None:
+    """`preexec_fn` of a planner subprocess: its own process group, killed with lingua-plan.
+
+    The group lets a timeout kill the planner and whatever it started; on Linux the child also
+    asks the kernel for SIGKILL when its parent dies, so a lingua-plan that is itself killed
+    (a benchmark's timeout, a supervisor) never leaves a search running.
+    """
+    import os
+    import signal
+    import sys
+
+    os.setsid()
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        pr_set_pdeathsig = 1
+        ctypes.CDLL(None).prctl(pr_set_pdeathsig, signal.SIGKILL)

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from lingua_pddl.errors import BackendUnavailableError
-from lingua_pddl.planners.base import PlanStatus, SearchResult
+from lingua_pddl.planners.base import PlanStatus, SearchResult, planner_process_setup
 
 if TYPE_CHECKING:  # `lingua-plan solve` starts the driver before the domain model is loaded
     from lingua_pddl.task import EncodedTask
@@ -74,7 +74,7 @@ def start_driver(folder: Path, optimal: bool, domain: str = "domain.pddl",
     cmd = driver_command(driver_path(), optimal, domain, problem)
     logger.info("running %s", " ".join(cmd))
     return subprocess.Popen(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True, start_new_session=True)
+                            text=True, preexec_fn=planner_process_setup)
 
 
 def finish_driver(proc: subprocess.Popen[str], folder: Path, timeout: float | None,

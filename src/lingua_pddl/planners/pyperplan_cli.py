@@ -19,7 +19,7 @@ import sys
 import time
 from pathlib import Path
 
-from lingua_pddl.planners.base import PlanStatus, SearchResult
+from lingua_pddl.planners.base import PlanStatus, SearchResult, planner_process_setup
 
 # Requirements pyperplan's own parser refuses.
 _BEYOND = re.compile(r":(negative-preconditions|equality|action-costs|adl|conditional-effects|"
@@ -46,7 +46,7 @@ def start_cli(folder: Path, domain: Path, problem: Path, optimal: bool) -> subpr
     search = ["-s", "astar", "-H", "lmcut"] if optimal else ["-s", "gbf", "-H", "hff"]
     cmd = [sys.executable, "-m", "pyperplan", *search, str(domain), str(copy)]
     return subprocess.Popen(cmd, cwd=folder, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL, text=True, start_new_session=True)
+                            stderr=subprocess.DEVNULL, text=True, preexec_fn=planner_process_setup)
 
 
 def stop_cli(proc: subprocess.Popen[str]) -> None:
