@@ -1,8 +1,8 @@
 """Planning speed: lingua-plan end to end beside the planners it drives, in separate processes.
 
-For each instance (IPC domains from problems/ipc and the humanoid robot scaled to n locations and
-n items), in the same run: `lingua-plan solve` with pyperplan and with Fast Downward, Fast
-Downward's own driver (lama-first), pyperplan's own command line (gbf + hff), and
+For each instance (IPC domains from benchmarks/data/ipc and the humanoid robot scaled to n
+locations and n items), in the same run: `lingua-plan solve` with pyperplan and with Fast
+Downward, Fast Downward's own driver (lama-first), pyperplan's own command line (gbf + hff), and
 unified-planning's OneshotPlanner with each engine as a user would call it. Wall time, peak
 memory, plan length, and the ratio of lingua-plan to the direct planner.
 
@@ -22,7 +22,7 @@ from pathlib import Path
 
 from common import RESULTS, ROOT, machine, measure, python
 
-IPC = ROOT / "problems" / "ipc"
+IPC = ROOT / "benchmarks" / "data" / "ipc"
 QUICK = [("blocks", "probBLOCKS-4-0"), ("blocks", "probBLOCKS-8-0"), ("gripper", "prob01"),
          ("gripper", "prob05"), ("logistics00", "probLOGISTICS-4-0"), ("miconic", "s5-0"),
          ("visitall-opt11-strips", "problem03-full")]
@@ -116,11 +116,59 @@ def scaled_instance(n: int, folder: Path) -> tuple[Path, Path]:
     return d, p
 
 
+# Instances where the direct planner takes 0.5 s or more here, for the interleaved ratio check.
+RATIO_FD = [("logistics98", "prob10"), ("logistics98", "prob25"), ("miconic", "s30-0"),
+            ("visitall-sat11-strips", "problem20"), ("visitall-sat11-strips", "problem30")]
+RATIO_PYPERPLAN = [("blocks", "probBLOCKS-8-0"), ("gripper", "prob05"), ("gripper", "prob08"),
+                   ("miconic", "s10-0"), ("logistics00", "probLOGISTICS-10-0"),
+                   ("logistics00", "probLOGISTICS-15-0")]
+
+
+def ratios(repeats: int, timeout: float) -> int:
+    """lingua-plan / the direct planner, interleaved (A B A B ...) and compared by median.
+
+    One-off cells of the full table move by up to 2x on this shared machine; alternating the two
+    commands and taking medians removes the drift between them.
+    """
+    import statistics
+
+    lines = ["# Planning: interleaved ratios", "", f"Machine: {machine()}; each pair run "
+             f"{repeats} times alternately, medians compared.", "",
+             "| instance | lingua-plan | direct planner | lingua (s) | direct (s) | ratio |",
+             "|---|---|---|---:|---:|---:|"]
+    with tempfile.TemporaryDirectory(prefix="lingua-ratio-") as tmp:
+        work = Path(tmp)
+        (work / "up.py").write_text(UP_SCRIPT)
+        for pairs, ours_name, direct_name in (
+                (RATIO_FD, "lingua-plan (fast-downward)", "Fast Downward driver"),
+                (RATIO_PYPERPLAN, "lingua-plan (pyperplan)", "pyperplan CLI")):
+            for folder, problem in pairs:
+                copy = work / folder
+                if not copy.exists():
+                    shutil.copytree(IPC / folder, copy)
+                cmds = methods(copy / "domain.pddl", copy / f"{problem}.pddl", work)
+                a, b = [], []
+                for _ in range(repeats):
+                    a.append(measure(cmds[ours_name], timeout, cwd=work).wall)
+                    b.append(measure(cmds[direct_name], timeout, cwd=work).wall)
+                ma, mb = statistics.median(a), statistics.median(b)
+                lines.append(f"| {folder}/{problem} | {ours_name} | {direct_name} | {ma:.2f} | "
+                             f"{mb:.2f} | {ma / mb:.2f}x |")
+                print(lines[-1], flush=True)
+    (RESULTS / "planning_ratios.md").write_text("\n".join(lines) + "\n")
+    return 0
+
+
 def main() -> int:
     parser = argparse.ArgumentParser()
     parser.add_argument("--quick", action="store_true", help="a subset that runs in ~2 minutes")
     parser.add_argument("--timeout", type=float, default=None)
+    parser.add_argument("--ratios", type=int, metavar="N",
+                        help="only the interleaved ratio check, N runs per command")
     args = parser.parse_args()
+    if args.ratios:
+        RESULTS.mkdir(parents=True, exist_ok=True)
+        return ratios(args.ratios, args.timeout or 60.0)
     timeout = args.timeout or (20.0 if args.quick else 60.0)
     RESULTS.mkdir(parents=True, exist_ok=True)
     rows: list[tuple[str, str, float, float, int | None, bool]] = []

@@ -7,7 +7,25 @@ from __future__ import annotations
 
 from common import RESULTS, ROOT
 
-ORDER = ["startup.md", "interpretation.md", "external.md", "pddl_writing.md", "planning.md"]
+ORDER = ["startup.md", "interpretation.md", "external.md", "pddl_writing.md",
+         "planning_ratios.md", "planning.md"]
+
+
+WHY = """### Where the ratios come from
+
+`lingua-plan solve` pays a fixed cost the planners' own command lines do not: the interpreter
+start (about 0.03 s) and loading its checked domain model (pydantic, about 0.15-0.2 s), then
+reading and checking the task and, at the end, decoding and validating the plan (milliseconds).
+With Fast Downward the driver is started first, on the files as given, and that cost runs on the
+second core while it works: what is left is the driver starting about 0.05 s later than when it is
+called directly, and the validation. So the ratio falls towards 1 as the driver's own time grows
+(within 1.1x from about 1 s), and small instances show the start-up cost. With pyperplan,
+its command line also starts first and races our search on our own grounding (two cores, two
+searches); whichever plan comes first is validated. On small tasks it is done before our model
+has loaded, so the fixed cost is the whole difference; on tasks where our grounding wins
+(humanoid n >= 50, visitall) the ratio drops below 1. Timeouts count as the timeout; a ratio is
+shown only when both finished. Timings on this shared machine vary by up to 2x between runs:
+compare cells of the same run."""
 
 
 def main() -> None:
@@ -19,6 +37,8 @@ def main() -> None:
         if path.exists():
             text = path.read_text().strip()
             parts += [text.replace("\n# ", "\n## ").replace("# ", "## ", 1), ""]
+    if (RESULTS / "planning.md").exists():
+        parts += [WHY, ""]
     if (RESULTS / "planning_scaling.png").exists():
         parts += ["![time vs n and ratio to the direct planner](results/planning_scaling.png)",
                   ""]

@@ -20,7 +20,7 @@ if os.environ.get("CI"):
     settings.load_profile("ci")
 
 ROOT = Path(__file__).resolve().parents[1]
-IPC = ROOT / "problems" / "ipc"
+IPC = ROOT / "benchmarks" / "data" / "ipc"
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

@@ -115,3 +115,25 @@ def test_agrees_with_unified_planning_validator(seed, n, name):
         # A stage must hold at some point (DESIGN.md); UP checks the end: cut where it held.
         steps = steps[:ours.stage_steps[-1]]
     assert up_validate(bundle, steps, goal, ours) == ours.valid
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 10**6), st.integers(0, 8), st.sampled_from(["humanoid", "household"]),
+       st.sampled_from([("robot_at(table)",), ("robot_at(door)", "said(hi)")]))
+def test_the_stateless_check_gives_the_same_verdict(seed, n, name, goals):
+    from lingua_pddl.loading import load_domain
+
+    bundle = load_domain(name)
+    if name == "household":
+        goals = tuple(g.replace("table", "kitchen").replace("door", "shelf").replace(
+            "said", "spoken") for g in goals)
+    steps = random_steps(bundle, random.Random(seed), n)
+    domain, world = bundle.domain, bundle.world
+    stages = tuple(parse_goal(g) for g in goals)
+    full = validate_plan(domain, world_objects(domain, world), world.facts, steps, stages)
+    lean = validate_plan(domain, world_objects(domain, world), world.facts, steps, stages,
+                         keep_states=False)
+    assert (lean.valid, lean.reason, lean.failed_step, lean.fact, lean.message,
+            lean.stage_steps) == (full.valid, full.reason, full.failed_step, full.fact,
+                                  full.message, full.stage_steps)
+    assert lean.states == () and len(full.states) >= 1

@@ -659,7 +659,7 @@ def _finish_early(early: Early, task: Any, args: argparse.Namespace) -> Any:
     except (KeyError, ValueError, CapabilityError):
         logger.info("the plan of %s does not decode against our reading; planning again", kind)
         return None
-    report = validate_task_plan(task, steps)
+    report = validate_task_plan(task, steps, keep_states=False)  # the verdict is enough here
     if not report.valid:
         return PlanResult(status=PlanStatus.ERROR, planner=found.planner, validation=report,
                           reason=f"the planner returned an invalid plan: {report.message}",

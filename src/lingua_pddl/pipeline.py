@@ -199,11 +199,11 @@ def find_plan(task: PlanningTask, *, planner: str = "auto", optimal: bool = Fals
                       validation=report, seconds=time.monotonic() - start, stats=result.stats)
 
 
-def validate_task_plan(task: PlanningTask,
-                       steps: list[Step] | tuple[Step, ...]) -> ValidationReport:
+def validate_task_plan(task: PlanningTask, steps: list[Step] | tuple[Step, ...], *,
+                       keep_states: bool = True) -> ValidationReport:
     """Validate steps against a task's domain, world and goal stages (and chain target)."""
     report = validate_plan(task.domain, world_objects(task.domain, task.world), task.world.facts,
-                           steps, task.stages)
+                           steps, task.stages, keep_states=keep_states)
     if report.valid and task.chain is not None and (
             not steps or steps[-1].capability != task.chain.capability):
         from lingua_pddl.validation import ValidationReason

@@ -9,9 +9,11 @@ applies its effects (deletes first, then adds, as in PDDL).
 from __future__ import annotations
 
 import enum
+import gc
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from itertools import product
+from typing import Any
 
 from lingua_pddl.domain import Capability, Domain, value_label
 from lingua_pddl.errors import CapabilityError
@@ -139,9 +141,18 @@ def violated_precondition(cap: Capability, binding: Mapping[str, str],
 def apply_step(cap: Capability, binding: Mapping[str, str],
                state: frozenset[Atom]) -> frozenset[Atom]:
     """Apply `cap`'s effects: delete effects first, then add effects."""
+    return apply_effects(cap, binding, state)[0]
+
+
+def apply_effects(cap: Capability, binding: Mapping[str, str],
+                  state: frozenset[Atom]) -> tuple[frozenset[Atom], frozenset[Atom]]:
+    """The state after `cap`'s effects, and the facts that became true (were false before)."""
     deleted = {_ground(a, binding) for a in cap.delete_effects}
     added = {_ground(a, binding) for a in cap.add_effects}
-    return frozenset((state - deleted) | added)
+    newly = frozenset(a for a in added if a not in state)
+    if not newly and not (deleted - added) & state:
+        return state, newly
+    return frozenset((state - deleted) | added), newly
 
 
 class StageTracker:
@@ -159,6 +170,9 @@ class StageTracker:
         self.reached: list[int] = []
         # Step at which each fact last became true (was false before it, true after).
         self.last_added: dict[Atom, int] = {}
+        # The literal of the next stage that failed last time: checked first, since it usually
+        # still fails (a long stage is then one look per step, not one per literal).
+        self._watch = 0
         self._advance(initial, 0)
 
     @property
@@ -170,24 +184,36 @@ class StageTracker:
         """The stages not reached yet."""
         return tuple(tuple(stage) for stage in self.stages[len(self.reached):])
 
-    def step(self, before: frozenset[Atom], after: frozenset[Atom], index: int) -> None:
-        """Record step `index` (1-based) that turned `before` into `after`."""
-        for atom in after - before:
+    def step(self, before: frozenset[Atom], after: frozenset[Atom], index: int,
+             newly: frozenset[Atom] | None = None) -> None:
+        """Record step `index` (1-based) that turned `before` into `after`.
+
+        `newly` (the facts that became true) saves computing `after - before`.
+        """
+        for atom in (after - before) if newly is None else newly:
             self.last_added[atom] = index
         self._advance(after, index)
 
+    def _counts(self, k: int, lit: Literal, state: frozenset[Atom]) -> bool:
+        if not _holds(lit, state):
+            return False
+        return not (k > 0 and lit.positive and lit.atom not in self.initial
+                    and self.last_added.get(lit.atom, -1) <= self.reached[k - 1])
+
     def _holds(self, k: int, state: frozenset[Atom]) -> bool:
-        for lit in self.stages[k]:
-            if not _holds(lit, state):
-                return False
-            if (k > 0 and lit.positive and lit.atom not in self.initial
-                    and self.last_added.get(lit.atom, -1) <= self.reached[k - 1]):
+        stage = self.stages[k]
+        if self._watch < len(stage) and not self._counts(k, stage[self._watch], state):
+            return False
+        for j, lit in enumerate(stage):
+            if not self._counts(k, lit, state):
+                self._watch = j
                 return False
         return True
 
     def _advance(self, state: frozenset[Atom], index: int) -> None:
         while not self.done and self._holds(len(self.reached), state):
             self.reached.append(index)
+            self._watch = 0
 
     def missing(self, state: frozenset[Atom]) -> tuple[Literal, str]:
         """The first fact that keeps the next stage from being reached, and why."""
@@ -201,8 +227,8 @@ class StageTracker:
 
 
 def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
-                  steps: Sequence[Step],
-                  stages: Sequence[Sequence[Literal]] = ()) -> ValidationReport:
+                  steps: Sequence[Step], stages: Sequence[Sequence[Literal]] = (), *,
+                  keep_states: bool = True) -> ValidationReport:
     """Simulate `steps` from `init` and check that the goal stages are reached in order.
 
     Args:
@@ -211,11 +237,28 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
         init: the facts true before the first step.
         steps: the plan.
         stages: goal stages; stage k counts once every literal holds after stage k-1.
+        keep_states: keep the state after every step in the report; without them (when only
+            the verdict is needed) a long plan is checked in time linear in its effects.
 
     Returns:
         A ValidationReport naming the first failing step and the violated fact, if any.
     """
-    state = frozenset(init)
+    # The simulation allocates a state per step and makes no reference cycles: the cyclic
+    # collector would only re-scan the growing list of states (a third of the time on plans
+    # of a thousand steps).
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        if not keep_states:
+            return _check(domain, objects, set(init), steps, stages)
+        return _simulate(domain, objects, frozenset(init), steps, stages)
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def _simulate(domain: Domain, objects: Mapping[str, str], state: frozenset[Atom],
+              steps: Sequence[Step], stages: Sequence[Sequence[Literal]]) -> ValidationReport:
     states = [state]
     bindings: list[Mapping[str, str]] = []
     tracker = StageTracker(stages, state)
@@ -239,8 +282,8 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
                 f"{violated} does not hold", states=tuple(states),
                 stage_steps=tuple(tracker.reached), bindings=tuple(bindings))
         before = state
-        state = apply_step(cap, binding, state)
-        tracker.step(before, state, i)
+        state, newly = apply_effects(cap, binding, state)
+        tracker.step(before, state, i, newly)
         states.append(state)
         bindings.append(binding)
     if not tracker.done:
@@ -251,6 +294,43 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
             states=tuple(states), stage_steps=tuple(tracker.reached), bindings=tuple(bindings))
     return ValidationReport(valid=True, states=tuple(states), stage_steps=tuple(tracker.reached),
                             bindings=tuple(bindings))
+
+
+def _check(domain: Domain, objects: Mapping[str, str], state: set[Atom],
+           steps: Sequence[Step], stages: Sequence[Sequence[Literal]]) -> ValidationReport:
+    """`_simulate` on one mutable state; the report carries no states."""
+    tracker = StageTracker(stages, frozenset(state))
+    view: Any = state  # read like a frozenset by the helpers below
+    for i, step in enumerate(steps, start=1):
+        cap = domain.capability(step.capability)
+        try:
+            binding = bind_step(domain, objects, view, step)
+        except CapabilityError as e:
+            reason = (ValidationReason.UNKNOWN_CAPABILITY if cap is None
+                      else ValidationReason.BAD_ARGUMENT)
+            return ValidationReport(valid=False, reason=reason, failed_step=i,
+                                    message=f"step {i} {step.capability}: {e.detail}",
+                                    stage_steps=tuple(tracker.reached))
+        assert cap is not None
+        violated = violated_precondition(cap, binding, view)
+        if violated is not None:
+            return ValidationReport(
+                valid=False, reason=ValidationReason.INAPPLICABLE_STEP, failed_step=i,
+                fact=violated, message=f"step {i} {_describe(cap, binding)}: precondition "
+                f"{violated} does not hold", stage_steps=tuple(tracker.reached))
+        deleted = {_ground(a, binding) for a in cap.delete_effects}
+        added = {_ground(a, binding) for a in cap.add_effects}
+        newly = frozenset(a for a in added if a not in state)
+        state -= deleted
+        state |= added
+        tracker.step(view, view, i, newly)
+    if not tracker.done:
+        missing, why = tracker.missing(view)
+        return ValidationReport(
+            valid=False, reason=ValidationReason.GOAL_NOT_REACHED, fact=str(missing),
+            message=f"goal stage {len(tracker.reached) + 1} is not reached: {why}",
+            stage_steps=tuple(tracker.reached))
+    return ValidationReport(valid=True, stage_steps=tuple(tracker.reached))
 
 
 def _describe(cap: Capability, binding: Mapping[str, str]) -> str:
