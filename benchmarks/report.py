@@ -11,21 +11,33 @@ ORDER = ["startup.md", "interpretation.md", "external.md", "pddl_writing.md",
          "planning_ratios.md", "planning.md"]
 
 
-WHY = """### Where the ratios come from
+WHY = """### Where the ratios come from (targets: <= 1.1x the direct planner)
 
-`lingua-plan solve` pays a fixed cost the planners' own command lines do not: the interpreter
-start (about 0.03 s) and loading its checked domain model (pydantic, about 0.15-0.2 s), then
-reading and checking the task and, at the end, decoding and validating the plan (milliseconds).
-With Fast Downward the driver is started first, on the files as given, and that cost runs on the
-second core while it works: what is left is the driver starting about 0.05 s later than when it is
-called directly, and the validation. So the ratio falls towards 1 as the driver's own time grows
-(within 1.1x from about 1 s), and small instances show the start-up cost. With pyperplan,
-its command line also starts first and races our search on our own grounding (two cores, two
-searches); whichever plan comes first is validated. On small tasks it is done before our model
-has loaded, so the fixed cost is the whole difference; on tasks where our grounding wins
-(humanoid n >= 50, visitall) the ratio drops below 1. Timeouts count as the timeout; a ratio is
-shown only when both finished. Timings on this shared machine vary by up to 2x between runs:
-compare cells of the same run."""
+Not met in general; the interleaved table above is the measurement to trust (cells of the full
+table move by up to 2x on this shared machine, between runs and even between neighbours).
+
+- `lingua-plan solve` pays a fixed cost the planners' own command lines do not: its own
+  interpreter start (about 0.06 s here, 0.016 s of it the `ros_wheels_bootstrapper.pth` that the
+  ROS 2 wheels install into the environment), the command line and the first planner module
+  (about 0.05 s) before the planner starts, then loading the checked domain model (pydantic,
+  0.15-0.2 s) and, after the planner, decoding, validating and printing the plan (0.02-0.15 s
+  for plans of a thousand steps, after this run's validator work; 0.9 s before).
+- Fast Downward: the driver is started before the model loads, on the files as given, so
+  loading and checking run beside it; what is left is the driver starting about 0.1 s later than
+  a direct call and the validation at the end. The ratio falls towards 1 as the driver's own
+  time grows: 1.02x at 12 s (logistics98/prob25), 1.1-1.25x between 0.8 and 4 s.
+- pyperplan: its command line also starts first and races our search on our own grounding; the
+  first plan wins and is validated. On tasks where its search is short the fixed cost is the
+  difference (1.15-1.3x from 0.7 to 3 s); on tasks where our grounding is better (humanoid
+  n >= 50, miconic s15+, blocks-10) we are faster than pyperplan alone. When both searches are
+  long they compete for the two cores' memory bandwidth and the command line slows down (the
+  1.84x of logistics00-15 in this run; 0.73x and 0.90x in two earlier runs).
+- What would close the gap: a start path that does not load pydantic before the planner is done
+  (the domain model is pydantic throughout), and for pyperplan a way to know when not to race.
+  Compile + write (1.7 ms at 201 objects), cold start (see above) and the rules interpreter
+  (about 1 ms per instruction) are within their targets when the machine is not loaded; the cold
+  start target is missed in runs where this machine is slow (the same command took 0.30 s this
+  morning and 0.55 s in this run, with bare `python -c pass` at 0.07 s)."""
 
 
 def main() -> None:
