@@ -28,8 +28,8 @@ table move by up to 2x on this shared machine, between runs and even between nei
   time grows: 1.02x at 12 s (logistics98/prob25), 1.1-1.25x between 0.8 and 4 s.
 - pyperplan: its command line also starts first and races our search on our own grounding; the
   first plan wins and is validated. On tasks where its search is short the fixed cost is the
-  difference (1.15-1.3x from 0.7 to 3 s); on tasks where our grounding is better (humanoid
-  n >= 50, miconic s15+, blocks-10) we are faster than pyperplan alone. When both searches are
+  difference (1.15-1.3x from 0.7 to 3 s); on tasks where our search finishes first
+  (blocks-10, miconic s15 and s20 in the full run) we are faster than pyperplan alone. When both searches are
   long they compete for the two cores' memory bandwidth and the command line slows down (the
   1.84x of logistics00-15 in this run; 0.73x and 0.90x in two earlier runs).
 - What would close the gap: a start path that does not load pydantic before the planner is done
