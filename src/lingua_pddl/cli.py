@@ -649,8 +649,11 @@ def _finish_early(early: Early, task: Any, args: argparse.Namespace) -> Any:
             found = _race_pyperplan(proc, folder, encoded, left, args.optimal, start)
     finally:
         _stop_early(early)
-    if found is None or found.status in (PlanStatus.UNSOLVABLE, PlanStatus.UNSOLVED):
-        return None  # our own path explains why, in domain terms
+    if found is None or found.status in (PlanStatus.UNSOLVABLE, PlanStatus.UNSOLVED,
+                                         PlanStatus.ERROR):
+        # Our own path explains a failure in domain terms, and gets a second chance with the
+        # PDDL we write when the planner choked on the file as given.
+        return None
     if found.status is not PlanStatus.PLANNED:
         return PlanResult(status=found.status, planner=found.planner, reason=found.reason,
                           seconds=time.monotonic() - start)
