@@ -633,7 +633,7 @@ def _stop_early(early: Early) -> None:
 
 def _finish_early(early: Early, task: Any, args: argparse.Namespace) -> Any:
     """The early planner's plan, decoded and validated like any planner's; None to plan again."""
-    from lingua_pddl.pipeline import PlanResult, decode_actions, plan_cost, validate_task_plan
+    from lingua_pddl.pipeline import PlanResult, checked_plan, decode_actions
     from lingua_pddl.planners.base import PlanStatus
     from lingua_pddl.task import encode_task
 
@@ -662,14 +662,7 @@ def _finish_early(early: Early, task: Any, args: argparse.Namespace) -> Any:
     except (KeyError, ValueError, CapabilityError):
         logger.info("the plan of %s does not decode against our reading; planning again", kind)
         return None
-    report = validate_task_plan(task, steps, keep_states=False)  # the verdict is enough here
-    if not report.valid:
-        return PlanResult(status=PlanStatus.ERROR, planner=found.planner, validation=report,
-                          reason=f"the planner returned an invalid plan: {report.message}",
-                          seconds=time.monotonic() - start)
-    return PlanResult(status=PlanStatus.PLANNED, steps=tuple(steps), planner=found.planner,
-                      cost=plan_cost(task.domain, steps), optimal=found.optimal,
-                      validation=report, seconds=time.monotonic() - start)
+    return checked_plan(task, steps, found, start, keep_states=False)  # the verdict suffices
 
 
 def _race_pyperplan(proc: Any, folder: Path, encoded: Any, timeout: float | None,

@@ -185,15 +185,24 @@ def find_plan(task: PlanningTask, *, planner: str = "auto", optimal: bool = Fals
                 reason = explain_unsolvable(encoded, ground, ground.unreachable)
         return PlanResult(status=status, planner=result.planner, reason=reason,
                           seconds=elapsed, stats=result.stats, optimal=result.optimal)
-    steps = decode_actions(encoded, result)
-    report = validate_task_plan(task, steps)
+    return checked_plan(task, decode_actions(encoded, result), result, start)
+
+
+def checked_plan(task: PlanningTask, steps: list[Step], result: SearchResult, start: float, *,
+                 keep_states: bool = True) -> PlanResult:
+    """A planner's decoded plan after our validator: ERROR when invalid, never planned.
+
+    With `keep_states` (the default) the report keeps every state and steps that only make
+    later ones applicable are marked as prerequisites; without, only the verdict is computed.
+    """
+    report = validate_task_plan(task, steps, keep_states=keep_states)
     if not report.valid:
         logger.error("planner %s returned an invalid plan: %s", result.planner, report.message)
         return PlanResult(status=PlanStatus.ERROR, planner=result.planner, validation=report,
                           reason=f"the planner returned an invalid plan: {report.message}",
-                          seconds=elapsed, stats=result.stats)
-    stages = task.stages
-    steps = mark_prerequisites(steps, report, stages, chain=task.chain is not None)
+                          seconds=time.monotonic() - start, stats=result.stats)
+    if keep_states:
+        steps = mark_prerequisites(steps, report, task.stages, chain=task.chain is not None)
     return PlanResult(status=PlanStatus.PLANNED, steps=tuple(steps), planner=result.planner,
                       cost=plan_cost(task.domain, steps), optimal=result.optimal,
                       validation=report, seconds=time.monotonic() - start, stats=result.stats)

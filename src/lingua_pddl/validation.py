@@ -11,6 +11,7 @@ from __future__ import annotations
 import enum
 import gc
 from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, field
 from itertools import product
 from typing import Any
@@ -144,12 +145,18 @@ def apply_step(cap: Capability, binding: Mapping[str, str],
     return apply_effects(cap, binding, state)[0]
 
 
+def _effects(cap: Capability, binding: Mapping[str, str],
+             state: AbstractSet[Atom]) -> tuple[set[Atom], set[Atom], frozenset[Atom]]:
+    """(deleted, added, newly true) facts of `cap`'s effects in `state`."""
+    deleted = {_ground(a, binding) for a in cap.delete_effects}
+    added = {_ground(a, binding) for a in cap.add_effects}
+    return deleted, added, frozenset(a for a in added if a not in state)
+
+
 def apply_effects(cap: Capability, binding: Mapping[str, str],
                   state: frozenset[Atom]) -> tuple[frozenset[Atom], frozenset[Atom]]:
     """The state after `cap`'s effects, and the facts that became true (were false before)."""
-    deleted = {_ground(a, binding) for a in cap.delete_effects}
-    added = {_ground(a, binding) for a in cap.add_effects}
-    newly = frozenset(a for a in added if a not in state)
+    deleted, added, newly = _effects(cap, binding, state)
     if not newly and not (deleted - added) & state:
         return state, newly
     return frozenset((state - deleted) | added), newly
@@ -249,19 +256,26 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
     collecting = gc.isenabled()
     gc.disable()
     try:
-        if not keep_states:
-            return _check(domain, objects, set(init), steps, stages)
-        return _simulate(domain, objects, frozenset(init), steps, stages)
+        return _simulate(domain, objects, init, steps, stages, keep_states)
     finally:
         if collecting:
             gc.enable()
 
 
-def _simulate(domain: Domain, objects: Mapping[str, str], state: frozenset[Atom],
-              steps: Sequence[Step], stages: Sequence[Sequence[Literal]]) -> ValidationReport:
-    states = [state]
+def _simulate(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
+              steps: Sequence[Step], stages: Sequence[Sequence[Literal]],
+              keep_states: bool) -> ValidationReport:
+    # Kept states are immutable snapshots; without them one mutable set is updated in place.
+    start = frozenset(init)
+    state: Any = start if keep_states else set(start)
+    states = [start] if keep_states else []
     bindings: list[Mapping[str, str]] = []
-    tracker = StageTracker(stages, state)
+    tracker = StageTracker(stages, start)
+
+    def report(**fields: Any) -> ValidationReport:
+        return ValidationReport(states=tuple(states), stage_steps=tuple(tracker.reached),
+                                bindings=tuple(bindings), **fields)
+
     for i, step in enumerate(steps, start=1):
         cap = domain.capability(step.capability)
         try:
@@ -269,68 +283,29 @@ def _simulate(domain: Domain, objects: Mapping[str, str], state: frozenset[Atom]
         except CapabilityError as e:
             reason = (ValidationReason.UNKNOWN_CAPABILITY if cap is None
                       else ValidationReason.BAD_ARGUMENT)
-            return ValidationReport(valid=False, reason=reason, failed_step=i,
-                                    message=f"step {i} {step.capability}: {e.detail}",
-                                    states=tuple(states), stage_steps=tuple(tracker.reached),
-                                    bindings=tuple(bindings))
+            return report(valid=False, reason=reason, failed_step=i,
+                          message=f"step {i} {step.capability}: {e.detail}")
         assert cap is not None
         violated = violated_precondition(cap, binding, state)
         if violated is not None:
-            return ValidationReport(
-                valid=False, reason=ValidationReason.INAPPLICABLE_STEP, failed_step=i,
-                fact=violated, message=f"step {i} {_describe(cap, binding)}: precondition "
-                f"{violated} does not hold", states=tuple(states),
-                stage_steps=tuple(tracker.reached), bindings=tuple(bindings))
+            return report(valid=False, reason=ValidationReason.INAPPLICABLE_STEP, failed_step=i,
+                          fact=violated, message=f"step {i} {_describe(cap, binding)}: "
+                          f"precondition {violated} does not hold")
         before = state
-        state, newly = apply_effects(cap, binding, state)
+        if keep_states:
+            state, newly = apply_effects(cap, binding, state)
+            states.append(state)
+        else:
+            deleted, added, newly = _effects(cap, binding, state)
+            state -= deleted
+            state |= added
         tracker.step(before, state, i, newly)
-        states.append(state)
         bindings.append(binding)
     if not tracker.done:
         missing, why = tracker.missing(state)
-        return ValidationReport(
-            valid=False, reason=ValidationReason.GOAL_NOT_REACHED, fact=str(missing),
-            message=f"goal stage {len(tracker.reached) + 1} is not reached: {why}",
-            states=tuple(states), stage_steps=tuple(tracker.reached), bindings=tuple(bindings))
-    return ValidationReport(valid=True, states=tuple(states), stage_steps=tuple(tracker.reached),
-                            bindings=tuple(bindings))
-
-
-def _check(domain: Domain, objects: Mapping[str, str], state: set[Atom],
-           steps: Sequence[Step], stages: Sequence[Sequence[Literal]]) -> ValidationReport:
-    """`_simulate` on one mutable state; the report carries no states."""
-    tracker = StageTracker(stages, frozenset(state))
-    view: Any = state  # read like a frozenset by the helpers below
-    for i, step in enumerate(steps, start=1):
-        cap = domain.capability(step.capability)
-        try:
-            binding = bind_step(domain, objects, view, step)
-        except CapabilityError as e:
-            reason = (ValidationReason.UNKNOWN_CAPABILITY if cap is None
-                      else ValidationReason.BAD_ARGUMENT)
-            return ValidationReport(valid=False, reason=reason, failed_step=i,
-                                    message=f"step {i} {step.capability}: {e.detail}",
-                                    stage_steps=tuple(tracker.reached))
-        assert cap is not None
-        violated = violated_precondition(cap, binding, view)
-        if violated is not None:
-            return ValidationReport(
-                valid=False, reason=ValidationReason.INAPPLICABLE_STEP, failed_step=i,
-                fact=violated, message=f"step {i} {_describe(cap, binding)}: precondition "
-                f"{violated} does not hold", stage_steps=tuple(tracker.reached))
-        deleted = {_ground(a, binding) for a in cap.delete_effects}
-        added = {_ground(a, binding) for a in cap.add_effects}
-        newly = frozenset(a for a in added if a not in state)
-        state -= deleted
-        state |= added
-        tracker.step(view, view, i, newly)
-    if not tracker.done:
-        missing, why = tracker.missing(view)
-        return ValidationReport(
-            valid=False, reason=ValidationReason.GOAL_NOT_REACHED, fact=str(missing),
-            message=f"goal stage {len(tracker.reached) + 1} is not reached: {why}",
-            stage_steps=tuple(tracker.reached))
-    return ValidationReport(valid=True, stage_steps=tuple(tracker.reached))
+        return report(valid=False, reason=ValidationReason.GOAL_NOT_REACHED, fact=str(missing),
+                      message=f"goal stage {len(tracker.reached) + 1} is not reached: {why}")
+    return report(valid=True)
 
 
 def _describe(cap: Capability, binding: Mapping[str, str]) -> str:

@@ -118,10 +118,12 @@ class PlannerState:
         self._set_world_facts([*kept, *facts])
 
     def _set_world_facts(self, facts: Iterable[Atom]) -> None:
-        registry = CapabilityRegistry(self.vocabulary, self._registry.world().with_facts(facts))
-        for cap in self._registry.all():
-            registry.register(cap)
-        self._registry = registry
+        """Make exactly `facts` true (already checked) through the registry's own state calls."""
+        wanted, now = set(facts), self._registry.state()
+        for atom in now - wanted:
+            self._registry.clear_state(atom)
+        for atom in wanted - now:
+            self._registry.set_state(atom)
 
     def unregister(self, request: UnregisterRequest) -> list[str]:
         """Remove the owner's capabilities (all, or the named ones); return what was removed.
