@@ -1,93 +1,344 @@
 # SPDX-License-Identifier: MIT
-"""The built-in lexicon: common robot verbs grouped by intent, fillers, and number words.
+"""The built-in English lexicon: robot verbs with synonyms, noun synonyms, opposites, and the
+small words of instructions.
 
-The groups are domain-independent; which capability an intent means in a domain is decided from
-the domain's own phrases and capability names (see rules.py).
+Everything here is domain-independent English. Which capability a verb means in a domain is
+decided from the domain's own words (phrases, capability names and descriptions, predicate names,
+object names, aliases and attributes): a synonym set only says that two verbs can mean the same
+thing, so that a domain that writes "refill" also understands "top up".
 """
 
 from __future__ import annotations
 
-import re
-
-# Intent -> verb phrases (multi-word first when matching). Domain phrases add their own verbs.
-VERBS: dict[str, tuple[str, ...]] = {
-    "stop": ("emergency stop", "stop", "halt", "cancel", "abort", "freeze"),
-    "return": ("come back", "go back", "get back", "head back", "walk back", "move back",
-               "drive back", "return"),
-    "bring": ("bring", "carry", "deliver", "fetch", "hand", "give", "transport"),
-    "go": ("go", "move", "head", "walk", "drive", "navigate", "travel", "proceed", "run",
-           "come", "get", "approach", "visit"),
-    "pick": ("pick up", "pick", "grab", "take", "get", "lift", "collect", "grasp", "hold",
-             "retrieve"),
-    "put": ("put down", "set down", "put", "place", "set", "drop", "leave", "deposit", "lay",
-            "store", "release"),
-    "look": ("look at", "look", "check", "inspect", "examine", "observe", "view", "scan",
-             "watch", "locate", "find", "see"),
-    "say": ("say", "tell", "announce", "speak", "utter", "shout", "state", "greet"),
-    "wave": ("wave",),
-    "wait": ("wait", "pause", "sleep", "hold on", "stay"),
-    "balance": ("stabilize", "stabilise", "balance", "stand up", "stand"),
+# Verbs that can mean the same act. A verb may sit in several sets ("check" looks or measures,
+# "take off" removes, discounts or leaves the ground): the objects a clause names decide. Members
+# with a particle ("pick up") also match when the particle follows the object ("pick it up").
+SYNSETS: dict[str, tuple[str, ...]] = {
+    "go": ("go", "move", "head", "walk", "drive", "navigate", "travel", "proceed", "come",
+           "get", "approach", "visit", "run", "go over", "come over", "make way",
+           "return", "go back", "come back", "get back", "head back", "drive back",
+           "walk back", "move back", "reach", "enter", "step"),
+    "take": ("take", "pick up", "pick", "grab", "get", "lift", "collect", "grasp", "hold",
+             "retrieve", "fetch", "take out", "pull out", "get out", "pick out", "seize",
+             "take hold", "lift up", "obtain", "gather", "remove"),
+    "put": ("put", "place", "set", "set down", "put down", "lay", "lay down", "leave", "drop",
+            "drop off", "deposit", "store", "release", "put away", "put back", "set back",
+            "return", "stow", "stand", "rest", "unload", "insert", "load"),
+    "bring": ("bring", "carry", "deliver", "transport", "take", "move", "fetch", "get",
+              "ferry", "haul", "shift", "relocate", "transfer", "bring back", "take back",
+              "send"),
+    "give": ("give", "hand", "hand over", "pass", "hand out", "offer", "serve", "present",
+             "provide", "bring", "deliver", "return", "give back", "hand back"),
+    "open": ("open", "open up", "unlatch", "unseal", "prop open"),
+    "close": ("close", "shut", "close up", "seal", "latch", "shut tight"),
+    "lock": ("lock", "lock up", "secure", "bolt", "padlock"),
+    "unlock": ("unlock", "unbolt", "unsecure", "open up"),
+    "start": ("start", "begin", "turn on", "switch on", "power on", "power up", "activate",
+              "enable", "run", "launch", "fire up", "start up", "kick off", "engage", "boot",
+              "boot up", "resume", "commence", "set off", "trigger", "open"),
+    "stop": ("stop", "end", "turn off", "switch off", "power off", "power down", "shut off",
+             "shut down", "deactivate", "disable", "halt", "kill", "cut off", "disengage",
+             "finish", "cease", "terminate", "close", "pause"),
+    "switch": ("switch", "turn", "toggle", "flip", "set"),
+    "fill": ("fill", "refill", "fill up", "top up", "top off", "replenish", "reload",
+             "recharge", "restock", "resupply", "load"),
+    "empty": ("empty", "drain", "pour out", "dump", "unload", "clear", "clear out"),
+    "clean": ("clean", "wash", "wipe", "wipe down", "scrub", "rinse", "sanitize",
+              "disinfect", "mop", "sweep", "vacuum", "dust", "tidy", "tidy up", "clean up",
+              "polish", "hose down"),
+    "look": ("look", "look at", "inspect", "examine", "check", "check on", "observe", "view",
+             "watch", "see", "locate", "find", "spot", "survey", "study", "look over",
+             "have a look", "take a look", "glance"),
+    "measure": ("measure", "check", "test", "gauge", "read", "probe", "sample", "monitor",
+                "assess", "determine", "take a reading", "meter", "weigh"),
+    "scan": ("scan", "read", "check", "survey", "inventory", "audit", "count", "scan in"),
+    "report": ("report", "send", "log", "record", "submit", "file", "upload", "notify",
+               "send a report", "send in"),
+    "say": ("say", "tell", "announce", "speak", "utter", "state", "shout", "call out",
+            "declare", "broadcast", "read out", "proclaim", "voice", "relay", "repeat",
+            "let know", "inform"),
+    "greet": ("greet", "welcome", "say hello", "salute", "hail"),
+    "wait": ("wait", "pause", "hold on", "stay", "sleep", "idle", "rest", "hang on",
+             "stand by", "wait around", "linger", "stand still"),
+    "wave": ("wave", "wave hello", "wave goodbye", "gesture"),
+    "feed": ("feed", "fertilize", "nourish", "nurture", "dose", "give food"),
+    "water": ("water", "irrigate", "hydrate", "sprinkle", "soak", "moisten"),
+    "spray": ("spray", "mist", "spritz", "atomize", "fog", "sprinkle"),
+    "harvest": ("harvest", "pick", "gather", "reap", "collect", "crop", "pluck"),
+    "cut": ("cut", "trim", "prune", "chop", "slice", "dice", "mince", "snip", "clip"),
+    "cook": ("cook", "heat", "heat up", "warm", "warm up", "boil", "fry", "bake", "roast",
+             "grill", "simmer", "preheat", "microwave", "toast", "reheat"),
+    "cool": ("cool", "cool down", "chill", "refrigerate", "freeze", "ice"),
+    "cover": ("cover", "cover up", "put the lid on", "cap", "close", "shield", "wrap"),
+    "uncover": ("uncover", "take the lid off", "uncap", "open", "unwrap", "expose"),
+    "wrap": ("wrap", "gift wrap", "wrap up", "package", "pack", "box", "box up",
+             "giftwrap"),
+    "unwrap": ("unwrap", "unpack", "unbox"),
+    "remove": ("remove", "take off", "take away", "detach", "strip", "pull off", "peel off",
+               "get rid", "clear", "untag", "unmount", "unplug", "disconnect"),
+    "attach": ("attach", "fix", "fasten", "mount", "put on", "connect", "plug in", "clip on",
+               "tag", "label", "stick"),
+    "discount": ("discount", "mark down", "reduce", "take off", "lower the price",
+                 "cut the price", "reduce the price", "knock off", "price down"),
+    "charge": ("charge", "recharge", "plug in", "top up", "power up", "refuel"),
+    "land": ("land", "touch down", "set down", "come down", "descend"),
+    "takeoff": ("takeoff", "take off", "launch", "lift off", "ascend", "go up", "fly up"),
+    "press": ("press", "push", "hit", "tap", "click", "punch"),
+    "raise": ("raise", "lift", "elevate", "hoist", "increase", "turn up"),
+    "lower": ("lower", "drop", "decrease", "reduce", "turn down"),
+    "call": ("call", "page", "summon", "notify", "alert", "ring", "phone", "contact",
+             "buzz"),
+    "guide": ("guide", "escort", "lead", "accompany", "show", "take", "walk", "follow"),
+    "dock": ("dock", "park", "berth"),
+    "photograph": ("photograph", "take a picture", "take a photo", "snap", "capture",
+                   "film", "record", "image"),
+    "stabilize": ("stabilize", "balance", "steady", "stand up", "stand", "level"),
+    "mix": ("mix", "stir", "blend", "whisk", "beat", "combine", "shake"),
+    "pour": ("pour", "pour out", "dispense", "serve", "fill"),
+    "sort": ("sort", "arrange", "organize", "order", "stack", "tidy", "line up"),
+    "fold": ("fold", "fold up", "crease"),
+    "print": ("print", "print out"),
+    "deliver": ("deliver", "bring", "drop off", "hand over", "distribute", "dispatch"),
+    "restock": ("restock", "shelve", "put back", "replenish", "refill", "stock"),
+    "mark": ("mark", "label", "tag", "flag", "sign"),
+    "lay": ("lay", "lay out", "set out", "arrange"),
 }
 
-# Words that carry no meaning of their own in an instruction.
-FILLERS = frozenset({
-    "a", "an", "the", "please", "now", "then", "and", "also", "next", "finally", "afterwards",
-    "after", "that", "first", "could", "can", "would", "will", "you", "your", "yourself", "i",
-    "want", "need", "to", "robot", "kindly", "just", "quickly", "slowly", "carefully",
-    "gently", "right", "away", "immediately", "soon", "there", "it", "its", "of", "for",
-    "with", "at", "on", "in", "into", "onto", "from", "by", "up", "down", "over", "some",
-    "one", "me", "my", "us", "our", "them", "this", "those", "these", "be", "is", "are", "am",
-    "was", "were", "please,", "go", "ok", "okay", "hey", "so", "let", "lets", "let's", "back",
-    "straight", "towards", "toward", "inside",
+# Nouns (and a few fixed compounds) that can name the same thing in an instruction.
+NOUN_SYNONYMS: tuple[tuple[str, ...], ...] = (
+    ("book", "novel", "volume"),
+    ("cabinet", "case", "cupboard", "showcase", "display case", "closet"),
+    ("gift", "present"),
+    ("cup", "mug"),
+    ("bottle", "flask"),
+    ("box", "crate", "carton"),
+    ("bin", "container", "tub"),
+    ("table", "desk"),
+    ("couch", "sofa"),
+    ("fridge", "refrigerator"),
+    ("stove", "cooker", "hob"),
+    ("lift", "elevator"),
+    ("trash", "rubbish", "garbage", "waste"),
+    ("phone", "telephone", "mobile"),
+    ("tv", "television"),
+    ("lab", "laboratory"),
+    ("medicine", "medication", "drug", "meds", "pills"),
+    ("doctor", "physician"),
+    ("nurse", "carer"),
+    ("science fiction", "sci fi", "scifi", "sf"),
+    ("non fiction", "nonfiction"),
+    ("person", "people", "customer", "client", "guest", "visitor"),
+    ("plant", "pot plant", "potted plant"),
+    ("light", "lamp", "lighting"),
+    ("irrigation", "sprinkler", "sprinklers"),
+    ("charger", "charging station", "charging dock", "dock"),
+    ("room", "chamber"),
+    ("corridor", "hallway", "hall"),
+    ("door", "doorway", "gate"),
+    ("photo", "picture", "photograph", "image"),
+    ("message", "announcement", "notice"),
+    ("food", "feed", "fertilizer", "nutrient", "nutrients"),
+    ("dish", "plate"),
+    ("pan", "skillet"),
+    ("pot", "saucepan"),
+    ("bag", "sack", "pouch"),
+    ("tray", "platter"),
+    ("sample", "specimen"),
+    ("bed", "cot"),
+    ("battery", "charge"),
+    ("window", "pane"),
+)
+
+# Adjectives and participles with their opposites: "closed" is "not open" where a domain only
+# declares `open`.
+OPPOSITES: tuple[tuple[str, str], ...] = (
+    ("open", "closed"), ("open", "shut"), ("locked", "unlocked"), ("on", "off"),
+    ("full", "empty"), ("covered", "uncovered"), ("tagged", "untagged"),
+    ("wrapped", "unwrapped"), ("running", "stopped"), ("active", "inactive"),
+    ("enabled", "disabled"), ("connected", "disconnected"), ("plugged", "unplugged"),
+    ("clean", "dirty"), ("wet", "dry"), ("hot", "cold"), ("up", "down"), ("raised", "lowered"),
+    ("loaded", "unloaded"), ("occupied", "free"), ("occupied", "vacant"), ("busy", "free"),
+    ("lit", "dark"), ("present", "absent"), ("attached", "detached"), ("mounted", "unmounted"),
+    ("charged", "flat"), ("charged", "discharged"), ("awake", "asleep"), ("ready", "unready"),
+    ("sealed", "unsealed"), ("packed", "unpacked"), ("filled", "empty"), ("labeled", "unlabeled"),
+    ("safe", "unsafe"), ("secure", "insecure"), ("visible", "hidden"), ("available", "unavailable"),
+    ("armed", "disarmed"), ("balanced", "unbalanced"), ("flying", "landed"),
+    ("holding", "free"),
+)
+
+# What a "how ADJ is it" question asks about: "check how dry the orchid is" measures moisture.
+QUALITY_NOUNS: dict[str, tuple[str, ...]] = {
+    "dry": ("moisture", "humidity", "water"), "wet": ("moisture", "humidity", "water"),
+    "moist": ("moisture",), "damp": ("moisture", "humidity"), "humid": ("humidity",),
+    "hot": ("temperature", "heat"), "cold": ("temperature",), "warm": ("temperature",),
+    "cool": ("temperature",), "heavy": ("weight",), "light": ("weight", "light"),
+    "full": ("level", "stock", "fill"), "empty": ("level", "stock", "fill"),
+    "bright": ("light", "brightness"), "dark": ("light", "brightness"),
+    "loud": ("noise", "volume", "sound"), "quiet": ("noise", "volume", "sound"),
+    "fast": ("speed",), "slow": ("speed",), "far": ("distance",), "close": ("distance",),
+    "big": ("size",), "small": ("size",), "tall": ("height", "size"), "high": ("height", "level"),
+    "low": ("height", "level"), "old": ("age",), "ripe": ("ripeness",), "healthy": ("health",),
+    "clean": ("cleanliness", "dirt"), "dirty": ("cleanliness", "dirt"),
+    "charged": ("battery", "charge"), "acidic": ("ph", "acidity"), "salty": ("salt", "salinity"),
+    "stocked": ("stock", "inventory"), "busy": ("occupancy",), "crowded": ("occupancy",),
+}
+
+# Light verbs with a noun that names the act: "make an announcement" announces.
+LIGHT_VERBS = frozenset({"make", "do", "give", "send", "take", "have", "run", "perform",
+                         "carry", "conduct", "issue", "put", "place"})
+# Suffixes that turn a verb into the noun of its act ("announcement", "inspection").
+NOMINAL_SUFFIXES = ("ment", "tion", "sion", "ation", "ition", "al", "ing", "ance", "ence",
+                    "age", "ure", "y", "")
+
+# Words that start a request without meaning anything: "could you", "please", "I want you to".
+POLITE_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
+    "would you mind", "would you please", "could you please", "can you please",
+    "will you please", "could you", "can you", "would you", "will you", "i would like you to",
+    "i'd like you to", "i want you to", "i need you to", "you should", "you need to",
+    "you must", "you can", "please", "kindly", "go ahead and", "now", "ok", "okay", "hey",
+    "so", "just", "also", "and", "then", "first", "firstly", "first of all", "next",
+    "finally", "lastly", "afterwards", "after that", "then please", "and then", "to start",
+    "to begin", "second", "secondly", "third", "thirdly", "robot", "let's", "lets",
+    "let us", "be sure to", "remember to", "try to", "i need", "quickly", "carefully",
+    "immediately", "right away",
+))
+POLITE_CLOSERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
+    "please", "thanks", "thank you", "thank you very much", "if you can", "if you could",
+    "if possible", "for me", "right now", "now", "asap", "as soon as possible", "again",
+    "when you can", "quickly", "carefully", "right away", "too", "as well", "immediately",
+    "at once", "straight away", "ok", "okay",
+))
+
+# Words that carry no content of their own: determiners, pronouns, auxiliaries, prepositions,
+# particles and discourse words. Every other word of an instruction must be explained.
+FUNCTION_WORDS = frozenset({
+    "a", "an", "the", "this", "that", "these", "those", "some", "any", "my", "your", "our",
+    "its", "their", "his", "her", "it", "them", "they", "him", "me", "us", "you", "i", "we",
+    "myself", "yourself", "itself", "themselves", "one", "ones",
+    "is", "are", "am", "was", "were", "be", "been", "being", "do", "does", "did", "done",
+    "have", "has", "had", "will", "would", "shall", "should", "can", "could", "may", "might",
+    "must", "to", "of", "for", "with", "at", "on", "in", "into", "onto", "from", "by", "up",
+    "down", "over", "off", "out", "inside", "outside", "within", "under", "underneath",
+    "below", "above", "onto", "upon", "near", "next", "beside", "behind", "through", "across",
+    "around", "along", "toward", "towards", "back", "away", "there", "here", "then", "and",
+    "also", "now", "please", "just", "again", "too", "so", "as", "well", "very", "really",
+    "quickly", "slowly", "carefully", "gently", "right", "straight", "immediately", "soon",
+    "first", "next", "finally", "afterwards", "after", "before", "once", "when", "while",
+    "thanks", "thank", "okay", "ok", "hey", "kindly", "let", "lets", "want", "need", "like",
+    "robot", "all", "every", "each", "both", "whole", "entire", "same", "other", "another",
+    "how", "what", "which", "where", "whether", "if", "is", "way",
+    "still", "already", "yet", "not", "no", "never", "longer",
+    "nothing", "none", "either", "neither", "nor", "or", "but", "than", "about", "around",
+    "lot", "bit", "little", "more", "less", "enough", "own",
+    "please,", "anything", "something", "everything", "thing", "things", "stuff", "item",
+    "items", "object", "objects", "place", "spot", "location", "where", "again", "e", "g",
+    "ie", "etc", "instead", "together", "separately", "alone", "yourself", "mine", "yours",
+    "currently", "presently", "later", "today", "tonight", "tomorrow", "someone", "anyone",
+    "everyone", "everybody", "somebody", "anybody", "nobody",
 })
 
-PREPOSITIONS_TO = frozenset({"to", "into", "onto", "on", "in", "at", "towards", "toward",
-                             "inside", "next"})
-PREPOSITIONS_FROM = frozenset({"from", "off", "out"})
+PREPOSITIONS_GOAL = frozenset({"to", "into", "onto", "on", "in", "at", "towards", "toward",
+                               "inside", "under", "beside", "next", "near", "by", "over",
+                               "upon", "behind", "within"})
+PREPOSITIONS_SOURCE = frozenset({"from", "off", "out"})
+PREPOSITIONS_RELATION = frozenset({"on", "in", "at", "inside", "by", "near", "beside", "under",
+                                   "behind", "next", "of", "from", "within", "above", "below",
+                                   "with", "off", "underneath", "there", "here", "outside"})
+PARTICLES = frozenset({"up", "down", "off", "on", "out", "in", "back", "over", "away",
+                       "around", "through", "aside", "together", "apart"})
+NEGATIONS = frozenset({"not", "no", "never", "nothing", "none", "nobody", "nowhere"})
+COPULAS = frozenset({"is", "are", "be", "am", "was", "were", "been", "being", "stays", "stay",
+                     "remains", "remain", "gets", "get", "becomes", "become", "looks",
+                     "seems", "keeps", "keep"})
+QUANTIFIERS_ALL = frozenset({"all", "every", "each", "both", "everything", "whole"})
+PRONOUNS_ONE = frozenset({"it", "that", "this", "him", "her"})
+PRONOUNS_MANY = frozenset({"them", "they", "those", "these"})
+SELF_WORDS = frozenset({"me", "myself", "us"})
+STOP_WORDS = frozenset({"stop", "halt", "cancel", "abort", "freeze", "quit"})
 
-NUMBER_WORDS = {
-    "zero": 0, "one": 1, "a": 1, "an": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
-    "seven": 7, "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
+NUMBER_WORDS: dict[str, float] = {
+    "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+    "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
     "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
     "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60,
-    "seventy": 70, "eighty": 80, "ninety": 90, "hundred": 100, "half": 0.5, "couple": 2,
+    "seventy": 70, "eighty": 80, "ninety": 90, "hundred": 100, "dozen": 12,
 }
-UNIT_SECONDS = {"second": 1, "seconds": 1, "sec": 1, "secs": 1, "s": 1, "minute": 60,
-                "minutes": 60, "min": 60, "mins": 60, "hour": 3600, "hours": 3600, "moment": None}
+ORDINALS: dict[str, int] = {
+    "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
+    "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12,
+}
+FRACTIONS: dict[str, float] = {"half": 0.5, "quarter": 0.25, "third": 1 / 3,
+                               "couple": 2, "few": 3}
 
-_NUMBER = re.compile(r"\d+(?:\.\d+)?")
+# Units by dimension, with their factor to the dimension's base unit (seconds, metres, percent,
+# degrees).
+UNITS: dict[str, tuple[str, float]] = {
+    "second": ("time", 1), "seconds": ("time", 1), "sec": ("time", 1), "secs": ("time", 1),
+    "s": ("time", 1), "moment": ("time", 1),
+    "minute": ("time", 60), "minutes": ("time", 60), "min": ("time", 60),
+    "mins": ("time", 60), "m": ("length", 1),
+    "hour": ("time", 3600), "hours": ("time", 3600), "hr": ("time", 3600),
+    "hrs": ("time", 3600), "h": ("time", 3600), "day": ("time", 86400),
+    "days": ("time", 86400),
+    "millisecond": ("time", 0.001), "milliseconds": ("time", 0.001), "ms": ("time", 0.001),
+    "metre": ("length", 1), "metres": ("length", 1), "meter": ("length", 1),
+    "meters": ("length", 1), "centimetre": ("length", 0.01), "centimetres": ("length", 0.01),
+    "centimeter": ("length", 0.01), "centimeters": ("length", 0.01), "cm": ("length", 0.01),
+    "millimetre": ("length", 0.001), "millimetres": ("length", 0.001),
+    "millimeter": ("length", 0.001), "millimeters": ("length", 0.001), "mm": ("length", 0.001),
+    "kilometre": ("length", 1000), "kilometres": ("length", 1000), "km": ("length", 1000),
+    "kilometer": ("length", 1000), "kilometers": ("length", 1000),
+    "percent": ("percent", 1), "per cent": ("percent", 1), "pct": ("percent", 1),
+    "degree": ("degrees", 1), "degrees": ("degrees", 1), "deg": ("degrees", 1),
+    "celsius": ("degrees", 1), "c": ("degrees", 1), "fahrenheit": ("degrees", 1),
+    "litre": ("volume", 1), "litres": ("volume", 1), "liter": ("volume", 1),
+    "liters": ("volume", 1), "l": ("volume", 1), "millilitre": ("volume", 0.001),
+    "millilitres": ("volume", 0.001), "milliliter": ("volume", 0.001),
+    "milliliters": ("volume", 0.001), "ml": ("volume", 0.001),
+    "gram": ("mass", 1), "grams": ("mass", 1), "g": ("mass", 1), "kilogram": ("mass", 1000),
+    "kilograms": ("mass", 1000), "kg": ("mass", 1000), "kilo": ("mass", 1000),
+    "kilos": ("mass", 1000),
+    "rpm": ("rate", 1), "times": ("count", 1), "time": ("count", 1),
+}
 
+# Irregular inflections: form -> base forms.
+IRREGULAR: dict[str, tuple[str, ...]] = {
+    "went": ("go",), "gone": ("go",), "goes": ("go",), "took": ("take",), "taken": ("take",),
+    "brought": ("bring",), "gave": ("give",), "given": ("give",), "left": ("leave",),
+    "held": ("hold",), "kept": ("keep",), "fed": ("feed",), "lit": ("light",),
+    "ran": ("run",), "came": ("come",), "got": ("get",), "gotten": ("get",),
+    "made": ("make",), "told": ("tell",), "said": ("say",), "sent": ("send",),
+    "bought": ("buy",), "caught": ("catch",), "threw": ("throw",), "thrown": ("throw",),
+    "swept": ("sweep",), "hung": ("hang",), "dug": ("dig",), "wrote": ("write",),
+    "written": ("write",), "drove": ("drive",), "driven": ("drive",), "flew": ("fly",),
+    "flown": ("fly",), "rode": ("ride",), "ridden": ("ride",), "chose": ("choose",),
+    "chosen": ("choose",), "began": ("begin",), "begun": ("begin",), "broke": ("break",),
+    "broken": ("break",), "froze": ("freeze",), "frozen": ("freeze",), "sat": ("sit",),
+    "stood": ("stand",), "spun": ("spin",), "stuck": ("stick",), "struck": ("strike",),
+    "woke": ("wake",), "woken": ("wake",), "laid": ("lay",), "found": ("find",),
+    "ground": ("grind",), "shook": ("shake",), "shaken": ("shake",), "wound": ("wind",),
+    "fell": ("fall",), "fallen": ("fall",), "rose": ("rise",), "risen": ("rise",),
+    "saw": ("see",), "seen": ("see",), "done": ("do",), "did": ("do",), "hid": ("hide",),
+    "hidden": ("hide",), "led": ("lead",), "met": ("meet",), "paid": ("pay",),
+    "sold": ("sell",), "taught": ("teach",), "thought": ("think",), "won": ("win",),
+    "wore": ("wear",), "worn": ("wear",), "bent": ("bend",), "spent": ("spend",),
+    "built": ("build",), "dealt": ("deal",), "fought": ("fight",), "grew": ("grow",),
+    "grown": ("grow",), "knew": ("know",), "known": ("know",), "drew": ("draw",),
+    "drawn": ("draw",), "blew": ("blow",), "blown": ("blow",), "threw up": ("throw up",),
+    "men": ("man",), "women": ("woman",), "children": ("child",), "people": ("person",),
+    "feet": ("foot",), "teeth": ("tooth",), "mice": ("mouse",), "geese": ("goose",),
+    "leaves": ("leaf", "leave"), "knives": ("knife",), "lives": ("life",),
+    "wives": ("wife",), "halves": ("half",), "shelves": ("shelf",), "loaves": ("loaf",),
+    "potatoes": ("potato",), "tomatoes": ("tomato",), "heroes": ("hero",),
+    "echoes": ("echo",), "boxes": ("box",), "data": ("datum", "data"),
+    "criteria": ("criterion",), "indices": ("index",), "matrices": ("matrix",),
+    "analyses": ("analysis",), "bases": ("base", "basis"), "buses": ("bus",),
+    "glasses": ("glass",), "dishes": ("dish",), "benches": ("bench",),
+}
 
-def parse_number(words: list[str], start: int) -> tuple[float, int] | None:
-    """Read a number at words[start:] ("3", "ten", "twenty five", "two and a half").
-
-    Returns:
-        (value, words consumed), or None when there is no number there.
-    """
-    if start >= len(words):
-        return None
-    word = words[start]
-    if _NUMBER.fullmatch(word):
-        value, used = float(word), 1
-    elif word in NUMBER_WORDS and word not in ("a", "an", "half"):
-        value, used = float(NUMBER_WORDS[word]), 1
-        nxt = words[start + 1] if start + 1 < len(words) else ""
-        if value >= 20 and nxt in NUMBER_WORDS and NUMBER_WORDS[nxt] < 10:
-            value, used = value + NUMBER_WORDS[nxt], 2
-        if nxt == "hundred":
-            value, used = value * 100, 2
-    elif word in ("a", "an") and start + 1 < len(words) and words[start + 1] in (
-            *UNIT_SECONDS, "couple", "half"):
-        if words[start + 1] == "couple":
-            return 2.0, 3 if start + 2 < len(words) and words[start + 2] == "of" else 2
-        if words[start + 1] == "half":
-            return 0.5, 2
-        return 1.0, 1
-    elif word == "half":
-        return 0.5, 1
-    else:
-        return None
-    rest = words[start + used:start + used + 3]
-    if rest[:3] == ["and", "a", "half"]:
-        value, used = value + 0.5, used + 3
-    return value, used
+# British and American spellings ("fertilise" / "fertilize", "colour" / "color").
+SPELLINGS: tuple[tuple[str, str], ...] = (
+    ("ise", "ize"), ("ised", "ized"), ("ising", "izing"), ("isation", "ization"),
+    ("yse", "yze"), ("our", "or"), ("tre", "ter"), ("ogue", "og"), ("grey", "gray"),
+    ("lled", "led"), ("lling", "ling"),
+)

@@ -1,84 +1,430 @@
 # SPDX-License-Identifier: MIT
-"""Finding the objects a text mentions: names, aliases, attributes ("the red cup"), kinds."""
+"""Finding the objects a clause mentions.
+
+An object can be named by its name ("bench 2", "bench two"), an alias, its type or kind as the
+head noun ("the shelf", "the herbs"), attribute values before or after the noun ("the cherry
+tomato", "the paperback by Frank Herbert"), a relation through the world's facts ("the tray on
+bench 1", "every shelf in aisle 2"), a list ("shelves 1 and 2") and a quantifier ("both", "all",
+"every"). A mention keeps every candidate that fits equally well; choosing among them (by the
+capability's parameter type, by context, or by asking) is the interpreter's job.
+"""
 
 from __future__ import annotations
 
+import dataclasses
 from collections import defaultdict
-from collections.abc import Iterable
-from dataclasses import dataclass
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
 
+from lingua_pddl.facts import Atom
+from lingua_pddl.goals.lexicon import (
+    NOUN_SYNONYMS,
+    NUMBER_WORDS,
+    PREPOSITIONS_RELATION,
+    PRONOUNS_MANY,
+    PRONOUNS_ONE,
+    QUANTIFIERS_ALL,
+)
+from lingua_pddl.goals.words import base_forms, is_plural, words_of
 from lingua_pddl.world import WorldObject
 
-# Scores of the ways a phrase can name an object: the best-scoring objects win.
-_NAME, _ALIAS, _ATTRIBUTES, _KIND, _PART, _STEM = 6, 5, 4, 3, 2, 1
-_MAX_WORDS = 4
-
-
-def stem(word: str) -> str:
-    """A crude stem: "cups" -> "cup", "charging" -> "charg", "charge" -> "charg"."""
-    for suffix in ("ing", "es", "ed", "s", "e"):
-        if word.endswith(suffix) and len(word) - len(suffix) >= 3:
-            return word[: -len(suffix)]
-    return word
+# How a phrase names an object; the best-scoring candidates of a mention win.
+NAME, ALIAS, KIND, DESCRIBED, PART = 6, 5, 4, 3, 2
+_MAX_WORDS = 6
+_DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your",
+                          "our", "its", "their", "some", "any", "of"})
+# Words that may sit inside a name or alias ("guide to rome", "bench of roses").
+_INNER = frozenset({"to", "of", "and", "the", "de", "on", "in"})
 
 
 @dataclass(frozen=True, slots=True)
 class Mention:
-    """Words start..end (exclusive) of a clause that name one or more objects."""
+    """Words start..end (exclusive) of a clause that name objects.
+
+    `candidates` fit equally well; `every` means all of them are meant ("both", "all the",
+    plurals); `pronoun` is set for "it", "them", "there", "here", "back" (resolved later);
+    `prep` is the preposition before the mention ("" for a direct object); `narrowed_by`
+    holds the span of a relation that narrowed the candidates, and `unnarrowed` the
+    candidates before it (the relation may instead be an argument of the verb).
+    """
 
     start: int
     end: int
     text: str
-    candidates: tuple[str, ...]
-    plural: bool = False  # "the cups": every candidate is meant
+    candidates: tuple[str, ...] = ()
+    every: bool = False
+    both: bool = False
+    pronoun: str = ""
+    prep: str = ""
+    narrowed_by: tuple[int, int] | None = None
+    unnarrowed: tuple[str, ...] = ()
+    relation: Mention | None = None  # the mention inside the narrowing relation
+    words: tuple[str, ...] = ()
+    members: tuple[Mention, ...] = ()  # "the book and the bottle", "shelves 1 and 2": in order
+
+
+@dataclass(slots=True)
+class _Entry:
+    """What the index knows about one object."""
+
+    name: str
+    type: str
+    phrases: dict[tuple[str, ...], int] = field(default_factory=dict)  # exact -> score
+    words: dict[str, int] = field(default_factory=dict)  # descriptor word -> score
+
+
+def _synonym_table() -> dict[str, set[str]]:
+    table: dict[str, set[str]] = defaultdict(set)
+    for group in NOUN_SYNONYMS:
+        for member in group:
+            for other in group:
+                if other != member:
+                    table[member].add(other)
+    return table
+
+
+SYNONYMS = _synonym_table()
 
 
 class ObjectIndex:
-    """Phrases that name each object, built from names, aliases and attributes."""
+    """The phrases and descriptor words that name each object of a world."""
 
-    def __init__(self, objects: Iterable[WorldObject]) -> None:
-        # phrase -> {object: score}
-        self.phrases: dict[tuple[str, ...], dict[str, int]] = defaultdict(dict)
-        self.attribute_words: dict[str, set[str]] = defaultdict(set)  # word -> objects
+    def __init__(self, objects: Iterable[WorldObject], ancestors: Mapping[str, Sequence[str]]
+                 ) -> None:
+        self.entries: dict[str, _Entry] = {}
         self.types: dict[str, str] = {}
+        # exact phrase -> {object: score}
+        self.phrases: dict[tuple[str, ...], dict[str, int]] = defaultdict(dict)
+        # base form of a descriptor word -> {object: score}
+        self.word_objects: dict[str, dict[str, int]] = defaultdict(dict)
+        # the first word of a multi-word phrase -> longest phrase length, for quick matching
+        self.longest: dict[str, int] = defaultdict(int)
+        self.attribute_words: set[str] = set()
         for obj in objects:
+            entry = _Entry(obj.name, obj.type)
+            self.entries[obj.name] = entry
             self.types[obj.name] = obj.type
-            words = tuple(obj.name.replace("-", "_").split("_"))
-            self._add(words, obj.name, _NAME)
+            name_words = words_of(obj.name)
+            self._phrase(entry, name_words, NAME)
             for alias in obj.aliases:
-                self._add(tuple(alias.lower().replace("_", " ").split()), obj.name, _ALIAS)
-            kind = obj.attributes.get("kind")
-            values = [v.lower() for k, v in obj.attributes.items() if k != "kind"]
-            for value in values:
-                self.attribute_words[value].add(obj.name)
-                if kind:
-                    self._add((value, kind.lower()), obj.name, _ATTRIBUTES)
-            if kind:
-                self._add((kind.lower(),), obj.name, _KIND)
-            if len(words) > 1:
-                self._add((words[-1],), obj.name, _PART)
-            # Inflected forms of the head noun: "cups", "tables".
-            self._add((stem(words[-1]),), obj.name, _STEM, stemmed=True)
+                self._phrase(entry, words_of(alias), ALIAS)
+            for word in name_words:
+                if not word.isdigit():
+                    self._word(entry, word, PART if len(name_words) > 1 else NAME)
+            for alias in obj.aliases:
+                alias_words = words_of(alias)
+                for word in alias_words:
+                    if word not in _INNER:
+                        self._word(entry, word, PART if len(alias_words) > 1 else ALIAS)
+            for key, value in obj.attributes.items():
+                value_words = words_of(str(value))
+                for synonym in SYNONYMS.get(" ".join(value_words), ()):
+                    for word in synonym.split():
+                        self._word(entry, word, DESCRIBED)
+                        self.attribute_words.add(word)
+                if key == "kind":
+                    self._phrase(entry, value_words, KIND)
+                for word in value_words:
+                    if word not in _INNER:
+                        self._word(entry, word, KIND if key == "kind" else DESCRIBED)
+                        self.attribute_words.add(word)
+                if len(value_words) > 1:
+                    self._phrase(entry, value_words, DESCRIBED)
+            for type_name in ancestors.get(obj.type, (obj.type,)):
+                if type_name == "object":
+                    continue
+                type_words = words_of(type_name)
+                self._phrase(entry, type_words, KIND)
+                for word in type_words:
+                    self._word(entry, word, KIND if len(type_words) == 1 else PART)
 
-    def _add(self, phrase: tuple[str, ...], name: str, score: int, stemmed: bool = False) -> None:
-        key = ("~", *phrase) if stemmed else phrase
-        if self.phrases[key].get(name, 0) < score:
-            self.phrases[key][name] = score
+    def _phrase(self, entry: _Entry, words: tuple[str, ...], score: int) -> None:
+        if not words:
+            return
+        if entry.phrases.get(words, 0) < score:
+            entry.phrases[words] = score
+        if self.phrases[words].get(entry.name, 0) < score:
+            self.phrases[words][entry.name] = score
+        self.longest[words[0]] = max(self.longest[words[0]], len(words))
 
-    def match(self, words: list[str], start: int) -> Mention | None:
-        """The longest phrase naming objects at words[start:], or None."""
-        for length in range(min(_MAX_WORDS, len(words) - start), 0, -1):
-            phrase = tuple(words[start:start + length])
-            found = self.phrases.get(phrase)
-            plural = False
-            if not found and length == 1:
-                found = self.phrases.get(("~", stem(phrase[0])))
-                plural = bool(found) and phrase[0].endswith("s")
-            if not found and length > 1 and phrase[-1].endswith("s"):
-                found = self.phrases.get((*phrase[:-1], phrase[-1][:-1]))  # "red cups"
-                plural = bool(found)
-            if found:
-                best = max(found.values())
-                names = tuple(sorted(n for n, s in found.items() if s == best))
-                return Mention(start, start + length, " ".join(phrase), names, plural)
+    def _word(self, entry: _Entry, word: str, score: int) -> None:
+        if word in _INNER or word in _DETERMINERS:
+            return
+        for form in base_forms(word):
+            if entry.words.get(form, 0) < score:
+                entry.words[form] = score
+            if self.word_objects[form].get(entry.name, 0) < score:
+                self.word_objects[form][entry.name] = score
+
+    # -- lookups --------------------------------------------------------------------------
+
+    def objects_of_word(self, word: str) -> dict[str, int]:
+        """Objects a descriptor word can describe, with scores (a synonym scores one less)."""
+        found: dict[str, int] = {}
+        for form in base_forms(word):
+            for name, score in self.word_objects.get(form, {}).items():
+                if found.get(name, 0) < score:
+                    found[name] = score
+        for form in base_forms(word):
+            for synonym in SYNONYMS.get(form, ()):
+                if " " in synonym:
+                    continue
+                for other in base_forms(synonym):
+                    for name, score in self.word_objects.get(other, {}).items():
+                        if found.get(name, 0) < score - 1:
+                            found[name] = score - 1
+        return found
+
+    def is_descriptor(self, word: str) -> bool:
+        """True when some object can be described by this word."""
+        return bool(self.objects_of_word(word))
+
+    def exact(self, words: Sequence[str]) -> dict[str, int]:
+        """Objects whose name, alias, kind or type is exactly these words (plural allowed)."""
+        key = tuple(words)
+        found = dict(self.phrases.get(key, {}))
+        if not found and key:
+            for form in base_forms(key[-1]):
+                if form != key[-1]:
+                    found.update(self.phrases.get((*key[:-1], form), {}))
+            for synonym in SYNONYMS.get(key[-1], ()):
+                for name, score in self.phrases.get((*key[:-1], *synonym.split()), {}).items():
+                    found.setdefault(name, score - 1)
+        return found
+
+    def describe(self, words: Sequence[str]) -> dict[str, int]:
+        """Objects that every word describes, scored by how exactly the words name them."""
+        if not words:
+            return {}
+        exact = self.exact(words)
+        result: dict[str, int] | None = None
+        for word in words:
+            if word in _INNER and result is not None:
+                continue
+            found = self.objects_of_word(word)
+            if word.isdigit() or word in NUMBER_WORDS:
+                continue
+            result = found if result is None else {
+                n: min(s, found[n]) for n, s in result.items() if n in found}
+            if not result:
+                break
+        scored = dict(result or {})
+        for name, score in exact.items():
+            scored[name] = max(scored.get(name, 0), score + 2)
+        # A number must be the digits of the object's name ("bench 2", "bench two").
+        digits = [w if w.isdigit() else str(int(NUMBER_WORDS[w])) for w in words
+                  if w.isdigit() or (w in NUMBER_WORDS and w != "one")]
+        if digits:
+            scored = {n: s for n, s in scored.items()
+                      if all(d in words_of(n) for d in digits)}
+            for name in list(scored):
+                if any(p[-1].isdigit() for p in self.entries[name].phrases):
+                    scored[name] += 2
+        return scored
+
+
+def best(scored: Mapping[str, int]) -> tuple[str, ...]:
+    """The candidates with the highest score, in name order."""
+    if not scored:
+        return ()
+    top = max(scored.values())
+    return tuple(sorted(n for n, s in scored.items() if s == top))
+
+
+@dataclass(frozen=True, slots=True)
+class Relations:
+    """Binary world facts by object, for "the tray on bench 1" (either argument order)."""
+
+    pairs: Mapping[str, frozenset[str]]  # object -> objects it is related to
+
+    @classmethod
+    def of(cls, facts: Iterable[Atom], objects: Mapping[str, str]) -> Relations:
+        """Index the binary facts between objects."""
+        pairs: dict[str, set[str]] = defaultdict(set)
+        for fact in facts:
+            if len(fact.args) == 2 and all(a in objects for a in fact.args):
+                a, b = fact.args
+                pairs[a].add(b)
+                pairs[b].add(a)
+        return cls({k: frozenset(v) for k, v in pairs.items()})
+
+    def related(self, candidates: Iterable[str], others: Iterable[str]) -> tuple[str, ...]:
+        """The candidates that some fact relates to one of `others`."""
+        wanted = set(others)
+        return tuple(c for c in candidates if self.pairs.get(c, frozenset()) & wanted)
+
+
+def find_mentions(words: Sequence[str], index: ObjectIndex, relations: Relations,
+                  start: int = 0, taken: frozenset[int] = frozenset(),
+                  place_of: Mapping[str, str] | None = None) -> list[Mention]:
+    """Mentions of objects in words[start:], left to right (positions in `taken` are skipped).
+
+    `place_of` resolves "there" inside a relation ("the tray there") to the place meant.
+    """
+    out: list[Mention] = []
+    i = start
+    prep = ""
+    while i < len(words):
+        if i in taken:
+            i += 1
+            prep = ""
+            continue
+        w = words[i]
+        if (w in PREPOSITIONS_RELATION and w not in ("there", "here")) or w in (
+                "to", "into", "onto", "for", "towards", "toward"):
+            prep = w if not (w == "next" and i + 1 < len(words) and words[i + 1] == "to") \
+                else "next"
+            i += 1
+            continue
+        if w in PRONOUNS_ONE or w in PRONOUNS_MANY:
+            if w in ("that", "this", "those", "these") and i + 1 < len(words) and \
+                    index.is_descriptor(words[i + 1]):
+                i += 1  # "that cup": a determiner
+                continue
+            out.append(Mention(i, i + 1, w, pronoun="them" if w in PRONOUNS_MANY else "it",
+                               prep=prep, words=(w,)))
+            i += 1
+            prep = ""
+            continue
+        if w in ("there", "here", "back") or (w == "inside" and (
+                i + 1 >= len(words) or words[i + 1] in ("and", "then", ","))):
+            out.append(Mention(i, i + 1, w, pronoun="there" if w == "inside" else w,
+                               prep=prep, words=(w,)))
+            i += 1
+            prep = ""
+            continue
+        mention = _noun_phrase(words, i, index, taken)
+        if mention is None:
+            if w not in _DETERMINERS and w not in QUANTIFIERS_ALL:
+                prep = "" if w not in ("all", "of") else prep
+            i += 1
+            continue
+        mention = dataclasses.replace(mention, prep=prep)
+        mention = _post_modifiers(words, mention, index, relations, taken, place_of)
+        mention = _coordination(words, mention, index, relations, taken, place_of)
+        out.append(mention)
+        i = mention.end
+        prep = ""
+    return out
+
+
+def _noun_phrase(words: Sequence[str], i: int, index: ObjectIndex,
+                 taken: frozenset[int]) -> Mention | None:
+    """The noun phrase starting at words[i] (quantifiers and determiners included)."""
+    start = i
+    every = both = False
+    while i < len(words) and (words[i] in _DETERMINERS or words[i] in QUANTIFIERS_ALL):
+        if words[i] in QUANTIFIERS_ALL:
+            every = True
+            both = both or words[i] == "both"
+        i += 1
+    if i >= len(words) or i in taken:
         return None
+    # The longest run of words that together still describe some object.
+    run_end = i
+    scored: dict[str, int] = {}
+    j = i
+    while j < len(words) and j - i < _MAX_WORDS and j not in taken:
+        candidate = index.describe(words[i:j + 1])
+        is_digit = words[j].isdigit() or (words[j] in NUMBER_WORDS and j > i)
+        if candidate and (index.is_descriptor(words[j]) or is_digit or
+                          (words[j] in _INNER and j + 1 < len(words))):
+            if words[j] in _INNER and not index.exact(words[i:j + 2]) and not any(
+                    index.exact(words[i:k]) for k in range(j + 2, min(len(words), i + 6) + 1)):
+                break
+            scored, run_end = candidate, j + 1
+            j += 1
+            continue
+        break
+    if run_end == i:
+        return None
+    phrase = tuple(words[i:run_end])
+    # A list of names: "shelves 1 and 2", "benches 1, 2 and 3".
+    candidates = best(scored)
+    members: list[Mention] = []
+    k = run_end
+    if phrase[-1].isdigit() or phrase[-1] in NUMBER_WORDS:
+        head = phrase[:-1]
+        while k + 1 < len(words) and words[k] in ("and", ",", "or") and (
+                words[k + 1].isdigit() or words[k + 1] in NUMBER_WORDS):
+            more = index.describe((*head, words[k + 1]))
+            if not more:
+                break
+            if not members:
+                members.append(Mention(start, run_end, " ".join(words[start:run_end]),
+                                       candidates, words=phrase))
+            members.append(Mention(k + 1, k + 2, " ".join((*head, words[k + 1])), best(more),
+                                   words=(*head, words[k + 1])))
+            k += 2
+    if members:
+        return Mention(start, k, " ".join(words[start:k]), tuple(dict.fromkeys(
+            c for m in members for c in m.candidates)), words=tuple(words[i:k]),
+            members=tuple(members))
+    plural = is_plural(phrase[-1]) and phrase not in index.phrases
+    return Mention(start, run_end, " ".join(words[start:run_end]), candidates,
+                   every=every or (plural and len(candidates) > 1), both=both,
+                   words=phrase)
+
+
+def _coordination(words: Sequence[str], mention: Mention, index: ObjectIndex,
+                  relations: Relations, taken: frozenset[int],
+                  place_of: Mapping[str, str] | None) -> Mention:
+    """ "the book and the bottle": one mention whose members come in the order said."""
+    members = list(mention.members or (mention,))
+    k = mention.end
+    while k + 1 < len(words) and words[k] in ("and", ",", "or"):
+        j = k + 1
+        if words[j] == "and" and words[k] == ",":
+            j += 1
+        nxt = _noun_phrase(words, j, index, taken)
+        if nxt is None:
+            break
+        nxt = _post_modifiers(words, nxt, index, relations, taken, place_of)
+        members += list(nxt.members or (nxt,))
+        k = nxt.end
+    if len(members) == 1:
+        return mention
+    return Mention(mention.start, k, " and ".join(m.text for m in members), tuple(
+        dict.fromkeys(c for m in members for c in m.candidates)), prep=mention.prep,
+        words=tuple(w for m in members for w in m.words), members=tuple(members))
+
+
+def _post_modifiers(words: Sequence[str], mention: Mention, index: ObjectIndex,
+                    relations: Relations, taken: frozenset[int],
+                    place_of: Mapping[str, str] | None) -> Mention:
+    """Attributes after the noun ("by Frank Herbert") and relations ("on bench 1")."""
+    k = mention.end
+    if k >= len(words) or words[k] not in PREPOSITIONS_RELATION:
+        return mention
+    prep = words[k]
+    if prep == "there" or prep == "here":
+        place = (place_of or {}).get(prep)
+        if place:
+            narrowed = relations.related(mention.candidates, (place,))
+            if narrowed:
+                return _narrow(mention, narrowed, (k, k + 1), None)
+        return mention
+    if prep == "next" and k + 1 < len(words) and words[k + 1] == "to":
+        k += 1
+    inner = _noun_phrase(words, k + 1, index, taken)
+    if inner is None:
+        return mention
+    # Attribute values of the same objects: "the paperback by Frank Herbert".
+    described = index.describe(words[inner.start:inner.end])
+    attribute_only = all(w in index.attribute_words or w in _DETERMINERS
+                         for w in words[inner.start:inner.end])
+    if attribute_only:
+        narrowed = tuple(c for c in mention.candidates if c in described)
+        if narrowed:
+            return _narrow(mention, narrowed, (mention.end, inner.end), None)
+    inner = _post_modifiers(words, inner, index, relations, taken, place_of)
+    narrowed = relations.related(mention.candidates, inner.candidates)
+    if narrowed:
+        return _narrow(mention, narrowed, (mention.end, inner.end), inner)
+    return mention
+
+
+def _narrow(mention: Mention, narrowed: tuple[str, ...], span: tuple[int, int],
+            inner: Mention | None) -> Mention:
+    return dataclasses.replace(mention, end=span[1], candidates=narrowed, narrowed_by=span,
+                               unnarrowed=mention.candidates, relation=inner)

@@ -55,3 +55,4 @@ class GoalSpec:
     ambiguous: tuple[Ambiguity, ...] = ()
     unknown: tuple[str, ...] = ()
     reason: str | None = None
+    explanation: tuple[str, ...] = ()

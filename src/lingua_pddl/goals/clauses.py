@@ -1,0 +1,186 @@
+# SPDX-License-Identifier: MIT
+"""Splitting an instruction into clauses, in the order the user wants them done.
+
+Sentences end at ".", "!", "?", ";" and line breaks (abbreviations such as "Mr." and "min." do
+not end one). Within a sentence, "then", "after that", "next", "finally" always start a new
+clause; "and" and commas start one only when a verb follows ("scan shelves 1 and 2" is one
+clause, "pick up the cup and put it down" two). "X before Y" and "before Y, X" keep X first;
+"after Y, X" and "X after Y" put Y first. Politeness and filler at the edges ("could you",
+"please", ", thanks") are dropped.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from lingua_pddl.goals.lexicon import POLITE_CLOSERS, POLITE_OPENERS
+from lingua_pddl.goals.words import Token, normalise, tokenize
+
+# Words that always start a new clause, longest first.
+_SEQUENCE = tuple(tuple(p.split()) for p in (
+    "and after that", "and afterwards", "and then", "and next", "and finally", "and lastly",
+    "after that", "afterwards", "after which", "then", "next", "finally", "lastly",
+    "and once done", "once done", "when done", "when you are done", "when finished",
+    "once finished", "followed by", "and later", "later",
+))
+
+
+@dataclass(frozen=True, slots=True)
+class Clause:
+    """One clause: its tokens (offsets into `text`, the sentence they come from)."""
+
+    tokens: tuple[Token, ...]
+    text: str
+    sequenced: bool = False  # started by "then", "after that", ... (not just "and")
+
+    @property
+    def words(self) -> list[str]:
+        """The lowercase words."""
+        return [t.word for t in self.tokens]
+
+    def source(self, start: int, end: int) -> str:
+        """The text as typed from token `start` to token `end` (exclusive)."""
+        if start >= end or start >= len(self.tokens):
+            return ""
+        first, last = self.tokens[start], self.tokens[min(end, len(self.tokens)) - 1]
+        if first.kind == "quote" and start + 1 == end:
+            return first.text
+        return self.text[first.start:last.end]
+
+
+def _starts(words: list[str], i: int, phrases: tuple[tuple[str, ...], ...]) -> int:
+    """Length of the longest phrase at words[i:], or 0."""
+    best = 0
+    for phrase in phrases:
+        if len(phrase) > best and tuple(words[i:i + len(phrase)]) == phrase:
+            best = len(phrase)
+    return best
+
+
+def strip_edges(words: list[str], start: int, end: int) -> tuple[int, int]:
+    """The first and end index of the clause without politeness and filler at its edges."""
+    changed = True
+    while changed and start < end:
+        changed = False
+        n = _starts(words, start, POLITE_OPENERS)
+        if n and start + n <= end:
+            start, changed = start + n, True
+        elif words[start] in (",", ":", "you") and start + 1 < end:
+            start, changed = start + 1, True
+    changed = True
+    while changed and end > start:
+        changed = False
+        if words[end - 1] in (",", ".", "!", "?", ";"):
+            end, changed = end - 1, True
+            continue
+        for phrase in POLITE_CLOSERS:
+            n = len(phrase)
+            if end - n > start and tuple(words[end - n:end]) == phrase:
+                end, changed = end - n, True
+                break
+    return start, end
+
+
+def split_instruction(text: str, is_verb: Callable[[str], bool]) -> list[Clause]:
+    """The clauses of an instruction in the order they are to be reached.
+
+    `is_verb` says whether a word can start a request (the domain's and the lexicon's verbs).
+    """
+    normal, quotes = normalise(text)
+    out: list[Clause] = []
+    for line in normal.splitlines():
+        tokens = tokenize(line, quotes)
+        sentence: list[Token] = []
+        for token in [*tokens, None]:
+            if token is None or (token.kind == "punct" and token.word in ".;!?"):
+                if sentence:
+                    out += _split_sentence(sentence, line, is_verb)
+                sentence = []
+            else:
+                sentence.append(token)
+    return [c for c in out if c.tokens]
+
+
+def _split_sentence(tokens: list[Token], text: str,
+                    is_verb: Callable[[str], bool]) -> list[Clause]:
+    words = [t.word for t in tokens]
+    # Cut points: (index where the next clause starts, words of the connective, hard?)
+    pieces: list[tuple[int, int, bool]] = []  # (start, end, sequenced)
+    start = 0
+    sequenced = False
+    i = 0
+    while i < len(words):
+        n = _starts(words, i, _SEQUENCE)
+        if n and words[i + n - 1] == "next" and i + n < len(words) and words[i + n] == "to":
+            n = 0  # "next to the table"
+        if n and i > start:
+            pieces.append((start, i, sequenced))
+            start, sequenced = i + n, True
+            i += n
+            continue
+        if n and i == start:
+            start, sequenced, i = i + n, True, i + n
+            continue
+        if words[i] in ("and", ",", "or") and i > start:
+            j = i + 1
+            while j < len(words) and words[j] in (",", "and", "please", "also", "then"):
+                j += 1
+            k = j + _starts(words, j, POLITE_OPENERS)
+            lone = [w for w in words[start:i] if w not in ("please", "now", "just")]
+            if lone in (["go"], ["come"], ["run"], ["hurry"], ["try"]):
+                i += 1
+                continue  # "go and get the cup" is one request
+            if k < len(words) and (is_verb(words[k]) or _starts(words, j, _SEQUENCE)) and \
+                    not _in_list(words, i):
+                pieces.append((start, i, sequenced))
+                start, sequenced = j, False
+                i = j
+                continue
+        i += 1
+    if start < len(words):
+        pieces.append((start, len(words), sequenced))
+    clauses = [Clause(tuple(tokens[a:b]), text, seq) for a, b, seq in pieces if b > a]
+    return _reorder(clauses, is_verb)
+
+
+def _in_list(words: list[str], i: int) -> bool:
+    """True at the "and" of "1 and 2" (a list of numbers belongs to one noun)."""
+    return i + 1 < len(words) and words[i + 1][:1].isdigit() and words[i - 1][:1].isdigit()
+
+
+def _reorder(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Clause]:
+    """Apply "before" and "after" inside clauses: they say which part comes first."""
+    out: list[Clause] = []
+    for clause in clauses:
+        words = clause.words
+        cut = next((i for i, w in enumerate(words) if w in ("before", "after", "once")
+                    and i + 1 < len(words) and words[i + 1] != "that"), None)
+        if cut is None:
+            out.append(clause)
+            continue
+        word = words[cut]
+        tokens = clause.tokens
+        head, tail = tokens[:cut], tokens[cut + 1:]
+        comma = next((k for k, t in enumerate(tail) if t.word == ","), None)
+        if cut == 0 and comma is not None:
+            # "before Y, X" / "after Y, X" / "once Y, X"
+            inner, rest = tail[:comma], tail[comma + 1:]
+            first, second = (rest, inner) if word == "before" else (inner, rest)
+        elif cut > 0 and _has_verb(tail, is_verb):
+            # "X before Y" / "X after Y"
+            first, second = (head, tail) if word == "before" else (tail, head)
+        else:
+            out.append(clause)
+            continue
+        for part, seq in ((first, clause.sequenced), (second, True)):
+            if part:
+                out += _reorder([Clause(tuple(part), clause.text, seq)], is_verb)
+    return out
+
+
+def _has_verb(tokens: tuple[Token, ...], is_verb: Callable[[str], bool]) -> bool:
+    words = [t.word for t in tokens]
+    start, end = strip_edges(words, 0, len(words))
+    return start < end and (is_verb(words[start]) or words[start] in (
+        "you", "we", "i", "it", "they", "the"))

@@ -1,0 +1,188 @@
+# SPDX-License-Identifier: MIT
+"""Goals stated as conditions: "make sure the vent is closed", "the tank should be full",
+"ensure the first edition has no security tag", "make sure the cup is not on the table".
+
+A condition names a subject (objects, or "you" for the robot), maybe a negation, and what
+should hold: an adjective or participle, a relation to other objects, or "has (no) N". It is
+read against the domain's predicates (their names and descriptions, and the opposites of their
+words: "closed" is "not open") and, for participles, against the capabilities whose verb it is
+("closed" is what `close_vent` makes true).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from lingua_pddl.domain import Domain
+from lingua_pddl.facts import Atom, Literal
+from lingua_pddl.goals.lexicon import COPULAS, FUNCTION_WORDS, NEGATIONS, OPPOSITES
+from lingua_pddl.goals.mentions import Mention
+from lingua_pddl.goals.readings import Parse, Resolve
+from lingua_pddl.goals.vocabulary import Vocabulary
+from lingua_pddl.goals.words import base_forms
+
+OPENERS = tuple(tuple(p.split()) for p in (
+    "make sure that", "make sure", "ensure that", "ensure", "see to it that", "be sure that",
+    "make certain that", "make certain", "check that", "verify that", "confirm that",
+    "double check that", "ensure that", "i want", "leave"))
+_MODALS = frozenset({"should", "must", "needs", "need", "has", "have", "ought"})
+_HAVE = frozenset({"has", "have", "had", "carries", "carry", "with", "without"})
+
+
+def _opposites() -> dict[str, set[str]]:
+    table: dict[str, set[str]] = {}
+    for a, b in OPPOSITES:
+        for x, y in ((a, b), (b, a)):
+            table.setdefault(x, set()).add(y)
+    return table
+
+
+_OPPOSITE = _opposites()
+
+
+@dataclass(slots=True)
+class Condition:
+    """A clause read as a condition: the subject, the words of what should hold, negation."""
+
+    body: int  # where the condition's subject starts
+    subject: Mention | None  # None: the robot ("you")
+    negated: bool
+    words: list[tuple[int, str]] = field(default_factory=list)  # predicate words (index, word)
+    relations: list[Mention] = field(default_factory=list)  # mentions after the copula
+    explained: set[int] = field(default_factory=set)
+
+
+def find_condition(parse: Parse) -> Condition | None:
+    """The condition a clause states, or None when it is not one."""
+    words, p = parse.words, parse.start
+    n = 0
+    for opener in OPENERS:
+        if tuple(words[p:p + len(opener)]) == opener and len(opener) > n:
+            n = len(opener)
+    body = p + n
+    copula = next((i for i in range(body, parse.end) if words[i] in COPULAS | _HAVE
+                   | {"holding", "hold", "carrying"}), None)
+    if copula is None:
+        return None
+    modal = any(words[i] in _MODALS for i in range(body, copula + 1))
+    if n == 0 and not modal and not (copula > body and words[copula - 1] in _MODALS):
+        # Without "make sure", only "X should/must be ..." is a condition.
+        if not any(w in ("should", "must") for w in words[body:parse.end]):
+            return None
+    if n and words[p] == "leave" and not any(w in ("nothing", "no") for w in words[body:]):
+        return None
+    subject = next((m for m in parse.mentions if body <= m.start < copula), None)
+    if subject is None and not any(words[i] in ("you", "robot", "yourself", "it")
+                                   for i in range(body, copula + 1)):
+        return None
+    negated = False
+    condition = Condition(body=body, subject=subject, negated=False)
+    condition.explained.update(range(p, body))
+    after = copula
+    for i in range(body, parse.end):
+        w = words[i]
+        if subject is not None and subject.start <= i < subject.end:
+            continue
+        if w in NEGATIONS or w in ("longer", "without"):
+            negated = not negated if w != "longer" else negated
+            condition.explained.add(i)
+            continue
+        if i >= after:
+            if any(m.start <= i < m.end for m in parse.mentions if m is not subject):
+                continue
+            if w not in FUNCTION_WORDS or w in ("on", "off", "open", "up", "down", "in", "out",
+                                                "free", "full", "empty", "clear", "holding"):
+                condition.words.append((i, w))
+                continue
+        condition.explained.add(i)
+    condition.negated = negated
+    condition.relations = [m for m in parse.mentions if m is not subject and m.start > copula]
+    return condition
+
+
+def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
+                       resolve: Resolve) -> tuple[list[Literal], set[int]] | None:
+    """Facts a condition asks for from the domain's predicates, and the words they explain.
+
+    Returns None when no predicate fits; the caller then tries the capabilities whose verb
+    the condition's participle is.
+    """
+    words = [w for _, w in condition.words]
+    wanted = {f for w in words for f in base_forms(w)}
+    opposite = {f for w in words for o in _OPPOSITE.get(w, ()) for f in base_forms(o)}
+    if words and words[0].startswith("un") and len(words[0]) > 4:
+        opposite |= base_forms(words[0][2:])
+    best: tuple[float, list[Literal], set[int]] | None = None
+    subject_words = set()
+    if condition.subject is not None:
+        subject_words = {f for w in condition.subject.words for f in base_forms(w)}
+    for pred in domain.predicates:
+        if pred.name.startswith("lingua-"):
+            continue
+        pwords = vocab.predicate_words.get(pred.name, frozenset())
+        hits = len(wanted & pwords)
+        flips = len(opposite & pwords)
+        if not hits and not flips and not condition.relations:
+            continue
+        negate = condition.negated != (flips > hits)
+        literals: list[Literal] = []
+        explained: set[int] = {i for i, w in condition.words
+                               if base_forms(w) & pwords or (
+                                   {f for o in _OPPOSITE.get(w, ()) for f in base_forms(o)}
+                                   & pwords)}
+        score = float(max(hits, flips))
+        if not pred.args:
+            # "the tank should be full": the subject's words belong to the predicate's name.
+            if condition.subject is not None and not (subject_words & pwords):
+                continue
+            if not (hits or flips):
+                continue
+            score += len(subject_words & pwords)
+            literals.append(Literal(Atom(pred.name), positive=not negate))
+        elif len(pred.args) == 1 and condition.subject is not None and (hits or flips):
+            objects = resolve(condition.subject, pred.args[0])
+            if not objects:
+                continue
+            literals += [Literal(Atom(pred.name, (o,)), positive=not negate) for o in objects]
+        elif len(pred.args) == 1 and condition.subject is None and condition.relations:
+            # "you are holding the book", "you are at the door"
+            objects = resolve(condition.relations[0], pred.args[0])
+            if not objects or not (hits or pred.name == vocab.robot_at):
+                continue
+            literals += [Literal(Atom(pred.name, (o,)), positive=not negate) for o in objects]
+            explained |= set(range(condition.relations[0].start, condition.relations[0].end))
+            score += 1
+        elif len(pred.args) == 2 and condition.subject is not None and condition.relations:
+            other = condition.relations[0]
+            for first, second in ((condition.subject, other), (other, condition.subject)):
+                a = resolve(first, pred.args[0])
+                b = resolve(second, pred.args[1])
+                if a and b:
+                    literals += [Literal(Atom(pred.name, (x, y)), positive=not negate)
+                                 for x in a for y in b]
+                    break
+            if not literals:
+                continue
+            explained |= set(range(other.start, other.end))
+            if not (hits or flips):
+                produced = any(e.predicate == pred.name for c in domain.capabilities
+                               for e in c.add_effects)
+                score = 0.5 if produced else 0.1
+        else:
+            continue
+        if best is None or score > best[0]:
+            best = (score, literals, explained)
+    if best is None:
+        return None
+    return best[1], best[2]
+
+
+def unexplained(condition: Condition, explained: set[int]) -> list[str]:
+    """The condition's content words that nothing explains."""
+    return [w for i, w in condition.words if i not in explained and w not in FUNCTION_WORDS]
+
+
+def negate(literals: Sequence[Literal]) -> list[Literal]:
+    """The literals with their sign flipped."""
+    return [Literal(lit.atom, positive=not lit.positive) for lit in literals]

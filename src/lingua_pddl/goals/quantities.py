@@ -1,0 +1,149 @@
+# SPDX-License-Identifier: MIT
+"""Numbers and quantities in words: "3", "twenty five", "half an hour", "15%", "half price",
+converted to the unit a parameter declares.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from lingua_pddl.domain import Param
+from lingua_pddl.goals.lexicon import FRACTIONS, NUMBER_WORDS, ORDINALS, UNITS
+from lingua_pddl.goals.words import words_of
+
+_NUMBER = re.compile(r"-?\d+(?:\.\d+)?")
+
+
+@dataclass(frozen=True, slots=True)
+class Quantity:
+    """A number at words[start:end] with the unit the words give (None: a bare number)."""
+
+    start: int
+    end: int
+    value: float
+    unit: str | None = None
+    dimension: str | None = None  # time, length, percent, degrees, ... (UNITS)
+    factor: float = 1.0  # to the dimension's base unit
+
+
+def parse_number(words: list[str], start: int) -> tuple[float, int] | None:
+    """Read a number at words[start:] ("3", "ten", "twenty five", "two and a half", "a couple").
+
+    Returns:
+        (value, words consumed), or None when there is no number there.
+    """
+    if start >= len(words):
+        return None
+    word = words[start]
+    nxt = words[start + 1] if start + 1 < len(words) else ""
+    if _NUMBER.fullmatch(word):
+        value, used = float(word), 1
+    elif word in NUMBER_WORDS:
+        value, used = float(NUMBER_WORDS[word]), 1
+        if 20 <= value < 100 and nxt in NUMBER_WORDS and NUMBER_WORDS[nxt] < 10:
+            value, used = value + NUMBER_WORDS[nxt], 2
+        elif nxt == "hundred":
+            value, used = value * 100, 2
+    elif word in ("a", "an") and nxt in ("couple", "few", "half", "quarter", "dozen"):
+        if nxt == "half":
+            return 0.5, 2
+        value = FRACTIONS.get(nxt, NUMBER_WORDS.get(nxt, 1))
+        used = 3 if start + 2 < len(words) and words[start + 2] == "of" else 2
+        return float(value), used
+    elif word in ("a", "an") and nxt in UNITS:
+        return 1.0, 1
+    elif word in ("half", "quarter"):
+        return FRACTIONS[word], 1
+    else:
+        return None
+    rest = words[start + used:start + used + 3]
+    if rest[:3] == ["and", "a", "half"]:
+        value, used = value + 0.5, used + 3
+    elif rest[:1] == ["half"]:
+        value, used = value + 0.5, used + 1
+    return value, used
+
+
+def find_quantities(words: list[str], skip: frozenset[int] = frozenset()) -> list[Quantity]:
+    """Every number in `words` (indices in `skip` are not read), with its unit when one follows.
+
+    "half an hour" is 0.5 hour, "twenty percent" and "15 %" are percentages, "half price" is
+    50 percent, "a third off" 33 percent.
+    """
+    out: list[Quantity] = []
+    i = 0
+    while i < len(words):
+        if i in skip:
+            i += 1
+            continue
+        word = words[i]
+        nxt = words[i + 1] if i + 1 < len(words) else ""
+        if word in ("half", "quarter", "third") and nxt == "price":
+            share = {"half": 50.0, "quarter": 75.0, "third": 100 / 3 * 2}[word]
+            out.append(Quantity(i, i + 2, share, "percent", "percent"))
+            i += 2
+            continue
+        if word in ("half", "quarter", "third") and nxt == "off" and (
+                i == 0 or words[i - 1] in ("a", "take", "by", "with", "at")):
+            share = {"half": 50.0, "quarter": 25.0, "third": 100 / 3}[word]
+            out.append(Quantity(i, i + 1, share, "percent", "percent"))
+            i += 1
+            continue
+        if word in ORDINALS and word != "second":
+            i += 1
+            continue
+        found = parse_number(words, i)
+        if found is None:
+            i += 1
+            continue
+        value, used = found
+        j = i + used
+        while j < len(words) and words[j] in ("a", "an", "of") and j + 1 < len(words) and \
+                words[j + 1] in UNITS:
+            j += 1  # "half a minute", "a couple of seconds"
+        unit = None
+        if j < len(words) and words[j] in UNITS:
+            unit = words[j]
+            j += 1
+        elif j + 1 < len(words) and f"{words[j]} {words[j + 1]}" in UNITS:
+            unit = f"{words[j]} {words[j + 1]}"
+            j += 2
+        if unit is None and value == 0.5 and words[i] in ("a", "an", "half") and j == i + used:
+            i += used  # "half" alone is not a number
+            continue
+        dimension, factor = UNITS[unit] if unit else (None, 1.0)
+        out.append(Quantity(i, j, value, unit, dimension, factor))
+        i = j
+    return out
+
+
+def param_unit(param: Param) -> tuple[str | None, float]:
+    """The dimension and factor of the unit a numeric parameter declares in its name or
+    description ("minutes", "seconds", "metres per second", "the discount in percent").
+    """
+    words = list(words_of(f"{param.name} {param.description}"))
+    for i, w in enumerate(words):
+        if w in UNITS and w not in ("s", "m", "c", "l", "g", "h", "time", "times"):
+            if i + 1 < len(words) and words[i + 1] == "per":
+                return "rate", 1.0
+            return UNITS[w]
+    if any(w in ("duration", "delay", "timeout", "seconds") for w in words):
+        return "time", 1.0
+    if any(w in ("percent", "percentage", "discount") for w in words):
+        return "percent", 1.0
+    if any(w in ("temperature", "temp") for w in words):
+        return "degrees", 1.0
+    return None, 1.0
+
+
+def convert(quantity: Quantity, param: Param) -> float | None:
+    """The quantity in the parameter's unit, or None when the dimensions differ."""
+    dimension, factor = param_unit(param)
+    if quantity.dimension is None:
+        return quantity.value
+    if dimension is None:
+        return quantity.value if quantity.dimension in ("percent", "degrees", "count") else None
+    if dimension != quantity.dimension:
+        return None
+    return quantity.value * quantity.factor / factor

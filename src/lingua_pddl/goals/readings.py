@@ -1,0 +1,528 @@
+# SPDX-License-Identifier: MIT
+"""Readings of one clause: the capability it asks for and the arguments its words fill.
+
+Every way the domain's vocabulary offers to read the clause's verb (see vocabulary.py) is
+scored: the verb match, each literal word of the template found, each parameter a mention or a
+value fills, minus every content word nothing explains and every mentioned object nothing uses.
+The most specific reading wins, so a built-in verb never takes a clause that a domain phrase
+explains better, and a reading that leaves words unexplained is `not_understood`, never a plan.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+from lingua_pddl.domain import ArgValue, Capability, Domain, Param
+from lingua_pddl.errors import CapabilityError
+from lingua_pddl.goals.clauses import Clause
+from lingua_pddl.goals.lexicon import (
+    FUNCTION_WORDS,
+    LIGHT_VERBS,
+    NOMINAL_SUFFIXES,
+    PARTICLES,
+    PREPOSITIONS_GOAL,
+    PREPOSITIONS_SOURCE,
+    QUALITY_NOUNS,
+    SELF_WORDS,
+)
+from lingua_pddl.goals.mentions import SYNONYMS, Mention
+from lingua_pddl.goals.quantities import Quantity, convert, param_unit
+from lingua_pddl.goals.spec import Ambiguity
+from lingua_pddl.goals.vocabulary import NEEDS_DESTINATION, PUT, Template, VerbEntry, Vocabulary
+from lingua_pddl.goals.words import base_forms, same_word
+
+UNKNOWN = -3.0  # a content word nothing explains
+UNUSED = -3.0  # an object mentioned that no parameter takes
+FILLED, PLANNING_FILLED = 2.0, 1.5
+LITERAL, MISSING_LITERAL, ABSORBED = 2.0, -0.3, 0.2
+SOURCE_BONUS = {"phrase": 0.3, "name": 0.2, "role": 0.1, "description": 0.0}
+_GOAL_NAMES = frozenset({"destination", "to", "target", "goal", "surface", "location", "place",
+                         "where", "dest", "recipient", "customer", "person", "patient", "guest"})
+_SOURCE_NAMES = frozenset({"from", "source", "origin", "start", "at"})
+
+# (mention, parameter type) -> the objects of that type the mention can mean, or () when none.
+Resolve = Callable[[Mention, str], tuple[str, ...]]
+
+
+@dataclass(frozen=True, slots=True)
+class Parse:
+    """A clause with what was found in it: the words to read, mentions and numbers."""
+
+    clause: Clause
+    words: list[str]
+    start: int  # first word after politeness and connectives
+    end: int
+    mentions: tuple[Mention, ...]
+    quantities: tuple[Quantity, ...]
+
+
+@dataclass(slots=True)
+class Reading:
+    """One way of reading a clause: a capability with the arguments its words give."""
+
+    capability: str
+    template: Template
+    score: float
+    objects: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    every: set[str] = field(default_factory=set)  # parameters for which all objects are meant
+    values: dict[str, ArgValue] = field(default_factory=dict)
+    mentions: dict[str, Mention] = field(default_factory=dict)  # parameter -> its mention
+    # parameter -> the objects of each member of a coordination, in the order said
+    sequence: dict[str, list[tuple[str, ...]]] = field(default_factory=dict)
+    explained: set[int] = field(default_factory=set)
+    unknown: list[str] = field(default_factory=list)
+    unused: list[Mention] = field(default_factory=list)
+    problems: list[str] = field(default_factory=list)
+    ambiguous: list[Ambiguity] = field(default_factory=list)
+    verb: tuple[int, ...] = ()  # positions of the verb's words
+
+    @property
+    def valid(self) -> bool:
+        """True when nothing keeps this reading from becoming a goal."""
+        return not self.unknown and not self.problems and not self.unused
+
+
+def match_verbs(parse: Parse, vocab: Vocabulary) -> list[tuple[VerbEntry, tuple[int, ...]]]:
+    """Verb entries that match the clause's first words, with the positions they cover."""
+    words, p = parse.words, parse.start
+    if p >= parse.end:
+        return []
+    out: list[tuple[VerbEntry, tuple[int, ...]]] = []
+    taken_by_mentions = {i for m in parse.mentions for i in range(m.start, m.end)}
+    for entry in vocab.entries(words[p]):
+        positions = _verb_positions(entry.words, words, p, parse.end, taken_by_mentions)
+        if positions is not None:
+            out.append((entry, positions))
+    # "make an announcement", "do a scan of": a light verb and the noun of the act.
+    if words[p] in LIGHT_VERBS:
+        q = p + 1
+        while q < parse.end and words[q] in ("a", "an", "the", "some", "quick", "short",
+                                             "new", "full", "final"):
+            q += 1
+        if q < parse.end:
+            for stem in _verb_stems(words[q]):
+                for entry in vocab.entries(stem):
+                    if len(entry.words) == 1 and same_word(entry.words[0], stem):
+                        weighted = VerbEntry(entry.words, entry.template, entry.weight - 0.5,
+                                             entry.synonym)
+                        out.append((weighted, tuple(range(p, q + 1))))
+    return out
+
+
+def _verb_stems(noun: str) -> list[str]:
+    stems = []
+    for suffix in NOMINAL_SUFFIXES:
+        if suffix and noun.endswith(suffix) and len(noun) - len(suffix) >= 3:
+            stem = noun[: -len(suffix)]
+            stems += [stem, stem + "e"]
+    return [*stems, noun]
+
+
+def _verb_positions(verb: tuple[str, ...], words: list[str], p: int, end: int,
+                    taken: set[int]) -> tuple[int, ...] | None:
+    if not same_word(verb[0], words[p]) and verb[0] != words[p]:
+        return None
+    positions = [p]
+    q = p + 1
+    for part in verb[1:]:
+        if q < end and same_word(part, words[q]):
+            positions.append(q)
+            q += 1
+            continue
+        if part in PARTICLES:
+            # "switch the lights off", "pick it up": the particle after the object.
+            later = next((k for k in range(q, end) if words[k] == part and k not in taken), None)
+            if later is None:
+                return None
+            positions.append(later)
+            continue
+        # A word of a longer verb phrase ("put the lid on") may follow a determiner.
+        later = next((k for k in range(q, min(end, q + 3)) if same_word(part, words[k])), None)
+        if later is None:
+            return None
+        positions.append(later)
+        q = later + 1
+    return tuple(positions)
+
+
+def _word_matches(literal: str, word: str) -> bool:
+    if same_word(literal, word):
+        return True
+    for form in base_forms(word):
+        if any(same_word(literal, s) for s in SYNONYMS.get(form, ()) if " " not in s):
+            return True
+        if any(same_word(literal, q) for q in QUALITY_NOUNS.get(form, ())):
+            return True
+    return False
+
+
+def _absorbed(word: str, absorbed: frozenset[str]) -> bool:
+    """True when a word, or a synonym of it, is one of the capability's own words."""
+    forms = base_forms(word)
+    if forms & absorbed:
+        return True
+    return any(base_forms(s) & absorbed for f in forms for s in SYNONYMS.get(f, ())
+               if " " not in s)
+
+
+def _prep_class(prep: str) -> str:
+    if prep in PREPOSITIONS_SOURCE:
+        return "source"
+    if prep in ("with", "using"):
+        return "with"
+    if prep in ("for",):
+        return "for"
+    if prep in ("by",):
+        return "by"
+    if prep in PREPOSITIONS_GOAL:
+        return "goal"
+    return ""
+
+
+def _expected_class(cap: Capability, param: Param, template: Template, vocab: Vocabulary
+                    ) -> str | None:
+    """The preposition class the words should give this parameter, or None when any fits."""
+    for name, prep in template.slots:
+        if name == param.name:
+            return _prep_class(prep)
+    roles = vocab.roles.get(cap.name)
+    if roles is not None:
+        if roles.move == param.name or (roles.put and roles.put[1] == param.name):
+            return "goal"
+        if roles.take == param.name or (roles.put and roles.put[0] == param.name):
+            return ""
+    words = set(re.split(r"[_\W]+", param.name.lower()))
+    if words & _SOURCE_NAMES:
+        return "source"
+    if words & _GOAL_NAMES:
+        return "goal"
+    return None
+
+
+def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domain: Domain,
+                    vocab: Vocabulary, resolve: Resolve) -> Reading | None:
+    """Score one reading of the clause: `entry`'s capability with the arguments the words give.
+
+    Returns None when the capability is not in the domain (a tag filter removed it).
+    """
+    template = entry.template
+    cap = domain.capability(template.capability)
+    if cap is None:
+        return None
+    words = parse.words
+    reading = Reading(capability=cap.name, template=template,
+                      score=entry.weight + SOURCE_BONUS[template.source], verb=verb)
+    explained = reading.explained
+    explained.update(verb)
+    # Literal words of the template ("the lid" of "take the lid off the {tray}").
+    for literal in template.literals:
+        at = next((i for i in range(parse.start, parse.end) if i not in explained and
+                   _word_matches(literal, words[i])), None)
+        if at is None:
+            reading.score += MISSING_LITERAL
+        else:
+            explained.add(at)
+            reading.score += LITERAL
+    _fill_values(parse, cap, template, reading)
+    _fill_objects(parse, cap, template, vocab, reading, resolve)
+    # A "bring" or "give" verb puts something somewhere only when the words name where.
+    if template.role == PUT and template.verb[0] in ("bring", "give") and \
+            " ".join(words[i] for i in verb) in NEEDS_DESTINATION:
+        assert vocab.roles[cap.name].put is not None
+        destination = vocab.roles[cap.name].put[1]  # type: ignore[index]
+        if destination not in reading.objects:
+            reading.score -= 5
+            reading.problems.append("where to?")
+    # Words nothing explains.
+    absorbed = vocab.words.get(cap.name, frozenset())
+    adjacent_particle = verb[-1] + 1 if verb else -1
+    for i in range(parse.start, parse.end):
+        if i in explained:
+            continue
+        w = words[i]
+        if w in FUNCTION_WORDS or w in (",", ":", '"') or w in SELF_WORDS:
+            if i == adjacent_particle and w in PARTICLES and w not in ("up", "down", "back",
+                                                                       "over", "out", "in"):
+                reading.score -= 1.5
+            continue
+        if _absorbed(w, absorbed) or any(_word_matches(a, w) for a in template.literals):
+            reading.score += ABSORBED
+            explained.add(i)
+            continue
+        reading.unknown.append(w)
+        reading.score += UNKNOWN
+    return reading
+
+
+def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Reading) -> None:
+    words = parse.words
+    explained = reading.explained
+    used_quantities: set[int] = set()
+    for param in cap.robot_parameters():
+        if not param.is_value:
+            continue
+        if param.choices is not None:
+            choices = {str(c).lower(): c for c in param.choices}
+            at = next((i for i in range(parse.start, parse.end) if words[i] in choices
+                       and (i not in explained or words[i] in PARTICLES)), None)
+            if at is not None:
+                reading.values[param.name] = choices[words[at]]
+                explained.add(at)
+                reading.score += FILLED
+                continue
+        elif param.type in ("int", "float"):
+            if _fill_number(parse, param, reading, used_quantities):
+                continue
+        elif param.type == "text":
+            text = _text_value(parse, template, reading)
+            if text:
+                reading.values[param.name] = text
+                reading.score += FILLED
+                continue
+        elif param.type == "bool":
+            at = next((i for i in range(parse.start, parse.end) if words[i] in (
+                "true", "false", "yes", "no")), None)
+            if at is not None:
+                reading.values[param.name] = words[at] in ("true", "yes")
+                explained.add(at)
+                continue
+        if param.default is None and (param.choices is not None or param.type != "bool"):
+            reading.problems.append(_missing_value(param))
+    for value_name, value in list(reading.values.items()):
+        param = cap.param(value_name)
+        assert param is not None
+        try:
+            reading.values[value_name] = param.check_value(value)
+        except CapabilityError as e:
+            reading.problems.append(f"{cap.name}: {e.detail}")
+
+
+def _missing_value(param: Param) -> str:
+    if param.choices is not None:
+        return f"which {param.name}: {' or '.join(str(c) for c in param.choices)}?"
+    if param.type == "text":
+        return f"what {param.name}?"
+    dimension, _ = param_unit(param)
+    unit = {"time": "how long", "percent": "by how much"}.get(dimension or "", "how much")
+    return f"{unit} ({param.name})?"
+
+
+def _fill_number(parse: Parse, param: Param, reading: Reading, used: set[int]) -> bool:
+    name_words = f"{param.name} {param.description}".lower()
+    for q in parse.quantities:
+        if q.start in used or any(i in reading.explained for i in range(q.start, q.end)):
+            continue
+        if parse.words[q.start] == "one" and q.unit is None:
+            continue  # "the red one"
+        value: float | None
+        if "speed" in name_words and param.max is not None and param.max <= 1 and \
+                q.dimension == "percent":
+            value = q.value / 100
+        else:
+            value = convert(q, param)
+        if value is None:
+            continue
+        used.add(q.start)
+        reading.explained.update(range(q.start, q.end))
+        if q.end < len(parse.words) and parse.words[q.end] in ("speed", "off", "price"):
+            reading.explained.add(q.end)
+        reading.values[param.name] = int(value) if param.type == "int" and float(
+            value).is_integer() else value
+        reading.score += FILLED
+        return True
+    if "speed" in name_words and param.max is not None:
+        text = " ".join(parse.words[parse.start:parse.end])
+        for pattern, share in ((r"\b(full|max|maximum|top) speed\b|\bas fast as\b", 1.0),
+                               (r"\bhalf speed\b", 0.5)):
+            m = re.search(pattern, text)
+            if m:
+                value = param.max * share
+                if param.min is not None:
+                    value = max(value, param.min)
+                reading.values[param.name] = value
+                found = m.group(0).split()
+                for i in range(parse.start, parse.end):
+                    if parse.words[i] in found:
+                        reading.explained.add(i)
+                reading.score += FILLED
+                return True
+    return False
+
+
+_MESSAGE_LEAD = re.compile(r"^(?:that|out loud|aloud|the words?|the message|the following|"
+                           r"this|something like)\s+", re.I)
+_RECIPIENT = re.compile(r"^(?:me|us|them|him|her|you|everyone|everybody|all|the (?:user|team|"
+                        r"people|guests|room|visitors?|customers?|staff|shop|store))\s+", re.I)
+_TRAILING_RECIPIENT = re.compile(r"\s+(?:to|for) (?:me|us|them|him|her|you|everyone|everybody|"
+                                 r"all|the (?:user|team|people|guests|room|visitors?|"
+                                 r"customers?|staff))$|\s+(?:out loud|aloud)$", re.I)
+
+
+def _text_value(parse: Parse, template: Template, reading: Reading) -> str:
+    """The message a text parameter carries: a quote, what follows a colon, or the rest."""
+    words = parse.words
+    for i in range(parse.start, parse.end):
+        if parse.clause.tokens[i].kind == "quote":
+            reading.explained.add(i)
+            return parse.clause.tokens[i].text.strip()
+    after = max((i for i in reading.explained), default=parse.start - 1) + 1
+    colon = next((i for i in range(parse.start, parse.end) if words[i] == ":"), None)
+    if colon is not None:
+        after = colon + 1
+    # Literal words of the template between the verb and the message ("tell them {message}").
+    while after < parse.end and any(same_word(lit, words[after]) for lit in template.literals):
+        after += 1
+    if after >= parse.end:
+        return ""
+    text = parse.clause.source(after, parse.end).strip()
+    verb_word = words[reading.verb[0]] if reading.verb else ""
+    if verb_word in ("tell", "greet", "inform", "notify", "remind", "ask"):
+        text = _RECIPIENT.sub("", text)
+    text = _MESSAGE_LEAD.sub("", text)
+    text = _TRAILING_RECIPIENT.sub("", text)
+    text = text.strip(" \"'“”")
+    if text:
+        reading.explained.update(range(after, parse.end))
+    return text
+
+
+def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Vocabulary,
+                  reading: Reading, resolve: Resolve) -> None:
+    params = [p for p in cap.parameters if not p.is_value]
+    absorbed = vocab.words.get(cap.name, frozenset())
+    # Objects named outright first, then "there", "here" and "back".
+    for mention in sorted(parse.mentions, key=lambda m: m.pronoun in ("there", "here", "back")):
+        if any(i in reading.verb for i in range(mention.start, mention.end)):
+            continue  # the verb's own words ("feed", "gift wrap", "return")
+        literal = mention.pronoun == "" and any(
+            i in reading.explained for i in range(mention.start, mention.end))
+        if literal and not any(resolve(mention, p.type) for p in params
+                               if p.name not in reading.objects and not p.planning_only):
+            reading.explained.update(range(mention.start, mention.end))
+            continue  # words of a literal: "refill the water tank"
+        best: tuple[float, Param, tuple[str, ...]] | None = None
+        for param in params:
+            if param.name in reading.objects or (literal and param.planning_only):
+                continue
+            objects = _resolve_members(mention, param.type, resolve)
+            if not objects:
+                continue
+            score = PLANNING_FILLED if param.planning_only else FILLED
+            expected = _expected_class(cap, param, template, vocab)
+            got = _prep_class(mention.prep)
+            if mention.pronoun == "back" and expected != "goal":
+                continue  # "back" is where the robot or an object goes
+            if mention.pronoun in ("there", "here", "back"):
+                got = "goal" if mention.pronoun != "back" or expected == "goal" else got
+            if expected is not None:
+                if expected == got or (expected == "goal" and got in ("for", "by") and
+                                       mention.pronoun == ""):
+                    score += 0.5
+                elif {expected, got} == {"goal", "source"}:
+                    score -= 1.5
+                elif expected == "" and got == "goal":
+                    score -= 1.0
+                elif expected == "source" and got == "":
+                    score -= 1.0
+                elif expected == "goal" and got == "" and not param.planning_only:
+                    score -= 0.2
+            if best is None or score > best[0]:
+                best = (score, param, objects)
+        if best is None:
+            if mention.pronoun in ("there", "here", "back"):
+                reading.explained.update(range(mention.start, mention.end))
+                reading.score -= 0.5
+                continue
+            if all(i in reading.explained or _absorbed(parse.words[i], absorbed)
+                   or parse.words[i] in FUNCTION_WORDS for i in range(mention.start, mention.end)):
+                reading.explained.update(range(mention.start, mention.end))
+                reading.score += ABSORBED
+                continue  # "wrap it as a present": words of the capability itself
+            reading.unused.append(mention)
+            reading.explained.update(range(mention.start, mention.end))
+            reading.score += UNUSED
+            continue
+        score, param, objects = best
+        reading.objects[param.name] = objects
+        reading.mentions[param.name] = mention
+        if mention.members:
+            reading.sequence[param.name] = [resolve(m, param.type) for m in mention.members]
+        if mention.every or mention.pronoun == "them":
+            reading.every.add(param.name)
+        reading.score += score
+        reading.explained.update(range(mention.start, mention.end))
+        if mention.start > 0 and parse.words[mention.start - 1] in (
+                "to", "into", "onto", "from", "for", "with", "at", "on", "in", "by", "inside"):
+            reading.explained.add(mention.start - 1)
+    # The objects of a relation that narrowed a mention may also be arguments ("take Emma from
+    # the returns cart": where it is taken from).
+    for name, mention in list(reading.mentions.items()):
+        inner = mention.relation
+        if inner is None:
+            continue
+        for param in params:
+            if param.name in reading.objects:
+                continue
+            objects = resolve(inner, param.type)
+            if objects and _prep_class(words_before(parse, inner)) == _expected_class(
+                    cap, param, template, vocab):
+                reading.objects[param.name] = objects
+                reading.mentions[param.name] = inner
+                break
+        del name
+
+
+def _resolve_members(mention: Mention, type_name: str, resolve: Resolve) -> tuple[str, ...]:
+    if not mention.members:
+        return resolve(mention, type_name)
+    out: list[str] = []
+    for member in mention.members:
+        objects = resolve(member, type_name)
+        if not objects:
+            return ()
+        out += objects
+    return tuple(dict.fromkeys(out))
+
+
+def words_before(parse: Parse, mention: Mention) -> str:
+    """The word before a mention (its preposition, if any)."""
+    return parse.words[mention.start - 1] if mention.start > 0 else ""
+
+
+def choose_objects(reading: Reading, narrow: Callable[[tuple[str, ...]], tuple[str, ...]]
+                   ) -> None:
+    """Settle each parameter's objects: all of them ("both"), one (by context), or ask."""
+    for name, groups in reading.sequence.items():
+        mention = reading.mentions[name]
+        for k, (member, group) in enumerate(zip(mention.members, groups)):
+            if len(group) > 1 and not member.every:
+                chosen = narrow(group)
+                if len(chosen) == 1:
+                    groups[k] = chosen
+                else:
+                    reading.ambiguous.append(Ambiguity(mention=member.text, candidates=group))
+        reading.objects[name] = tuple(dict.fromkeys(o for g in groups for o in g))
+    for name, objects in list(reading.objects.items()):
+        if name in reading.sequence:
+            continue
+        if len(objects) <= 1 or name in reading.every:
+            mention = reading.mentions.get(name)
+            if mention is not None and mention.both and len(objects) != 2:
+                reading.problems.append(f"'both' names {len(objects)} objects: "
+                                        f"{', '.join(objects)}")
+            continue
+        chosen = narrow(objects)
+        if len(chosen) == 1:
+            reading.objects[name] = chosen
+            continue
+        mention = reading.mentions[name]
+        text = mention.text if mention.pronoun == "" else mention.pronoun
+        reading.ambiguous.append(Ambiguity(mention=text, candidates=objects))
+
+
+def rank(readings: Sequence[Reading]) -> list[Reading]:
+    """Best first: the highest score, then fewer problems, then more parameters filled."""
+    return sorted(readings, key=lambda r: (-r.score, len(r.problems),
+                                           -len(r.objects) - len(r.values)))

@@ -1,0 +1,306 @@
+# SPDX-License-Identifier: MIT
+"""A domain's vocabulary: the verb phrases that can ask for each capability, and its words.
+
+Each capability can be asked for through
+- its phrases (templates with `{param}` slots: the first words are the verb, the other words
+  literals, the word before a slot its preposition);
+- its name ("switch_lights" reads "switch lights");
+- the first verb of its description ("Picks the ripe fruit of a plant");
+- the synonyms of those verbs in the built-in lexicon ("top up" for "refill");
+- the role its effects give it: a capability that moves the robot answers "go", "head", "drive";
+  one that makes the robot hold an object answers "take", "grab", "get"; one that puts an object
+  at a place (or gives it to someone) answers "put", "bring", "deliver", "give".
+Exact verbs of phrases and names weigh most, then synonyms and roles, then description verbs.
+"""
+
+from __future__ import annotations
+
+import re
+from collections import defaultdict
+from dataclasses import dataclass, field
+
+from lingua_pddl.domain import Capability, Domain
+from lingua_pddl.facts import Atom
+from lingua_pddl.goals.lexicon import (
+    FUNCTION_WORDS,
+    PARTICLES,
+    SYNSETS,
+)
+from lingua_pddl.goals.words import base_forms, same_word, words_of
+
+EXACT, SYNONYM, ROLE, DESCRIPTION = 4.0, 3.0, 3.0, 2.5
+MOVE, TAKE, PUT = "move", "take", "put"
+# Built-in verbs by role (the lexicon's synonym sets).
+ROLE_SYNSETS = {MOVE: ("go",), TAKE: ("take",), PUT: ("put", "bring", "give")}
+# Verbs of "bring"/"give" only put something somewhere when a destination is named:
+# "take the book" takes it, "take the book to the table" puts it there.
+NEEDS_DESTINATION = frozenset({m for s in ("bring", "give") for m in SYNSETS[s]}) - frozenset(
+    SYNSETS["put"])
+_SLOT = re.compile(r"\{(\w+)\}")
+_PRONOUN_SLOTS = frozenset({"it", "them", "this", "that"})
+
+
+@dataclass(frozen=True, slots=True)
+class Template:
+    """One way of asking for a capability.
+
+    `verb` are the verb's words (a particle may follow the object: "pick it up"); `literals`
+    the template's other content words; `slots` (parameter, preposition before it) in order;
+    `weight` what an exact match of the verb scores.
+    """
+
+    capability: str
+    source: str  # phrase | name | description | role
+    verb: tuple[str, ...]
+    literals: tuple[str, ...] = ()
+    slots: tuple[tuple[str, str], ...] = ()
+    weight: float = EXACT
+    text: str = ""
+    role: str = ""  # move | take | put, for role templates
+
+
+@dataclass(frozen=True, slots=True)
+class VerbEntry:
+    """A verb phrase that asks for a template, and what it scores."""
+
+    words: tuple[str, ...]
+    template: Template
+    weight: float
+    synonym: bool
+
+
+@dataclass(slots=True)
+class Roles:
+    """The parameters a capability's role is about."""
+
+    move: str | None = None  # the destination of a capability that moves the robot
+    take: str | None = None  # the object a capability makes the robot hold
+    put: tuple[str, str] | None = None  # (object, destination) of one that puts it there
+
+
+@dataclass(slots=True)
+class Vocabulary:
+    """Everything the rules interpreter knows about one domain's words."""
+
+    domain: Domain
+    templates: list[Template] = field(default_factory=list)
+    # base form of a verb's first word -> entries
+    verbs: dict[str, list[VerbEntry]] = field(default_factory=lambda: defaultdict(list))
+    # capability -> base forms of every word its phrases, name, description and parameters use
+    words: dict[str, frozenset[str]] = field(default_factory=dict)
+    roles: dict[str, Roles] = field(default_factory=dict)
+    # predicate -> base forms of its name and description words
+    predicate_words: dict[str, frozenset[str]] = field(default_factory=dict)
+    robot_at: str | None = None  # the predicate saying where the robot is
+    holding: frozenset[str] = frozenset()  # predicates saying the robot holds an object
+
+    def entries(self, word: str) -> list[VerbEntry]:
+        """Verb entries whose first word may be `word`."""
+        found: list[VerbEntry] = []
+        for form in base_forms(word):
+            found += self.verbs.get(form, [])
+        return found
+
+    def is_verb(self, word: str) -> bool:
+        """True when `word` can start a request in this domain (its verbs or the lexicon's)."""
+        return bool(self.entries(word)) or any(form in _LEXICON_VERBS for form in base_forms(word))
+
+
+_LEXICON_VERBS = frozenset(m.split()[0] for members in SYNSETS.values() for m in members)
+
+
+def _content(words: tuple[str, ...]) -> tuple[str, ...]:
+    return tuple(w for w in words if w not in FUNCTION_WORDS or w in PARTICLES)
+
+
+def _phrase_template(cap: Capability, phrase: str) -> Template | None:
+    tokens: list[str] = []
+    for part in re.split(r"(\{\w+\})", phrase.lower()):
+        m = _SLOT.fullmatch(part)
+        tokens += [part] if m else list(words_of(part))
+    if not tokens or tokens[0].startswith("{"):
+        return None
+    verb = [tokens[0]]
+    if len(tokens) > 1 and tokens[1] in PARTICLES:
+        verb.append(tokens[1])
+    elif len(tokens) > 1 and not tokens[1].startswith("{") and tokens[1] not in FUNCTION_WORDS \
+            and f"{tokens[0]} {tokens[1]}" in _COMPOUND_VERBS:
+        verb.append(tokens[1])
+    rest = tokens[len(verb):]
+    literals: list[str] = []
+    slots: list[tuple[str, str]] = []
+    previous = ""
+    for token in rest:
+        m = _SLOT.fullmatch(token)
+        if m:
+            slots.append((m.group(1), previous if previous in _PREPOSITIONS else ""))
+        elif token in _PRONOUN_SLOTS:
+            slots.append(("", previous if previous in _PREPOSITIONS else ""))
+        elif token not in FUNCTION_WORDS or token in PARTICLES or token in ("back", "home"):
+            literals.append(token)
+        previous = token
+    return Template(capability=cap.name, source="phrase", verb=tuple(verb),
+                    literals=tuple(literals), slots=tuple(slots), weight=EXACT, text=phrase)
+
+
+_PREPOSITIONS = frozenset({"to", "into", "onto", "on", "in", "at", "from", "with", "for", "by",
+                           "off", "of", "inside", "under", "near", "towards", "toward"})
+_COMPOUND_VERBS = frozenset(m for members in SYNSETS.values() for m in members if " " in m)
+
+
+def _name_template(cap: Capability) -> Template | None:
+    words = words_of(cap.name)
+    if not words:
+        return None
+    verb = [words[0]]
+    if len(words) > 1 and (words[1] in PARTICLES or f"{words[0]} {words[1]}" in _COMPOUND_VERBS):
+        verb.append(words[1])
+    if words[0] not in _LEXICON_VERBS and len(words) > 1 and words[1] in _LEXICON_VERBS:
+        verb = [words[0], words[1]]  # "gift_wrap": a compound verb
+    literals = _content(words[len(verb):])
+    return Template(capability=cap.name, source="name", verb=tuple(verb), literals=literals,
+                    weight=EXACT, text=" ".join(words))
+
+
+def _description_template(cap: Capability) -> Template | None:
+    words = words_of(cap.description)
+    if not words:
+        return None
+    first = words[0]
+    forms = [f for f in base_forms(first) if f != first] or [first]
+    verb = min(forms, key=len) if first.endswith("s") else first
+    if verb in FUNCTION_WORDS:
+        return None
+    particle = next((w for w in words[1:6] if w in PARTICLES and w not in ("in", "on", "up")),
+                    None) if len(words) > 1 else None
+    literals = _content(words[1:8])
+    return Template(capability=cap.name, source="description",
+                    verb=(verb, particle) if particle else (verb,), literals=literals,
+                    weight=DESCRIPTION, text=cap.description)
+
+
+def _roles(cap: Capability) -> Roles:
+    roles = Roles()
+    robot = {p.name for p in cap.parameters if not p.is_value and not p.planning_only}
+    objects = {p.name for p in cap.parameters if not p.is_value}
+    for add in cap.add_effects:
+        if len(add.args) == 1 and add.args[0] in robot:
+            moved = any(d.predicate == add.predicate and len(d.args) == 1 and d.args != add.args
+                        for d in cap.delete_effects)
+            if moved and roles.move is None:
+                roles.move = add.args[0]
+            taken = any(len(d.args) == 2 and add.args[0] in d.args for d in cap.delete_effects)
+            if taken and not moved and roles.take is None:
+                roles.take = add.args[0]
+        if len(add.args) == 2 and all(a in objects for a in add.args):
+            for thing, place in (add.args, add.args[::-1]):
+                released = any(thing in d.args and place not in d.args
+                               for d in cap.delete_effects)
+                if released and roles.put is None:
+                    roles.put = (thing, place)
+    return roles
+
+
+def build_vocabulary(domain: Domain) -> Vocabulary:
+    """Analyse a domain's capabilities, phrases and predicates once."""
+    vocab = Vocabulary(domain=domain)
+    # base form of a lexicon verb's first word -> (its words, the synset it is in)
+    lexicon: dict[str, list[tuple[tuple[str, ...], str]]] = defaultdict(list)
+    for name, members in SYNSETS.items():
+        for member in members:
+            words = tuple(member.split())
+            for form in base_forms(words[0]):
+                lexicon[form].append((words, name))
+
+    def add(template: Template, synonyms: bool = True) -> None:
+        vocab.templates.append(template)
+        seen: set[tuple[str, ...]] = set()
+
+        def entry(words: tuple[str, ...], weight: float, synonym: bool) -> None:
+            if words in seen or not words:
+                return
+            seen.add(words)
+            for form in base_forms(words[0]):
+                vocab.verbs[form].append(VerbEntry(words, template, weight, synonym))
+
+        entry(template.verb, template.weight, False)
+        if not synonyms:
+            return
+        key = template.verb
+        synsets = {name for form in base_forms(key[0]) for words, name in lexicon.get(form, ())
+                   if len(words) == len(key) and all(same_word(a, b) for a, b in zip(words, key))}
+        for name in sorted(synsets):
+            for member in SYNSETS[name]:
+                entry(tuple(member.split()), template.weight - 1, True)
+
+    robot_at: dict[str, int] = defaultdict(int)
+    holding: set[str] = set()
+    for cap in domain.capabilities:
+        words: set[str] = set()
+        for phrase in cap.phrases:
+            template = _phrase_template(cap, phrase)
+            if template is not None:
+                add(template)
+            for w in words_of(_SLOT.sub(" ", phrase)):
+                words |= base_forms(w)
+        name = _name_template(cap)
+        if name is not None:
+            add(name)
+            for w in words_of(cap.name):
+                words |= base_forms(w)
+        description = _description_template(cap)
+        if description is not None:
+            add(description, synonyms=False)
+        for w in words_of(cap.description):
+            words |= base_forms(w)
+        for p in cap.parameters:
+            for w in words_of(f"{p.name} {p.description}"):
+                words |= base_forms(w)
+            for choice in p.choices or ():
+                words |= base_forms(str(choice).lower())
+        vocab.words[cap.name] = frozenset(w for w in words if w not in FUNCTION_WORDS)
+        roles = _roles(cap)
+        vocab.roles[cap.name] = roles
+        for role, param in ((MOVE, roles.move), (TAKE, roles.take),
+                            (PUT, roles.put[0] if roles.put else None)):
+            if param is None:
+                continue
+            slots: tuple[tuple[str, str], ...] = ((param, "to" if role == MOVE else ""),)
+            if role == PUT and roles.put:
+                slots = ((roles.put[0], ""), (roles.put[1], "to"))
+            for synset in ROLE_SYNSETS[role]:
+                template = Template(capability=cap.name, source="role", verb=(synset,),
+                                    slots=slots, weight=ROLE, text=f"{role} ({synset})",
+                                    role=role)
+                vocab.templates.append(template)
+                for member in SYNSETS[synset]:
+                    words_ = tuple(member.split())
+                    for form in base_forms(words_[0]):
+                        vocab.verbs[form].append(VerbEntry(words_, template, ROLE, True))
+        if roles.move:
+            for add_effect in cap.add_effects:
+                if add_effect.args == (roles.move,):
+                    robot_at[add_effect.predicate] += 1
+        if roles.take:
+            for add_effect in cap.add_effects:
+                if add_effect.args == (roles.take,):
+                    holding.add(add_effect.predicate)
+    vocab.robot_at = max(robot_at, key=lambda p: robot_at[p]) if robot_at else None
+    vocab.holding = frozenset(holding)
+    for pred in domain.predicates:
+        words = set()
+        for w in (*words_of(pred.name), *words_of(pred.description)):
+            if w not in FUNCTION_WORDS or w in ("on", "off", "in", "at", "open", "full"):
+                words |= base_forms(w)
+        vocab.predicate_words[pred.name] = frozenset(words)
+    return vocab
+
+
+def robot_location(vocab: Vocabulary, facts: tuple[Atom, ...] | frozenset[Atom]) -> str | None:
+    """Where the robot is in these facts, or None when the domain does not say."""
+    if vocab.robot_at is None:
+        return None
+    for fact in facts:
+        if fact.predicate == vocab.robot_at and len(fact.args) == 1:
+            return fact.args[0]
+    return None
