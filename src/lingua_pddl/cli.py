@@ -94,6 +94,9 @@ def _build_parser() -> argparse.ArgumentParser:
     planner_args(plan)
     backend_args(plan)
     plan.add_argument("--json", action="store_true", help="print one JSON object")
+    plan.add_argument("--explain", action="store_true",
+                      help="say how each word was read: mention -> object, words -> capability "
+                      "or condition, clause -> stage (with --json: an 'explanation' list)")
     plan.add_argument("--execute", choices=["sim"], help="run the plan (sim: simulated robot)")
     plan.add_argument("--fail", action="append", default=[], metavar="CAPABILITY[:N]",
                       help="with --execute sim: the first N attempts (default 1) of this "
@@ -141,6 +144,7 @@ def _build_parser() -> argparse.ArgumentParser:
     planner_args(chat)
     backend_args(chat)
     chat.add_argument("--json", action="store_true", help="one JSON object per input line")
+    chat.add_argument("--explain", action="store_true", help="say how each word was read")
 
     sub.add_parser("domains", help="list the bundled domains")
 
@@ -239,10 +243,14 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         report = _execute(args, outcome)
     if args.json:
         obj = instruction_json(outcome, args.text or None)
+        if args.explain:
+            obj["explanation"] = list(outcome.spec.explanation)
         if report is not None:
             obj["execution"] = report.to_json()
         print(json.dumps(obj))
     elif report is None:
+        if args.explain:
+            _print_explanation(outcome)
         _print_outcome(outcome)
     code = _exit_code(outcome, quiet=args.json)
     if report is not None and report.status.value != "completed":
@@ -461,6 +469,13 @@ def instruction_json(outcome: Any, instruction: str | None = None) -> dict[str, 
         "backend": outcome.backend if instruction else None,
         "optimal": plan.optimal if plan is not None else False,
     }
+
+
+def _print_explanation(outcome: Any) -> None:
+    lines = outcome.spec.explanation or ("(no interpretation: the goal was given as facts)",)
+    print("reading:")
+    for line in lines:
+        print(f"  {line}")
 
 
 def _print_outcome(outcome: Any) -> None:
@@ -818,9 +833,14 @@ def _cmd_chat(args: argparse.Namespace) -> int:
             continue
         outcome = _plan_text(args, text, context, loaded)
         if args.json:
-            print(json.dumps(instruction_json(outcome, text)), flush=True)
+            obj = instruction_json(outcome, text)
+            if args.explain:
+                obj["explanation"] = list(outcome.spec.explanation)
+            print(json.dumps(obj), flush=True)
         else:
             print(f"> {text}")
+            if args.explain:
+                _print_explanation(outcome)
             _print_outcome(outcome)
         code = _exit_code(outcome, quiet=args.json)
         if code != ExitCode.OK:

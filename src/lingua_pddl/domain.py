@@ -509,7 +509,7 @@ def build_domain(**data: Any) -> Domain:
     except CapabilityError:
         raise
     except ValueError as e:  # pydantic.ValidationError wraps the CapabilityError raised inside
-        raise CapabilityError(first_error_message(e)) from None
+        raise CapabilityError(first_error_message(e, data)) from None
 
 
 def _predicate_entry(entry: Any) -> Any:
@@ -727,8 +727,81 @@ def _check_invocation(cap: Capability, params: Mapping[str, Param]) -> None:
                                   fix="write field or field.subfield")
 
 
-def first_error_message(error: ValueError) -> str:
-    """One line for the first problem in a pydantic ValidationError (or any ValueError)."""
+_SINGULAR = {"predicates": "predicate", "capabilities": "capability", "types": "type",
+             "constants": "constant", "parameters": "parameter", "objects": "object",
+             "facts": "fact", "phrases": "phrase", "tags": "tag", "args": "argument"}
+# Keys a file may use besides the model's own fields.
+_FILE_KEYS = {"capability": ("effects", "postconditions", "ros_action", "ros_service",
+                             "metadata"),
+              "parameter": ("required", "enum")}
+
+
+def _entries(node: Any, key: str) -> list[tuple[str | None, Any]]:
+    """(name, value) of the entries under `key`, in the order the model sees them."""
+    value = node.get(key) if isinstance(node, Mapping) else None
+    if isinstance(value, Mapping):
+        return [(str(k), v) for k, v in value.items()]
+    if isinstance(value, (list, tuple)):
+        return [(str(v.get("name")) if isinstance(v, Mapping) and "name" in v else
+                 (v if isinstance(v, str) else None), v) for v in value]
+    return []
+
+
+def _model_fields(kind: str) -> list[str]:
+    model = {"capability": Capability, "parameter": Param, "predicate": Predicate,
+             "type": TypeDef, "constant": Constant, "domain": Domain}.get(kind)
+    if model is None:
+        return []
+    return [*model.model_fields, *_FILE_KEYS.get(kind, ())]
+
+
+def describe_error(error: dict[str, Any], data: Any) -> str:
+    """One line for a pydantic error, naming the item ("predicate 'on'") and the fix."""
+    loc = list(error.get("loc", ()))
+    parts: list[str] = []
+    node: Any = data
+    kind = "domain"
+    i = 0
+    while i < len(loc):
+        key = loc[i]
+        if isinstance(key, str) and key in _SINGULAR and i + 1 < len(loc) and \
+                isinstance(loc[i + 1], int):
+            entries = _entries(node, key)
+            index = int(loc[i + 1])
+            name, node = entries[index] if index < len(entries) else (None, None)
+            kind = _SINGULAR[key]
+            parts.append(f"{kind} {name!r}" if name and name != "None" else
+                         f"{kind} {index + 1}")
+            if isinstance(node, str) and kind in ("parameter",):
+                node = {"type": node}
+            i += 2
+            continue
+        if isinstance(key, str):
+            if error.get("type") == "extra_forbidden" and i == len(loc) - 1:
+                close = difflib.get_close_matches(key, _model_fields(kind), n=1)
+                hint = f" (did you mean {close[0]!r}?)" if close else ""
+                where = " ".join(parts) or "the file"
+                fields = ", ".join(f for f in _model_fields(kind) if not f.startswith(
+                    ("negative_", "add_", "delete_", "equalities")))
+                return f"{where}: unknown field {key!r}{hint} (fields: {fields})"
+            parts.append(f"field {key!r}")
+            node = node.get(key) if isinstance(node, Mapping) else None
+        i += 1
+    where = " ".join(parts)
+    message = str(error.get("msg", "invalid"))
+    given = error.get("input")
+    fix = ""
+    if error.get("type") == "string_type" and isinstance(given, (bool, int, float)):
+        fix = f" (got {given!r}; quote it: \"{str(given).lower()}\")"
+    return f"{where + ': ' if where else ''}{message}{fix}"
+
+
+def first_error_message(error: ValueError, data: Any = None) -> str:
+    """One line for the first problem in a pydantic ValidationError (or any ValueError).
+
+    With the `data` that was validated, the message names the item ("capability 'move'
+    field 'effect'") instead of its position.
+    """
     errors = getattr(error, "errors", None)
     if callable(errors):
         first = errors()[0]
@@ -736,6 +809,8 @@ def first_error_message(error: ValueError) -> str:
         inner = ctx.get("error")
         if isinstance(inner, CapabilityError):
             return str(inner)
+        if data is not None:
+            return describe_error(first, data)
         loc = ".".join(str(x) for x in first.get("loc", ()))
         return f"{loc + ': ' if loc else ''}{first.get('msg', error)}"
     return str(error)

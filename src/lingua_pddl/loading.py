@@ -48,6 +48,32 @@ def _bundled_path(name: str) -> Path | None:
     return None
 
 
+_YAML_LOADER: Any = None
+
+
+def _yaml_loader() -> Any:
+    """A YAML SafeLoader with YAML 1.2 core booleans: only true and false are booleans, so
+    predicates and values named on, off, yes, no stay names."""
+    global _YAML_LOADER
+    if _YAML_LOADER is None:
+        import re
+
+        import yaml
+
+        class Loader(yaml.SafeLoader):
+            pass
+
+        resolvers = {key: [(tag, regexp) for tag, regexp in value
+                           if tag != "tag:yaml.org,2002:bool"]
+                     for key, value in yaml.SafeLoader.yaml_implicit_resolvers.items()}
+        Loader.yaml_implicit_resolvers = resolvers
+        Loader.add_implicit_resolver("tag:yaml.org,2002:bool",
+                                     re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
+                                     list("tTfF"))
+        _YAML_LOADER = Loader
+    return _YAML_LOADER
+
+
 def _read_mapping(path: Path) -> dict[str, Any]:
     try:
         text = path.read_text(encoding="utf-8")
@@ -60,7 +86,7 @@ def _read_mapping(path: Path) -> dict[str, Any]:
         else:
             import yaml
 
-            data = yaml.safe_load(text)
+            data = yaml.load(text, Loader=_yaml_loader())  # noqa: S506 (a SafeLoader)
     except json.JSONDecodeError as e:
         raise CapabilityError(f"line {e.lineno}: invalid JSON: {e.msg}", source=str(path),
                               fix="fix the JSON syntax") from None
@@ -106,7 +132,7 @@ def parse_world_data(data: Any, domain: Domain, source: str) -> World:
     except CapabilityError as e:
         raise e.with_source(source) from None
     except ValueError as e:
-        raise CapabilityError(first_error_message(e), source=source) from None
+        raise CapabilityError(first_error_message(e, data), source=source) from None
     return world
 
 

@@ -26,6 +26,11 @@ _SEQUENCE = tuple(tuple(p.split()) for p in (
 ))
 
 
+_SUBORDINATE = tuple(tuple(p.split()) for p in (
+    "after", "before", "once", "when", "as soon as", "right after", "just after",
+    "immediately after"))
+
+
 @dataclass(frozen=True, slots=True)
 class Clause:
     """One clause: its tokens (offsets into `text`, the sentence they come from)."""
@@ -105,6 +110,16 @@ def split_instruction(text: str, is_verb: Callable[[str], bool]) -> list[Clause]
 def _split_sentence(tokens: list[Token], text: str,
                     is_verb: Callable[[str], bool]) -> list[Clause]:
     words = [t.word for t in tokens]
+    # "after you open the vent, mist the zone": the part before the comma comes first;
+    # "before you leave, close the door": it comes last.
+    lead = _starts(words, 0, _SUBORDINATE)
+    if lead and "," in words[lead:]:
+        comma = words.index(",", lead)
+        sub = _split_sentence(tokens[lead:comma], text, is_verb)
+        main = _split_sentence(tokens[comma + 1:], text, is_verb)
+        if words[0] == "before":
+            return [*main, *sub]
+        return [*sub, *(Clause(c.tokens, c.text, True) for c in main)]
     # Cut points: (index where the next clause starts, words of the connective, hard?)
     pieces: list[tuple[int, int, bool]] = []  # (start, end, sequenced)
     start = 0

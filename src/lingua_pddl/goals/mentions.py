@@ -313,6 +313,10 @@ def _noun_phrase(words: Sequence[str], i: int, index: ObjectIndex,
     """The noun phrase starting at words[i] (quantifiers and determiners included)."""
     start = i
     every = both = False
+    if words[i] in _DETERMINERS and index.phrases.get((words[i],)) and (
+            i + 1 >= len(words) or not index.is_descriptor(words[i + 1])):
+        # An object named like a determiner: block "a" of "put a on b".
+        return Mention(i, i + 1, words[i], best(index.phrases[(words[i],)]), words=(words[i],))
     while i < len(words) and (words[i] in _DETERMINERS or words[i] in QUANTIFIERS_ALL):
         if words[i] in QUANTIFIERS_ALL:
             every = True
@@ -328,6 +332,7 @@ def _noun_phrase(words: Sequence[str], i: int, index: ObjectIndex,
         candidate = index.describe(words[i:j + 1])
         is_digit = words[j].isdigit() or (words[j] in NUMBER_WORDS and j > i)
         if candidate and (index.is_descriptor(words[j]) or is_digit or
+                          bool(index.exact(words[i:j + 1])) or
                           (words[j] in _INNER and j + 1 < len(words))):
             if words[j] in _INNER and not index.exact(words[i:j + 2]) and not any(
                     index.exact(words[i:k]) for k in range(j + 2, min(len(words), i + 6) + 1)):

@@ -113,6 +113,11 @@ def find_quantities(words: list[str], skip: frozenset[int] = frozenset()) -> lis
             i += used  # "half" alone is not a number
             continue
         dimension, factor = UNITS[unit] if unit else (None, 1.0)
+        if unit and j + 1 < len(words) and words[j] == "per" and words[j + 1] in UNITS:
+            per_dimension, per_factor = UNITS[words[j + 1]]
+            if dimension == "length" and per_dimension == "time":
+                dimension, factor = "speed", factor / per_factor  # metres per second
+            j += 2
         out.append(Quantity(i, j, value, unit, dimension, factor))
         i = j
     return out
@@ -125,7 +130,11 @@ def param_unit(param: Param) -> tuple[str | None, float]:
     words = list(words_of(f"{param.name} {param.description}"))
     for i, w in enumerate(words):
         if w in UNITS and w not in ("s", "m", "c", "l", "g", "h", "time", "times"):
-            if i + 1 < len(words) and words[i + 1] == "per":
+            if i + 2 < len(words) and words[i + 1] == "per" and words[i + 2] in UNITS:
+                dimension, factor = UNITS[w]
+                per_dimension, per_factor = UNITS[words[i + 2]]
+                if dimension == "length" and per_dimension == "time":
+                    return "speed", factor / per_factor
                 return "rate", 1.0
             return UNITS[w]
     if any(w in ("duration", "delay", "timeout", "seconds") for w in words):

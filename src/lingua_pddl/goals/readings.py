@@ -216,17 +216,28 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
                       score=entry.weight + SOURCE_BONUS[template.source], verb=verb)
     explained = reading.explained
     explained.update(verb)
-    # Literal words of the template ("the lid" of "take the lid off the {tray}").
+    # Literal words of the template ("the lid" of "take the lid off the {tray}"); words of
+    # mentions only when no other word fits ("refill the water tank").
+    in_mentions = {i for m in parse.mentions if m.candidates
+                   for i in range(m.start, m.end)}
+    literal_at: dict[int, str] = {}
     for literal in template.literals:
-        at = next((i for i in range(parse.start, parse.end) if i not in explained and
-                   _word_matches(literal, words[i])), None)
+        free = [i for i in range(parse.start, parse.end) if i not in explained and
+                _word_matches(literal, words[i])]
+        at = next((i for i in free if i not in in_mentions), free[0] if free else None)
         if at is None:
             reading.score += MISSING_LITERAL
         else:
             explained.add(at)
+            literal_at[at] = literal
             reading.score += LITERAL
     _fill_values(parse, cap, template, reading)
     _fill_objects(parse, cap, template, vocab, reading, resolve)
+    for mention in reading.mentions.values():
+        # A literal inside a mention that fills a parameter was counted twice.
+        for i in range(mention.start, mention.end):
+            if i in literal_at:
+                reading.score -= LITERAL
     # A "bring" or "give" verb puts something somewhere only when the words name where.
     if template.role == PUT and template.verb[0] in ("bring", "give") and \
             " ".join(words[i] for i in verb) in NEEDS_DESTINATION:
@@ -430,6 +441,8 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
                     score -= 0.2
             if best is None or score > best[0]:
                 best = (score, param, objects)
+        if best is not None and best[0] < 1.0:
+            best = None  # only a parameter the preposition contradicts would take it
         if best is None:
             if mention.pronoun in ("there", "here", "back"):
                 reading.explained.update(range(mention.start, mention.end))

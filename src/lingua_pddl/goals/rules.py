@@ -26,7 +26,7 @@ from lingua_pddl.goals.conditions import (
     unexplained,
 )
 from lingua_pddl.goals.context import DialogueContext
-from lingua_pddl.goals.lexicon import FUNCTION_WORDS, STOP_WORDS
+from lingua_pddl.goals.lexicon import FUNCTION_WORDS, PREPOSITIONS_GOAL, STOP_WORDS
 from lingua_pddl.goals.mentions import Mention, ObjectIndex, Relations, find_mentions
 from lingua_pddl.goals.quantities import find_quantities
 from lingua_pddl.goals.readings import (
@@ -49,6 +49,7 @@ from lingua_pddl.goals.vocabulary import (
 from lingua_pddl.world import World, WorldObject
 
 _USER_NAMES = ("user", "me", "person", "operator", "you")
+_MAX_ASKED = 8  # a question lists at most this many candidates
 # Vocabularies by domain: built once per domain object (domains are immutable).
 _VOCABULARIES: dict[int, tuple[Domain, Vocabulary]] = {}
 
@@ -65,6 +66,19 @@ def vocabulary_of(domain: Domain) -> Vocabulary:
     return vocab
 
 
+@dataclass(frozen=True, slots=True)
+class _Stage:
+    """A goal stage with the words it came from.
+
+    `taken` is the object a "take" stage takes, so that "pick up X and put it on Y" is one
+    stage (putting X there needs taking it).
+    """
+
+    literals: tuple[Literal, ...]
+    source: str
+    taken: str | None = None
+
+
 @dataclass(slots=True)
 class _Turn:
     """What one instruction has established so far, clause by clause."""
@@ -76,7 +90,7 @@ class _Turn:
     recent: list[str] = field(default_factory=list)  # objects, newest last
     recent_set: tuple[str, ...] = ()  # the last mention of several objects ("them")
     place: str | None = None  # the last place named ("there")
-    stages: list[tuple[Literal, ...]] = field(default_factory=list)
+    stages: list[_Stage] = field(default_factory=list)
     bindings: dict[str, str] = field(default_factory=dict)
     values: dict[str, dict[str, ArgValue]] = field(default_factory=dict)
     ambiguous: list[Ambiguity] = field(default_factory=list)
@@ -84,9 +98,6 @@ class _Turn:
     problems: list[str] = field(default_factory=list)
     explanation: list[str] = field(default_factory=list)
     previous: Reading | None = None
-    # per stage: the object a "take" stage takes, so that "pick up X and put it on Y" is one
-    # stage (putting X there needs taking it)
-    taken: list[str | None] = field(default_factory=list)
 
 
 class RulesInterpreter:
@@ -103,6 +114,9 @@ class RulesInterpreter:
         ancestors = {t: domain.ancestors(t) for t in set(self.types.values())}
         self.index = ObjectIndex(objects, ancestors)
         self.user = self._user(objects)
+        # The type of the places the robot stands at (None when the domain does not say).
+        at = domain.predicate(self.vocab.robot_at) if self.vocab.robot_at else None
+        self.place_type = at.args[0] if at is not None and at.args else None
 
     @staticmethod
     def _user(objects: Iterable[WorldObject]) -> str | None:
@@ -161,9 +175,13 @@ class RulesInterpreter:
             return GoalSpec(status=GoalStatus.NOT_UNDERSTOOD, unknown=tuple(words),
                             reason=reason, bindings=turn.bindings, explanation=explanation)
         stages: list[tuple[Literal, ...]] = []
+        lines = []
         for stage in turn.stages:
-            if not stages or set(stages[-1]) != set(stage):
-                stages.append(stage)
+            if not stages or set(stages[-1]) != set(stage.literals):
+                stages.append(stage.literals)
+                lines.append(f"stage {len(stages)}: {', '.join(map(str, stage.literals))} "
+                             f"(from {stage.source!r})")
+        explanation = (*explanation, *lines)
         for stage in stages:
             for lit in stage:
                 for arg in lit.atom.args:
@@ -274,8 +292,7 @@ class RulesInterpreter:
             literals, explained = found
             left = unexplained(condition, explained)
             if not left and literals:
-                turn.stages.append(tuple(dict.fromkeys(literals)))
-                turn.taken.append(None)
+                turn.stages.append(_Stage(tuple(dict.fromkeys(literals)), text))
                 turn.explanation.append(f"{text!r}: condition -> "
                                         f"{', '.join(str(x) for x in literals)}")
                 self._note_bindings(condition.subject, turn)
@@ -308,8 +325,7 @@ class RulesInterpreter:
             literals = [lit for stage in stages for lit in stage]
             if condition.negated:
                 literals = negate(literals)
-            turn.stages.append(tuple(dict.fromkeys(literals)))
-            turn.taken.append(None)
+            turn.stages.append(_Stage(tuple(dict.fromkeys(literals)), text))
             turn.explanation.append(f"{text!r}: condition {word!r} is what {best.capability} "
                                     f"makes true -> {', '.join(str(x) for x in literals)}")
             self._note_bindings(subject, turn)
@@ -324,6 +340,7 @@ class RulesInterpreter:
         mention = places[-1]
         name_words = {f for c in mention.candidates for w in c.split("_")
                       for f in _forms(w)}
+        act = False  # a word that says what to do there ("charge" at the charging dock)
         for i in range(parse.start, parse.end):
             if mention.start <= i < mention.end:
                 continue
@@ -333,6 +350,9 @@ class RulesInterpreter:
             if not (_forms(w) & name_words or any(
                     f.startswith(n[:5]) for f in _forms(w) for n in name_words if len(n) >= 5)):
                 return None
+            act = True
+        if not act:
+            return None
         for template in self.vocab.templates:
             if template.role == MOVE:
                 entry = VerbEntry((), template, template.weight, True)
@@ -379,8 +399,15 @@ class RulesInterpreter:
         if mention.pronoun:
             return ()
         objects = tuple(c for c in mention.candidates if self.is_type(c, type_name))
-        if not objects and mention.unnarrowed:
-            return ()
+        if not objects and mention.prep in PREPOSITIONS_GOAL and len(mention.candidates) == 1 \
+                and type_name == self.place_type and not self.is_type(mention.candidates[0],
+                                                                        type_name):
+            # "go to the cup", "fly to the tower": the place a fact relates it to.
+            related = {a for f in turn.facts if len(f.args) == 2 and mention.candidates[0] in
+                       f.args for a in f.args if a != mention.candidates[0]
+                       and self.is_type(a, type_name)}
+            if len(related) == 1:
+                return (related.pop(),)
         return objects
 
     def _narrow(self, objects: tuple[str, ...], turn: _Turn) -> tuple[str, ...]:
@@ -474,14 +501,24 @@ class RulesInterpreter:
         def about_words(atom: Atom) -> bool:
             return any(a in words or (a in values) for a in atom.args)
 
+        # What it makes false counts only when it makes nothing true about these objects
+        # (closing, unlocking, removing).
+        open_about_words = False
         for effects, positive in ((cap.add_effects, True), (cap.delete_effects, False)):
-            literals = [Literal(g, positive) for a in effects if about_words(a)
-                        for g in [ground(a)] if g is not None]
+            about = [a for a in effects if about_words(a)]
+            literals = [Literal(g, positive) for a in about for g in [ground(a)] if g is not None]
             if literals:
                 return literals, []
+            if about and positive:
+                open_about_words = True
+                break
+        # What it makes true regardless of its parameters: "stabilize", "go home", "land".
+        parameters = {p.name for p in cap.parameters}
         for effects, positive in ((cap.add_effects, True), (cap.delete_effects, False)):
-            literals = [Literal(g, positive) for a in effects for g in [ground(a)]
-                        if g is not None and (positive or g.args)]
+            if open_about_words:
+                break
+            literals = [Literal(a, positive) for a in effects
+                        if not any(x in parameters for x in a.args) and (positive or a.args)]
             if literals and (positive or not cap.add_effects):
                 return literals, []
         # A parameter the words left open decides the goal: ask which one is meant.
@@ -495,12 +532,21 @@ class RulesInterpreter:
             if len(pool) == 1:
                 binding[p.name] = pool[0]
                 return self._effects(cap, {**words, p.name: pool[0]}, values, turn)
+            if not pool or len(pool) > _MAX_ASKED:
+                turn.problems.append(f"{cap.name} needs a {p.type}: which one?")
+                return None, []
             asks.append(Ambiguity(mention=p.type.replace("_", " "), candidates=pool))
-        return None, asks or [Ambiguity(mention=cap.name, candidates=())]
+        if not asks:
+            turn.problems.append(f"{cap.name} says nothing about these objects")
+        return None, asks
 
     def _infer(self, cap: Capability, binding: dict[str, str], turn: _Turn) -> None:
-        """Fill planning-only parameters that a precondition and the state determine."""
-        for _ in range(2):
+        """Fill planning-only parameters that a precondition and the state determine.
+
+        A fact that names the other arguments decides first ("where the item lies"); the
+        robot's own place decides a parameter only the robot's position constrains.
+        """
+        for robot_place in (False, True):
             for p in cap.parameters:
                 if p.name in binding or p.is_value or not p.planning_only:
                     continue
@@ -508,7 +554,8 @@ class RulesInterpreter:
                     if p.name not in atom.args:
                         continue
                     if atom.predicate == self.vocab.robot_at and len(atom.args) == 1:
-                        if turn.location is not None and self.is_type(turn.location, p.type):
+                        if robot_place and turn.location is not None and \
+                                self.is_type(turn.location, p.type):
                             binding[p.name] = turn.location
                             break
                         continue
@@ -533,14 +580,12 @@ class RulesInterpreter:
             turn.values.setdefault(cap.name, {}).update(fixed)
         roles = self.vocab.roles.get(cap.name)
         if roles is not None and roles.put and roles.put[0] in reading.objects and \
-                turn.taken and turn.taken[-1] in reading.objects[roles.put[0]] and \
-                len(turn.stages) == len(turn.taken):
+                turn.stages and turn.stages[-1].taken in reading.objects[roles.put[0]]:
             turn.stages.pop()
-            turn.taken.pop()
         for stage in stages:
-            turn.stages.append(stage)
             taken = reading.objects.get(roles.take) if roles is not None and roles.take else None
-            turn.taken.append(taken[0] if taken and len(taken) == 1 else None)
+            turn.stages.append(_Stage(stage, parse.clause.source(parse.start, parse.end),
+                                      taken[0] if taken and len(taken) == 1 else None))
             for lit in stage:
                 if lit.positive:
                     turn.facts.add(lit.atom)

@@ -138,7 +138,8 @@ def _phrase_template(cap: Capability, phrase: str) -> Template | None:
             slots.append(("", previous if previous in _PREPOSITIONS else ""))
         elif token not in FUNCTION_WORDS or token in PARTICLES or token in ("back", "home"):
             literals.append(token)
-        previous = token
+        if token not in ("the", "a", "an", "some", "your", "my"):
+            previous = token
     return Template(capability=cap.name, source="phrase", verb=tuple(verb),
                     literals=tuple(literals), slots=tuple(slots), weight=EXACT, text=phrase)
 

@@ -31,7 +31,7 @@ _CONTRACTIONS = (
                                                        r"\1 would"),
     (r"\b(it|that|there|here|what|where|he|she)'s\b", r"\1 is"),
 )
-_TOKEN = re.compile(r"\x00(\d+)\x00|\d+(?:[.,]\d+)?|[A-Za-z]+(?:'[A-Za-z]+)?|%|:|,|[.;!?]")
+_TOKEN = re.compile(r"\x00(\d+)\x00|(?:(?<=\s)|^)-\d+(?:\.\d+)?|\d+(?:\.\d+)?|[A-Za-z]+(?:'[A-Za-z]+)?|%|:|,|[.;!?]")
 
 
 @dataclass(frozen=True, slots=True)
@@ -83,8 +83,8 @@ def tokenize(text: str, quotes: list[str] | None = None) -> list[Token]:
         if m.group(1) is not None:
             quoted = (quotes or [])[int(m.group(1))] if quotes else ""
             out.append(Token(text=quoted, word='"', start=m.start(), end=m.end(), kind="quote"))
-        elif raw[0].isdigit():
-            out.append(Token(text=raw, word=raw.replace(",", "."), start=m.start(),
+        elif raw[0].isdigit() or raw[0] == "-":
+            out.append(Token(text=raw, word=raw, start=m.start(),
                              end=m.end(), kind="number"))
         elif raw == "%":
             out.append(Token(text=raw, word="percent", start=m.start(), end=m.end()))
