@@ -319,7 +319,16 @@ def interpret_text(text: str, domain: Domain, world: World, *,
             return spec, "rules"
         backend = then
     engine = get_backend(backend, **options)
-    return interpret_with_model(engine, text, domain, world, repairs=repairs), backend
+    spec = interpret_with_model(engine, text, domain, world, repairs=repairs, context=context)
+    if spec.status is GoalStatus.PLANNED:
+        # What the model's goal names is what "it" and "there" mean next, as with the rules.
+        objects = world_objects(domain, world)
+        for stage in spec.stages:
+            for lit in stage:
+                for arg in lit.atom.args:
+                    if arg in objects:
+                        context.mention(arg)
+    return spec, backend
 
 
 def plan_from_text(text: str, domain: Domain, world: World, *,

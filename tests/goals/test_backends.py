@@ -188,3 +188,41 @@ def test_missing_client_names_the_extra(monkeypatch):
     monkeypatch.setitem(sys.modules, "anthropic", None)  # import anthropic now fails
     with pytest.raises(BackendUnavailableError, match=r"lingua-pddl\[anthropic\]"):
         get_backend("anthropic", model="m")
+
+
+@pytest.mark.parametrize("name", BACKENDS)
+def test_the_model_gets_the_dialogue_context(name, humanoid_bundle, monkeypatch):
+    """ "put it there" needs what the rules know: the robot's place, what it holds, what "it"
+    and "there" refer to. They go into the model's user message."""
+    from lingua_pddl.facts import Atom
+    from lingua_pddl.goals.context import DialogueContext
+    from lingua_pddl.pipeline import plan_from_text
+
+    world = humanoid_bundle.world
+    facts = [f for f in world.facts if f.predicate not in ("robot_at", "arm_is_free")
+             and f.args != ("cup", "table")]
+    context = DialogueContext(world=world.with_facts(
+        [*facts, Atom("robot_at", ("shelf",)), Atom("holding", ("cup",)),
+         Atom("robot_is_balanced")]), previous_location="table")
+    context.mention("shelf")
+    context.mention("cup")
+    reply = {"status": "planned", "stages": [[
+        {"predicate": "item_at", "args": ["cup", "shelf"]}]]}
+    with FakeServer(name, [Reply(reply)]) as server:
+        options = {"model": "m", "timeout": 5.0}
+        options["host" if name == "ollama" else "base_url"] = server.url + (
+            "/v1" if name == "openai" else "")
+        monkeypatch.setenv("OPENAI_API_KEY", "test")
+        monkeypatch.setenv("ANTHROPIC_API_KEY", "test")
+        outcome = plan_from_text("put it there", humanoid_bundle.domain, context.world,
+                                 context=context, backend=name, backend_options=options)
+        body = server.requests[0]["body"]
+    messages = body.get("messages", [])
+    user = next(m for m in reversed(messages) if m["role"] == "user")
+    text = user["content"] if isinstance(user["content"], str) else " ".join(
+        part.get("text", "") for part in user["content"])
+    assert "the robot is at shelf" in text
+    assert "the robot holds cup" in text
+    assert '"it" is cup' in text and '"there" is shelf' in text and '"back" is table' in text
+    assert outcome.status == "planned"
+    assert context.mentioned[-1] in ("cup", "shelf")  # the model's goal updates the context

@@ -24,6 +24,7 @@ from lingua_pddl.errors import (
     ModelNotFoundError,
     RateLimitError,
 )
+from lingua_pddl.goals.context import DialogueContext
 from lingua_pddl.goals.spec import GoalSpec, GoalStatus
 from lingua_pddl.world import World
 
@@ -78,24 +79,26 @@ def with_retries(call: Callable[[], T], policy: RetryPolicy,
 
 
 def interpret_with_model(backend: GoalBackend, text: str, domain: Domain, world: World, *,
-                         repairs: int = 2, policy: RetryPolicy | None = None) -> GoalSpec:
+                         repairs: int = 2, policy: RetryPolicy | None = None,
+                         context: DialogueContext | None = None) -> GoalSpec:
     """Ask a model for the GoalSpec of `text`, repairing invalid replies up to `repairs` times.
 
     Every problem of a reply (unknown predicate or object, arity, type, range, contradiction)
-    goes back to the model in one repair turn. When the replies stay invalid, the result is
+    goes back to the model in one repair turn. With a dialogue `context`, the instruction
+    carries what "it", "them", "there", "here" and "back" refer to. When the replies stay invalid, the result is
     `not_understood` listing every problem.
 
     Raises:
         BackendUnavailableError, ModelNotFoundError: not retried.
         BackendError: when transient failures outlast the retries.
     """
-    from lingua_pddl.goals.prompts import repair_prompt, system_prompt, user_prompt
+    from lingua_pddl.goals.prompts import context_lines, repair_prompt, system_prompt, user_prompt
     from lingua_pddl.goals.schema import goal_schema, parse_goal_json
 
     policy = policy or RetryPolicy()
     schema = goal_schema(domain, world)
     messages: list[Message] = [{"role": "system", "content": system_prompt(domain, world)},
-                               {"role": "user", "content": user_prompt(text)}]
+                               {"role": "user", "content": user_prompt(text, context_lines(domain, context))}]
     issues: tuple[str, ...] = ()
     for turn in range(repairs + 1):
         reply = with_retries(functools.partial(backend.complete, list(messages), schema), policy)

@@ -45,7 +45,7 @@ SYNSETS: dict[str, tuple[str, ...]] = {
     "empty": ("empty", "drain", "pour out", "dump", "unload", "clear", "clear out"),
     "clean": ("clean", "wash", "wipe", "wipe down", "scrub", "rinse", "sanitize",
               "disinfect", "mop", "sweep", "vacuum", "dust", "tidy", "tidy up", "clean up",
-              "polish", "hose down"),
+              "polish", "hose down", "muck out", "hose", "scour", "muck"),
     "look": ("look", "look at", "inspect", "examine", "check", "check on", "observe", "view",
              "watch", "see", "locate", "find", "spot", "survey", "study", "look over",
              "have a look", "take a look", "glance"),
@@ -88,7 +88,8 @@ SYNSETS: dict[str, tuple[str, ...]] = {
     "lower": ("lower", "drop", "decrease", "reduce", "turn down"),
     "call": ("call", "page", "summon", "notify", "alert", "ring", "phone", "contact",
              "buzz"),
-    "guide": ("guide", "escort", "lead", "accompany", "show", "take", "walk", "follow"),
+    "guide": ("guide", "escort", "lead", "accompany", "show", "take", "walk", "follow", "let",
+              "let in", "let out", "herd", "drive", "usher", "move"),
     "dock": ("dock", "park", "berth"),
     "photograph": ("photograph", "take a picture", "take a photo", "snap", "capture",
                    "film", "record", "image"),
@@ -156,7 +157,8 @@ OPPOSITES: tuple[tuple[str, str], ...] = (
     ("full", "empty"), ("covered", "uncovered"), ("tagged", "untagged"),
     ("wrapped", "unwrapped"), ("running", "stopped"), ("active", "inactive"),
     ("enabled", "disabled"), ("connected", "disconnected"), ("plugged", "unplugged"),
-    ("clean", "dirty"), ("wet", "dry"), ("hot", "cold"), ("up", "down"), ("raised", "lowered"),
+    ("clean", "dirty"), ("clean", "soiled"), ("clean", "filthy"), ("clean", "mucky"),
+    ("clean", "unclean"), ("wet", "dry"), ("hot", "cold"), ("up", "down"), ("raised", "lowered"),
     ("loaded", "unloaded"), ("occupied", "free"), ("occupied", "vacant"), ("busy", "free"),
     ("lit", "dark"), ("present", "absent"), ("attached", "detached"), ("mounted", "unmounted"),
     ("charged", "flat"), ("charged", "discharged"), ("awake", "asleep"), ("ready", "unready"),
@@ -243,7 +245,8 @@ PREPOSITIONS_GOAL = frozenset({"to", "into", "onto", "on", "in", "at", "towards"
 PREPOSITIONS_SOURCE = frozenset({"from", "off", "out"})
 PREPOSITIONS_RELATION = frozenset({"on", "in", "at", "inside", "by", "near", "beside", "under",
                                    "behind", "next", "of", "from", "within", "above", "below",
-                                   "with", "off", "underneath", "there", "here", "outside"})
+                                   "with", "off", "underneath", "there", "here", "outside",
+                                   "between", "opposite", "across"})
 PARTICLES = frozenset({"up", "down", "off", "on", "out", "in", "back", "over", "away",
                        "around", "through", "aside", "together", "apart"})
 NEGATIONS = frozenset({"not", "no", "never", "nothing", "none", "nobody", "nowhere"})

@@ -28,6 +28,8 @@ from lingua_pddl.goals.lexicon import (
 from lingua_pddl.goals.words import base_forms, is_plural, words_of
 from lingua_pddl.world import WorldObject
 
+# Base form of a state word -> the objects it describes now ("dirty" -> the dirty plates).
+Properties = Mapping[str, frozenset[str]]
 # How a phrase names an object; the best-scoring candidates of a mention win.
 NAME, ALIAS, KIND, DESCRIBED, PART = 6, 5, 4, 3, 2
 _MAX_WORDS = 6
@@ -158,13 +160,17 @@ class ObjectIndex:
 
     # -- lookups --------------------------------------------------------------------------
 
-    def objects_of_word(self, word: str) -> dict[str, int]:
-        """Objects a descriptor word can describe, with scores (a synonym scores one less)."""
+    def objects_of_word(self, word: str, properties: Properties | None = None
+                        ) -> dict[str, int]:
+        """Objects a descriptor word can describe, with scores (a synonym scores one less);
+        `properties` adds the objects a state word describes now ("the dirty plate")."""
         found: dict[str, int] = {}
         for form in base_forms(word):
             for name, score in self.word_objects.get(form, {}).items():
                 if found.get(name, 0) < score:
                     found[name] = score
+            for name in (properties or {}).get(form, ()):
+                found.setdefault(name, DESCRIBED)
         for form in base_forms(word):
             for synonym in SYNONYMS.get(form, ()):
                 if " " in synonym:
@@ -175,9 +181,9 @@ class ObjectIndex:
                             found[name] = score - 1
         return found
 
-    def is_descriptor(self, word: str) -> bool:
+    def is_descriptor(self, word: str, properties: Properties | None = None) -> bool:
         """True when some object can be described by this word."""
-        return bool(self.objects_of_word(word))
+        return bool(self.objects_of_word(word, properties))
 
     def exact(self, words: Sequence[str]) -> dict[str, int]:
         """Objects whose name, alias, kind or type is exactly these words (plural allowed)."""
@@ -192,25 +198,29 @@ class ObjectIndex:
                     found.setdefault(name, score - 1)
         return found
 
-    def describe(self, words: Sequence[str]) -> dict[str, int]:
+    def describe(self, words: Sequence[str], properties: Properties | None = None
+                 ) -> dict[str, int]:
         """Objects that every word describes, scored by how exactly the words name them."""
         if not words:
             return {}
         exact = self.exact(words)
-        result: dict[str, int] | None = None
+        # object -> (the weakest word's score, the sum): every word must describe it, and
+        # among equally weak descriptions the closer one wins ("the dirty plate").
+        result: dict[str, tuple[int, int]] | None = None
         for word in words:
             if word in _INNER and result is not None:
                 continue
-            found = self.objects_of_word(word)
+            found = self.objects_of_word(word, properties)
             if word.isdigit() or word in NUMBER_WORDS:
                 continue
-            result = found if result is None else {
-                n: min(s, found[n]) for n, s in result.items() if n in found}
+            result = {n: (s, s) for n, s in found.items()} if result is None else {
+                n: (min(low, found[n]), total + found[n]) for n, (low, total) in result.items()
+                if n in found}
             if not result:
                 break
-        scored = dict(result or {})
+        scored = {n: low * 100 + total for n, (low, total) in (result or {}).items()}
         for name, score in exact.items():
-            scored[name] = max(scored.get(name, 0), score + 2)
+            scored[name] = max(scored.get(name, 0), (score + 2) * 100 + 99)
         # A number must be the digits of the object's name ("bench 2", "bench two").
         digits = [w if w.isdigit() else str(int(NUMBER_WORDS[w])) for w in words
                   if w.isdigit() or (w in NUMBER_WORDS and w != "one")]
@@ -219,7 +229,7 @@ class ObjectIndex:
                       if all(d in words_of(n) for d in digits)}
             for name in list(scored):
                 if any(p[-1].isdigit() for p in self.entries[name].phrases):
-                    scored[name] += 2
+                    scored[name] += 200
         return scored
 
 
@@ -242,191 +252,234 @@ class Relations:
         """Index the binary facts between objects."""
         pairs: dict[str, set[str]] = defaultdict(set)
         for fact in facts:
-            if len(fact.args) == 2 and all(a in objects for a in fact.args):
-                a, b = fact.args
-                pairs[a].add(b)
-                pairs[b].add(a)
+            args = [a for a in fact.args if a in objects]
+            if len(args) < 2:
+                continue
+            for a in args:
+                for b in args:
+                    if a != b:
+                        pairs[a].add(b)
         return cls({k: frozenset(v) for k, v in pairs.items()})
 
     def related(self, candidates: Iterable[str], others: Iterable[str]) -> tuple[str, ...]:
-        """The candidates that some fact relates to one of `others`."""
+        """The candidates that some fact relates to one of `others` (or that are one of them:
+        "the call light in room 14" when the call light is room 14's)."""
         wanted = set(others)
-        return tuple(c for c in candidates if self.pairs.get(c, frozenset()) & wanted)
+        candidates = tuple(candidates)
+        same = len(candidates) > 1
+        return tuple(c for c in candidates if (same and c in wanted) or self.pairs.get(
+            c, frozenset()) & wanted)
 
 
 def find_mentions(words: Sequence[str], index: ObjectIndex, relations: Relations,
                   start: int = 0, taken: frozenset[int] = frozenset(),
-                  place_of: Mapping[str, str] | None = None) -> list[Mention]:
+                  refs: Mapping[str, tuple[str, ...]] | None = None,
+                  properties: Properties | None = None) -> list[Mention]:
     """Mentions of objects in words[start:], left to right (positions in `taken` are skipped).
 
-    `place_of` resolves "there" inside a relation ("the tray there") to the place meant.
+    `refs` says what "there", "here" and "you" (a place), "its" (the object mentioned last)
+    and "their" (the objects mentioned last) mean inside a noun phrase ("the tray there",
+    "the door behind you", "its trough"); `properties` what state words describe now.
     """
-    out: list[Mention] = []
-    i = start
-    prep = ""
-    while i < len(words):
-        if i in taken:
-            i += 1
-            prep = ""
-            continue
-        w = words[i]
-        if (w in PREPOSITIONS_RELATION and w not in ("there", "here")) or w in (
-                "to", "into", "onto", "for", "towards", "toward"):
-            prep = w if not (w == "next" and i + 1 < len(words) and words[i + 1] == "to") \
-                else "next"
-            i += 1
-            continue
-        if w in PRONOUNS_ONE or w in PRONOUNS_MANY:
-            if w in ("that", "this", "those", "these") and i + 1 < len(words) and \
-                    index.is_descriptor(words[i + 1]):
-                i += 1  # "that cup": a determiner
-                continue
-            out.append(Mention(i, i + 1, w, pronoun="them" if w in PRONOUNS_MANY else "it",
-                               prep=prep, words=(w,)))
-            i += 1
-            prep = ""
-            continue
-        if w in ("there", "here", "back") or (w == "inside" and (
-                i + 1 >= len(words) or words[i + 1] in ("and", "then", ","))):
-            out.append(Mention(i, i + 1, w, pronoun="there" if w == "inside" else w,
-                               prep=prep, words=(w,)))
-            i += 1
-            prep = ""
-            continue
-        mention = _noun_phrase(words, i, index, taken)
-        if mention is None:
-            if w not in _DETERMINERS and w not in QUANTIFIERS_ALL:
-                prep = "" if w not in ("all", "of") else prep
-            i += 1
-            continue
-        mention = dataclasses.replace(mention, prep=prep)
-        mention = _post_modifiers(words, mention, index, relations, taken, place_of)
-        mention = _coordination(words, mention, index, relations, taken, place_of)
-        out.append(mention)
-        i = mention.end
+    return _Finder(words, index, relations, taken, refs or {}, properties or {}).run(start)
+
+
+@dataclass(slots=True)
+class _Finder:
+    words: Sequence[str]
+    index: ObjectIndex
+    relations: Relations
+    taken: frozenset[int]
+    refs: Mapping[str, tuple[str, ...]]
+    properties: Properties
+
+    def run(self, start: int) -> list[Mention]:
+        words = self.words
+        out: list[Mention] = []
+        i = start
         prep = ""
-    return out
+        while i < len(words):
+            if i in self.taken:
+                i += 1
+                prep = ""
+                continue
+            w = words[i]
+            if (w in PREPOSITIONS_RELATION and w not in ("there", "here")) or w in (
+                    "to", "into", "onto", "for", "towards", "toward"):
+                prep = "next" if w == "next" and i + 1 < len(words) and words[i + 1] == "to" \
+                    else w
+                i += 1
+                continue
+            if w in PRONOUNS_ONE or w in PRONOUNS_MANY:
+                if w in ("that", "this", "those", "these") and i + 1 < len(words) and \
+                        self.index.is_descriptor(words[i + 1], self.properties):
+                    i += 1  # "that cup": a determiner
+                    continue
+                out.append(Mention(i, i + 1, w, pronoun="them" if w in PRONOUNS_MANY else "it",
+                                   prep=prep, words=(w,)))
+                i += 1
+                prep = ""
+                continue
+            if w in ("there", "here", "back") or (w == "inside" and (
+                    i + 1 >= len(words) or words[i + 1] in ("and", "then", ","))):
+                out.append(Mention(i, i + 1, w, pronoun="there" if w == "inside" else w,
+                                   prep=prep, words=(w,)))
+                i += 1
+                prep = ""
+                continue
+            mention = self.noun_phrase(i)
+            if mention is None:
+                if w not in _DETERMINERS and w not in QUANTIFIERS_ALL:
+                    prep = "" if w not in ("all", "of") else prep
+                i += 1
+                continue
+            mention = dataclasses.replace(mention, prep=prep)
+            mention = self.coordination(self.post_modifiers(mention))
+            out.append(mention)
+            i = mention.end
+            prep = ""
+        return out
 
-
-def _noun_phrase(words: Sequence[str], i: int, index: ObjectIndex,
-                 taken: frozenset[int]) -> Mention | None:
-    """The noun phrase starting at words[i] (quantifiers and determiners included)."""
-    start = i
-    every = both = False
-    if words[i] in _DETERMINERS and index.phrases.get((words[i],)) and (
-            i + 1 >= len(words) or not index.is_descriptor(words[i + 1])):
-        # An object named like a determiner: block "a" of "put a on b".
-        return Mention(i, i + 1, words[i], best(index.phrases[(words[i],)]), words=(words[i],))
-    while i < len(words) and (words[i] in _DETERMINERS or words[i] in QUANTIFIERS_ALL):
-        if words[i] in QUANTIFIERS_ALL:
-            every = True
-            both = both or words[i] == "both"
-        i += 1
-    if i >= len(words) or i in taken:
-        return None
-    # The longest run of words that together still describe some object.
-    run_end = i
-    scored: dict[str, int] = {}
-    j = i
-    while j < len(words) and j - i < _MAX_WORDS and j not in taken:
-        candidate = index.describe(words[i:j + 1])
-        is_digit = words[j].isdigit() or (words[j] in NUMBER_WORDS and j > i)
-        if candidate and (index.is_descriptor(words[j]) or is_digit or
-                          bool(index.exact(words[i:j + 1])) or
-                          (words[j] in _INNER and j + 1 < len(words))):
-            if words[j] in _INNER and not index.exact(words[i:j + 2]) and not any(
-                    index.exact(words[i:k]) for k in range(j + 2, min(len(words), i + 6) + 1)):
-                break
-            scored, run_end = candidate, j + 1
-            j += 1
-            continue
-        break
-    if run_end == i:
-        return None
-    phrase = tuple(words[i:run_end])
-    # A list of names: "shelves 1 and 2", "benches 1, 2 and 3".
-    candidates = best(scored)
-    members: list[Mention] = []
-    k = run_end
-    if phrase[-1].isdigit() or phrase[-1] in NUMBER_WORDS:
-        head = phrase[:-1]
-        while k + 1 < len(words) and words[k] in ("and", ",", "or") and (
-                words[k + 1].isdigit() or words[k + 1] in NUMBER_WORDS):
-            more = index.describe((*head, words[k + 1]))
-            if not more:
-                break
-            if not members:
-                members.append(Mention(start, run_end, " ".join(words[start:run_end]),
-                                       candidates, words=phrase))
-            members.append(Mention(k + 1, k + 2, " ".join((*head, words[k + 1])), best(more),
-                                   words=(*head, words[k + 1])))
-            k += 2
-    if members:
-        return Mention(start, k, " ".join(words[start:k]), tuple(dict.fromkeys(
-            c for m in members for c in m.candidates)), words=tuple(words[i:k]),
-            members=tuple(members))
-    plural = is_plural(phrase[-1]) and phrase not in index.phrases
-    return Mention(start, run_end, " ".join(words[start:run_end]), candidates,
-                   every=every or (plural and len(candidates) > 1), both=both,
-                   words=phrase)
-
-
-def _coordination(words: Sequence[str], mention: Mention, index: ObjectIndex,
-                  relations: Relations, taken: frozenset[int],
-                  place_of: Mapping[str, str] | None) -> Mention:
-    """ "the book and the bottle": one mention whose members come in the order said."""
-    members = list(mention.members or (mention,))
-    k = mention.end
-    while k + 1 < len(words) and words[k] in ("and", ",", "or"):
-        j = k + 1
-        if words[j] == "and" and words[k] == ",":
-            j += 1
-        nxt = _noun_phrase(words, j, index, taken)
-        if nxt is None:
+    def noun_phrase(self, i: int) -> Mention | None:
+        """The noun phrase starting at words[i] (quantifiers and determiners included)."""
+        words, index = self.words, self.index
+        start = i
+        every = both = False
+        possessor: tuple[str, ...] = ()
+        if words[i] in _DETERMINERS and index.phrases.get((words[i],)) and (
+                i + 1 >= len(words) or not index.is_descriptor(words[i + 1], self.properties)):
+            # An object named like a determiner: block "a" of "put a on b".
+            return Mention(i, i + 1, words[i], best(index.phrases[(words[i],)]),
+                           words=(words[i],))
+        while i < len(words) and (words[i] in _DETERMINERS or words[i] in QUANTIFIERS_ALL):
+            if words[i] in QUANTIFIERS_ALL:
+                every = True
+                both = both or words[i] == "both"
+            if words[i] in ("its", "their"):
+                possessor = self.refs.get(words[i], ())
+            i += 1
+        if i >= len(words) or i in self.taken:
+            return None
+        # The longest run of words that together still describe some object.
+        run_end = i
+        scored: dict[str, int] = {}
+        j = i
+        while j < len(words) and j - i < _MAX_WORDS and j not in self.taken:
+            candidate = index.describe(words[i:j + 1], self.properties)
+            is_digit = words[j].isdigit() or (words[j] in NUMBER_WORDS and j > i)
+            if candidate and (index.is_descriptor(words[j], self.properties) or is_digit or
+                              bool(index.exact(words[i:j + 1])) or
+                              (words[j] in _INNER and j + 1 < len(words))):
+                if words[j] in _INNER and not index.exact(words[i:j + 2]) and not any(
+                        index.exact(words[i:k])
+                        for k in range(j + 2, min(len(words), i + 6) + 1)):
+                    break
+                scored, run_end = candidate, j + 1
+                j += 1
+                continue
             break
-        nxt = _post_modifiers(words, nxt, index, relations, taken, place_of)
-        members += list(nxt.members or (nxt,))
-        k = nxt.end
-    if len(members) == 1:
-        return mention
-    return Mention(mention.start, k, " and ".join(m.text for m in members), tuple(
-        dict.fromkeys(c for m in members for c in m.candidates)), prep=mention.prep,
-        words=tuple(w for m in members for w in m.words), members=tuple(members))
+        if run_end == i:
+            return None
+        phrase = tuple(words[i:run_end])
+        if not any(index.objects_of_word(w) or w.isdigit() for w in phrase) and not (
+                every or (is_plural(phrase[-1]) and start < i)):
+            # State words alone name objects only as "all the call lights", "the open ones";
+            # "is closed" and "the battery" are not a mention.
+            return None
+        candidates = best(scored)
+        if possessor:
+            # "its trough": the one related to what was mentioned last.
+            owned = self.relations.related(candidates, possessor)
+            candidates = tuple(c for c in owned if c not in possessor) or candidates
+        members: list[Mention] = []
+        k = run_end
+        if phrase[-1].isdigit() or phrase[-1] in NUMBER_WORDS:
+            head = phrase[:-1]
+            while k + 1 < len(words) and words[k] in ("and", ",", "or") and (
+                    words[k + 1].isdigit() or words[k + 1] in NUMBER_WORDS):
+                more = index.describe((*head, words[k + 1]))
+                if not more:
+                    break
+                if not members:
+                    members.append(Mention(start, run_end, " ".join(words[start:run_end]),
+                                           candidates, words=phrase))
+                members.append(Mention(k + 1, k + 2, " ".join((*head, words[k + 1])),
+                                       best(more), words=(*head, words[k + 1])))
+                k += 2
+        if members:
+            return Mention(start, k, " ".join(words[start:k]), tuple(dict.fromkeys(
+                c for m in members for c in m.candidates)), words=tuple(words[i:k]),
+                members=tuple(members))
+        plural = is_plural(phrase[-1]) and phrase not in index.phrases
+        return Mention(start, run_end, " ".join(words[start:run_end]), candidates,
+                       every=every or (plural and len(candidates) > 1), both=both,
+                       words=phrase)
 
+    def coordination(self, mention: Mention) -> Mention:
+        """ "the book and the bottle": one mention whose members come in the order said."""
+        words = self.words
+        members = list(mention.members or (mention,))
+        k = mention.end
+        while k + 1 < len(words) and words[k] in ("and", ",", "or"):
+            j = k + 1
+            if words[j] == "and" and words[k] == ",":
+                j += 1
+            nxt = self.noun_phrase(j) if j < len(words) else None
+            if nxt is None:
+                break
+            nxt = self.post_modifiers(nxt)
+            members += list(nxt.members or (nxt,))
+            k = nxt.end
+        if len(members) == 1:
+            return mention
+        return Mention(mention.start, k, " and ".join(m.text for m in members), tuple(
+            dict.fromkeys(c for m in members for c in m.candidates)), prep=mention.prep,
+            words=tuple(w for m in members for w in m.words), members=tuple(members))
 
-def _post_modifiers(words: Sequence[str], mention: Mention, index: ObjectIndex,
-                    relations: Relations, taken: frozenset[int],
-                    place_of: Mapping[str, str] | None) -> Mention:
-    """Attributes after the noun ("by Frank Herbert") and relations ("on bench 1")."""
-    k = mention.end
-    if k >= len(words) or words[k] not in PREPOSITIONS_RELATION:
-        return mention
-    prep = words[k]
-    if prep == "there" or prep == "here":
-        place = (place_of or {}).get(prep)
-        if place:
-            narrowed = relations.related(mention.candidates, (place,))
+    def post_modifiers(self, mention: Mention) -> Mention:
+        """Attributes after the noun ("by Frank Herbert") and relations ("on bench 1", "the
+        door behind you", "the gate between pen 1 and the parlour")."""
+        words, index = self.words, self.index
+        k = mention.end
+        if k >= len(words) or words[k] not in PREPOSITIONS_RELATION:
+            return mention
+        prep = words[k]
+        if prep in ("there", "here"):
+            narrowed = self.relations.related(mention.candidates, self.refs.get(prep, ()))
             if narrowed:
                 return _narrow(mention, narrowed, (k, k + 1), None)
-        return mention
-    if prep == "next" and k + 1 < len(words) and words[k + 1] == "to":
-        k += 1
-    inner = _noun_phrase(words, k + 1, index, taken)
-    if inner is None:
-        return mention
-    # Attribute values of the same objects: "the paperback by Frank Herbert".
-    described = index.describe(words[inner.start:inner.end])
-    attribute_only = all(w in index.attribute_words or w in _DETERMINERS
-                         for w in words[inner.start:inner.end])
-    if attribute_only:
-        narrowed = tuple(c for c in mention.candidates if c in described)
+            return mention
+        if prep == "next" and k + 1 < len(words) and words[k + 1] == "to":
+            k += 1
+        if k + 1 < len(words) and words[k + 1] in ("you", "yourself", "it", "them"):
+            # "the door behind you": the robot's place; "the box under it": what was named.
+            key = "here" if words[k + 1] in ("you", "yourself") else (
+                "its" if words[k + 1] == "it" else "their")
+            narrowed = self.relations.related(mention.candidates, self.refs.get(key, ()))
+            if narrowed:
+                return _narrow(mention, narrowed, (mention.end, k + 2), None)
+            return mention
+        inner = self.noun_phrase(k + 1) if k + 1 < len(words) else None
+        if inner is None:
+            return mention
+        # Attribute values of the same objects: "the paperback by Frank Herbert".
+        described = index.describe(words[inner.start:inner.end])
+        attribute_only = all(w in index.attribute_words or w in _DETERMINERS
+                             for w in words[inner.start:inner.end])
+        if attribute_only:
+            narrowed = tuple(c for c in mention.candidates if c in described)
+            if narrowed:
+                return _narrow(mention, narrowed, (mention.end, inner.end), None)
+        inner = self.coordination(self.post_modifiers(inner))
+        groups = [m.candidates for m in (inner.members or (inner,))]
+        if prep == "between":
+            narrowed = tuple(c for c in mention.candidates if all(
+                self.relations.related((c,), g) for g in groups))
+        else:
+            narrowed = self.relations.related(mention.candidates, inner.candidates)
         if narrowed:
-            return _narrow(mention, narrowed, (mention.end, inner.end), None)
-    inner = _post_modifiers(words, inner, index, relations, taken, place_of)
-    narrowed = relations.related(mention.candidates, inner.candidates)
-    if narrowed:
-        return _narrow(mention, narrowed, (mention.end, inner.end), inner)
-    return mention
+            return _narrow(mention, narrowed, (mention.end, inner.end), inner)
+        return mention
 
 
 def _narrow(mention: Mention, narrowed: tuple[str, ...], span: tuple[int, int],

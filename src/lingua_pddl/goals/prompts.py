@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from lingua_pddl.domain import Domain
+from lingua_pddl.goals.context import DialogueContext
 from lingua_pddl.registry import render_capabilities
 from lingua_pddl.world import World, world_objects
 
@@ -96,9 +97,42 @@ def repair_prompt(issues: tuple[str, ...] | list[str]) -> str:
     return render("repair.j2", issues=list(issues))
 
 
-def user_prompt(text: str) -> str:
-    """The message carrying the instruction."""
-    return render("user.j2", text=text)
+def user_prompt(text: str, context: list[str] | None = None) -> str:
+    """The message carrying the instruction, with the dialogue context lines when given."""
+    return render("user.j2", text=text, context=context or [])
+
+
+def context_lines(domain: Domain, context: DialogueContext | None) -> list[str]:
+    """What earlier turns left behind, in words a model reads: the robot's place, what it
+    holds, the objects mentioned last, and what "there" and "back" mean now."""
+    if context is None:
+        return []
+    from lingua_pddl.goals.rules import vocabulary_of
+    from lingua_pddl.goals.vocabulary import robot_location
+
+    vocab = vocabulary_of(domain)
+    types = world_objects(domain, context.world)
+    lines = []
+    here = robot_location(vocab, context.world.facts)
+    if here:
+        lines.append(f"the robot is at {here} (\"here\")")
+    held = sorted(f.args[0] for f in context.world.facts
+                  if f.predicate in vocab.holding and len(f.args) == 1)
+    if held:
+        lines.append(f"the robot holds {', '.join(held)}")
+    if context.mentioned:
+        recent = list(reversed(context.mentioned[-5:]))
+        lines.append(f"mentioned last (newest first): {', '.join(recent)}; \"it\" is "
+                     f"{recent[0]} unless the words say otherwise")
+        at = domain.predicate(vocab.robot_at) if vocab.robot_at else None
+        place_type = at.args[0] if at is not None and at.args else None
+        places = [m for m in recent if place_type and m in types
+                  and domain.is_subtype(types[m], place_type)]
+        if places:
+            lines.append(f"\"there\" is {places[0]}")
+    if context.previous_location:
+        lines.append(f"\"back\" is {context.previous_location}")
+    return lines
 
 
 def estimate_tokens(text: str) -> int:

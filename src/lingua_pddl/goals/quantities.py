@@ -39,12 +39,10 @@ def parse_number(words: list[str], start: int) -> tuple[float, int] | None:
     nxt = words[start + 1] if start + 1 < len(words) else ""
     if _NUMBER.fullmatch(word):
         value, used = float(word), 1
-    elif word in NUMBER_WORDS:
-        value, used = float(NUMBER_WORDS[word]), 1
-        if 20 <= value < 100 and nxt in NUMBER_WORDS and NUMBER_WORDS[nxt] < 10:
-            value, used = value + NUMBER_WORDS[nxt], 2
-        elif nxt == "hundred":
-            value, used = value * 100, 2
+    elif word in NUMBER_WORDS or (word in ("a", "an") and nxt in ("hundred", "thousand")):
+        value, used = _number_words(words, start)
+        if used == 0:
+            return None
     elif word in ("a", "an") and nxt in ("couple", "few", "half", "quarter", "dozen"):
         if nxt == "half":
             return 0.5, 2
@@ -63,6 +61,42 @@ def parse_number(words: list[str], start: int) -> tuple[float, int] | None:
     elif rest[:1] == ["half"]:
         value, used = value + 0.5, used + 1
     return value, used
+
+
+def _number_words(words: list[str], start: int) -> tuple[float, int]:
+    """ "twenty five", "a hundred and twenty", "two thousand three hundred": (value, used)."""
+    total, current, i = 0.0, 0.0, start
+    seen = False
+    while i < len(words):
+        w = words[i]
+        if w in ("a", "an") and not seen and i + 1 < len(words) and words[i + 1] in (
+                "hundred", "thousand"):
+            current, i, seen = 1.0, i + 1, True
+            continue
+        if w == "and" and seen and i + 1 < len(words) and words[i + 1] in NUMBER_WORDS and \
+                words[i + 1] not in ("hundred", "thousand"):
+            i += 1
+            continue
+        if w == "hundred" and seen:
+            current = max(current, 1.0) * 100
+        elif w == "thousand" and seen:
+            total += max(current, 1.0) * 1000
+            current = 0.0
+        elif w in NUMBER_WORDS and w not in ("hundred", "thousand", "dozen") and (
+                not seen or NUMBER_WORDS[w] < 100 and (current % 100 == 0 or (
+                    current % 100 >= 20 and NUMBER_WORDS[w] < 10 and current % 10 == 0))):
+            if seen and NUMBER_WORDS[w] >= 10 and current % 100 != 0:
+                break
+            current += NUMBER_WORDS[w]
+        elif w == "dozen" and not seen:
+            current = 12.0
+        else:
+            break
+        seen = True
+        i += 1
+    if words[i - 1:i] == ["and"]:
+        i -= 1
+    return total + current, i - start
 
 
 def find_quantities(words: list[str], skip: frozenset[int] = frozenset()) -> list[Quantity]:

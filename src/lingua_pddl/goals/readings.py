@@ -30,12 +30,19 @@ from lingua_pddl.goals.lexicon import (
 from lingua_pddl.goals.mentions import SYNONYMS, Mention
 from lingua_pddl.goals.quantities import Quantity, convert, param_unit
 from lingua_pddl.goals.spec import Ambiguity
-from lingua_pddl.goals.vocabulary import NEEDS_DESTINATION, PUT, Template, VerbEntry, Vocabulary
+from lingua_pddl.goals.vocabulary import (
+    NEEDS_DESTINATION,
+    PUT,
+    PUT_VERBS,
+    Template,
+    VerbEntry,
+    Vocabulary,
+)
 from lingua_pddl.goals.words import base_forms, same_word
 
 UNKNOWN = -3.0  # a content word nothing explains
 UNUSED = -3.0  # an object mentioned that no parameter takes
-FILLED, PLANNING_FILLED = 2.0, 1.5
+FILLED, PLANNING_FILLED, UNFILLED = 2.0, 1.5, -1.0
 LITERAL, MISSING_LITERAL, ABSORBED = 2.0, -0.3, 0.2
 SOURCE_BONUS = {"phrase": 0.3, "name": 0.2, "role": 0.1, "description": 0.0}
 _GOAL_NAMES = frozenset({"destination", "to", "target", "goal", "surface", "location", "place",
@@ -77,6 +84,8 @@ class Reading:
     problems: list[str] = field(default_factory=list)
     ambiguous: list[Ambiguity] = field(default_factory=list)
     verb: tuple[int, ...] = ()  # positions of the verb's words
+    text_start: int = 1 << 30  # where a message starts (its words are not checked)
+    literal_at: dict[int, str] = field(default_factory=dict)  # position -> literal it matched
 
     @property
     def valid(self) -> bool:
@@ -220,7 +229,7 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
     # mentions only when no other word fits ("refill the water tank").
     in_mentions = {i for m in parse.mentions if m.candidates
                    for i in range(m.start, m.end)}
-    literal_at: dict[int, str] = {}
+    literal_at = reading.literal_at
     for literal in template.literals:
         free = [i for i in range(parse.start, parse.end) if i not in explained and
                 _word_matches(literal, words[i])]
@@ -231,8 +240,26 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
             explained.add(at)
             literal_at[at] = literal
             reading.score += LITERAL
-    _fill_values(parse, cap, template, reading)
-    _fill_objects(parse, cap, template, vocab, reading, resolve)
+    _fill_values(parse, cap, template, reading, text=False)
+    _fill_objects(parse, cap, template, vocab, reading, resolve, entry.synonym)
+    # A message is what is left after the verb and the objects: "tell Nurse Omar that Noah is
+    # awake" pages Nurse Omar with "Noah is awake"; objects inside a message are its words.
+    _fill_values(parse, cap, template, reading, text=True)
+    message = [p.name for p in cap.parameters if p.type == "text" and not p.choices
+               and p.name in reading.values]
+    if message:
+        kept = []
+        for mention in reading.unused:
+            if mention.start >= reading.text_start:
+                reading.score -= UNUSED
+            else:
+                kept.append(mention)
+        reading.unused = kept
+    # A parameter the effects need and no word fills makes the reading less specific.
+    for param in cap.parameters:
+        if not param.is_value and not param.planning_only and param.name not in \
+                reading.objects and any(param.name in a.args for a in cap.add_effects):
+            reading.score += UNFILLED
     for mention in reading.mentions.values():
         # A literal inside a mention that fills a parameter was counted twice.
         for i in range(mention.start, mention.end):
@@ -267,19 +294,24 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
     return reading
 
 
-def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Reading) -> None:
+def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Reading,
+                 text: bool) -> None:
+    """Fill value parameters: messages (`text`) after the objects, the others before."""
     words = parse.words
     explained = reading.explained
     used_quantities: set[int] = set()
     for param in cap.robot_parameters():
-        if not param.is_value:
+        if not param.is_value or (param.type == "text" and not param.choices) != text:
             continue
         if param.choices is not None:
-            choices = {str(c).lower(): c for c in param.choices}
-            at = next((i for i in range(parse.start, parse.end) if words[i] in choices
-                       and (i not in explained or words[i] in PARTICLES)), None)
-            if at is not None:
-                reading.values[param.name] = choices[words[at]]
+            # "mince the onion" and "chop it into slices" give the choice minced or sliced;
+            # a verb's word may be the choice, a particle too ("switch the lights off").
+            found = next(((i, c) for i in range(parse.start, parse.end) for c in param.choices
+                          if (i not in explained or words[i] in PARTICLES or i in reading.verb)
+                          and _is_choice(words[i], str(c).lower())), None)
+            if found is not None:
+                at, choice = found
+                reading.values[param.name] = choice
                 explained.add(at)
                 reading.score += FILLED
                 continue
@@ -304,10 +336,20 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
     for value_name, value in list(reading.values.items()):
         param = cap.param(value_name)
         assert param is not None
+        if (param.type == "text" and not param.choices) != text:
+            continue
         try:
             reading.values[value_name] = param.check_value(value)
         except CapabilityError as e:
             reading.problems.append(f"{cap.name}: {e.detail}")
+
+
+def _is_choice(word: str, choice: str) -> bool:
+    if word == choice:
+        return True
+    if len(word) < 3 or len(choice) < 3 or word in FUNCTION_WORDS:
+        return False
+    return same_word(word, choice)
 
 
 def _missing_value(param: Param) -> str:
@@ -323,7 +365,7 @@ def _missing_value(param: Param) -> str:
 def _fill_number(parse: Parse, param: Param, reading: Reading, used: set[int]) -> bool:
     name_words = f"{param.name} {param.description}".lower()
     for q in parse.quantities:
-        if q.start in used or any(i in reading.explained for i in range(q.start, q.end)):
+        if q.start in used or q.start in reading.explained:
             continue
         if parse.words[q.start] == "one" and q.unit is None:
             continue  # "the red one"
@@ -378,7 +420,8 @@ def _text_value(parse: Parse, template: Template, reading: Reading) -> str:
         if parse.clause.tokens[i].kind == "quote":
             reading.explained.add(i)
             return parse.clause.tokens[i].text.strip()
-    after = max((i for i in reading.explained), default=parse.start - 1) + 1
+    used = {i for m in reading.mentions.values() for i in range(m.start, m.end)}
+    after = max((*reading.verb, *used, *reading.literal_at), default=parse.start - 1) + 1
     colon = next((i for i in range(parse.start, parse.end) if words[i] == ":"), None)
     if colon is not None:
         after = colon + 1
@@ -387,6 +430,7 @@ def _text_value(parse: Parse, template: Template, reading: Reading) -> str:
         after += 1
     if after >= parse.end:
         return ""
+    reading.text_start = after
     text = parse.clause.source(after, parse.end).strip()
     verb_word = words[reading.verb[0]] if reading.verb else ""
     if verb_word in ("tell", "greet", "inform", "notify", "remind", "ask"):
@@ -400,7 +444,7 @@ def _text_value(parse: Parse, template: Template, reading: Reading) -> str:
 
 
 def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Vocabulary,
-                  reading: Reading, resolve: Resolve) -> None:
+                  reading: Reading, resolve: Resolve, synonym: bool = False) -> None:
     params = [p for p in cap.parameters if not p.is_value]
     absorbed = vocab.words.get(cap.name, frozenset())
     # Objects named outright first, then "there", "here" and "back".
@@ -421,6 +465,9 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
             if not objects:
                 continue
             score = PLANNING_FILLED if param.planning_only else FILLED
+            if not mention.pronoun and not mention.members and not set(objects) & set(
+                    mention.candidates):
+                score -= 1.0  # reached through a fact ("to the tower": where it is seen)
             expected = _expected_class(cap, param, template, vocab)
             got = _prep_class(mention.prep)
             if mention.pronoun == "back" and expected != "goal":
@@ -479,10 +526,15 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
             if param.name in reading.objects:
                 continue
             objects = resolve(inner, param.type)
-            if objects and _prep_class(words_before(parse, inner)) == _expected_class(
-                    cap, param, template, vocab):
+            expected = _expected_class(cap, param, template, vocab)
+            if not objects or _prep_class(words_before(parse, inner)) != expected:
+                continue
+            # The object already is there: that is where it is taken from, or, for a verb of
+            # putting said outright ("put the book on the shelf"), where it stays.
+            if expected == "source" or (not synonym and template.verb[0] in PUT_VERBS):
                 reading.objects[param.name] = objects
                 reading.mentions[param.name] = inner
+                reading.score += 0.5
                 break
         del name
 

@@ -16,7 +16,7 @@ import itertools
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 
-from lingua_pddl.domain import ArgValue, Capability, Domain, value_label
+from lingua_pddl.domain import VALUE_TYPES, ArgValue, Capability, Domain, value_label
 from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.goals.clauses import Clause, split_instruction, strip_edges
 from lingua_pddl.goals.conditions import (
@@ -26,7 +26,7 @@ from lingua_pddl.goals.conditions import (
     unexplained,
 )
 from lingua_pddl.goals.context import DialogueContext
-from lingua_pddl.goals.lexicon import FUNCTION_WORDS, PREPOSITIONS_GOAL, STOP_WORDS
+from lingua_pddl.goals.lexicon import FUNCTION_WORDS, PARTICLES, PREPOSITIONS_GOAL, STOP_WORDS
 from lingua_pddl.goals.mentions import Mention, ObjectIndex, Relations, find_mentions
 from lingua_pddl.goals.quantities import find_quantities
 from lingua_pddl.goals.readings import (
@@ -202,18 +202,54 @@ class RulesInterpreter:
     def _parse(self, clause: Clause, start: int, end: int, turn: _Turn) -> Parse:
         words = clause.words[:end]
         relations = Relations.of(turn.facts, self.types)
-        place_of = {k: v for k, v in (("there", turn.place or turn.location),
-                                      ("here", turn.location)) if v}
-        mentions = find_mentions(words, self.index, relations, start,
-                                 taken=frozenset(i for i, t in enumerate(clause.tokens)
-                                                 if t.kind == "quote"), place_of=place_of)
-        in_names = frozenset(i for m in mentions if not m.pronoun
-                             for i in range(m.start, m.end) if words[i][:1].isdigit()
-                             or i < m.end)
-        quantities = find_quantities(words, skip=in_names | frozenset(
-            i for i, t in enumerate(clause.tokens) if t.kind == "quote"))
+        refs: dict[str, tuple[str, ...]] = {}
+        for key, value in (("there", turn.place or turn.location), ("here", turn.location)):
+            if value:
+                refs[key] = (value,)
+        if turn.recent:
+            refs["its"] = (turn.recent[-1],)
+        if turn.recent_set:
+            refs["their"] = turn.recent_set
+        quotes = frozenset(i for i, t in enumerate(clause.tokens) if t.kind == "quote")
+        properties = self._properties(turn)
+        # Objects are named after the verb ("open vent 1" opens vent 1).
+        first = start + 1 if self.vocab.entries(words[start]) and not self.index.exact(
+            words[start:start + 1]) else start
+        if first != start and first < end and words[first] in PARTICLES and any(
+                len(e.words) > 1 and e.words[1] == words[first]
+                for e in self.vocab.entries(words[start])):
+            first += 1  # "switch off the light": the particle belongs to the verb
+        mentions = find_mentions(words, self.index, relations, first, taken=quotes, refs=refs,
+                                 properties=properties)
+        if first != start:
+            # ... unless the first word is a name as well ("return" of "returns cart").
+            mentions = [m for m in find_mentions(words[:first], self.index, relations, start,
+                                                 taken=quotes, refs=refs,
+                                                 properties=properties)] + mentions
+        in_names = frozenset(i for m in mentions if not m.pronoun for i in range(m.start, m.end))
+        quantities = find_quantities(words, skip=in_names | quotes)
         return Parse(clause=clause, words=list(words), start=start, end=end,
                      mentions=tuple(mentions), quantities=tuple(quantities))
+
+    def _properties(self, turn: _Turn) -> dict[str, frozenset[str]]:
+        """State words and the objects they describe now: "dirty" the dirty plates, "open"
+        the open doors, "closed" the doors that are not open."""
+        holds: dict[str, set[str]] = {}
+        for fact in turn.facts:
+            if len(fact.args) == 1 and fact.args[0] in self.types:
+                holds.setdefault(fact.predicate, set()).add(fact.args[0])
+        out: dict[str, set[str]] = {}
+        for pred in self.domain.predicates:
+            if len(pred.args) != 1 or pred.args[0] in VALUE_TYPES:
+                continue
+            words = self.vocab.state_words.get(pred.name, frozenset())
+            true = holds.get(pred.name, set())
+            for word in words:
+                out.setdefault(word, set()).update(true)
+            pool = {n for n in self.types if self.is_type(n, pred.args[0])}
+            for word in self.vocab.state_opposites.get(pred.name, frozenset()):
+                out.setdefault(word, set()).update(pool - true)
+        return {k: frozenset(v) for k, v in out.items() if v}
 
     def _clause(self, clause: Clause, start: int, end: int, turn: _Turn) -> None:
         words = clause.words
@@ -485,6 +521,7 @@ class RulesInterpreter:
                 elif p.default is not None:
                     binding[p.name] = value_label(p.check_value(p.default), p.type)
         self._infer(cap, binding, turn)
+        self._infer(cap, binding, turn, robot=True)
         constants = {c.name for c in self.domain.constants}
 
         def ground(atom: Atom) -> Atom | None:
@@ -540,15 +577,18 @@ class RulesInterpreter:
             turn.problems.append(f"{cap.name} says nothing about these objects")
         return None, asks
 
-    def _infer(self, cap: Capability, binding: dict[str, str], turn: _Turn) -> None:
-        """Fill planning-only parameters that a precondition and the state determine.
+    def _infer(self, cap: Capability, binding: dict[str, str], turn: _Turn,
+               robot: bool = False) -> None:
+        """Fill planning-only parameters (with `robot`, parameters sent to the robot) that a
+        precondition and the state determine.
 
-        A fact that names the other arguments decides first ("where the item lies"); the
-        robot's own place decides a parameter only the robot's position constrains.
+        A fact that names the other arguments decides first ("where the item lies", "the feed
+        in the hopper"); the robot's own place decides a planning-only parameter that only the
+        robot's position constrains.
         """
-        for robot_place in (False, True):
+        for robot_place in ((False,) if robot else (False, True)):
             for p in cap.parameters:
-                if p.name in binding or p.is_value or not p.planning_only:
+                if p.name in binding or p.is_value or p.planning_only == robot:
                     continue
                 for atom in cap.preconditions:
                     if p.name not in atom.args:

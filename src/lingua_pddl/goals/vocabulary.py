@@ -23,6 +23,7 @@ from lingua_pddl.domain import Capability, Domain
 from lingua_pddl.facts import Atom
 from lingua_pddl.goals.lexicon import (
     FUNCTION_WORDS,
+    OPPOSITES,
     PARTICLES,
     SYNSETS,
 )
@@ -36,6 +37,7 @@ ROLE_SYNSETS = {MOVE: ("go",), TAKE: ("take",), PUT: ("put", "bring", "give")}
 # "take the book" takes it, "take the book to the table" puts it there.
 NEEDS_DESTINATION = frozenset({m for s in ("bring", "give") for m in SYNSETS[s]}) - frozenset(
     SYNSETS["put"])
+PUT_VERBS = frozenset(m.split()[0] for m in SYNSETS["put"])
 _SLOT = re.compile(r"\{(\w+)\}")
 _PRONOUN_SLOTS = frozenset({"it", "them", "this", "that"})
 
@@ -91,6 +93,10 @@ class Vocabulary:
     roles: dict[str, Roles] = field(default_factory=dict)
     # predicate -> base forms of its name and description words
     predicate_words: dict[str, frozenset[str]] = field(default_factory=dict)
+    # unary predicate -> base forms of the words that describe an object for which it holds
+    # ("dirty", "open", "call light"), and of their opposites ("closed" for door_open)
+    state_words: dict[str, frozenset[str]] = field(default_factory=dict)
+    state_opposites: dict[str, frozenset[str]] = field(default_factory=dict)
     robot_at: str | None = None  # the predicate saying where the robot is
     holding: frozenset[str] = frozenset()  # predicates saying the robot holds an object
 
@@ -163,21 +169,29 @@ def _name_template(cap: Capability) -> Template | None:
                     weight=EXACT, text=" ".join(words))
 
 
-def _description_template(cap: Capability) -> Template | None:
+def _description_templates(cap: Capability) -> list[Template]:
+    """The verbs a capability's description uses: its first word ("Picks the ripe fruit") and
+    verbs after "and" or a comma ("... and switches it off"), with a particle nearby."""
     words = words_of(cap.description)
-    if not words:
-        return None
-    first = words[0]
-    forms = [f for f in base_forms(first) if f != first] or [first]
-    verb = min(forms, key=len) if first.endswith("s") else first
-    if verb in FUNCTION_WORDS:
-        return None
-    particle = next((w for w in words[1:6] if w in PARTICLES and w not in ("in", "on", "up")),
-                    None) if len(words) > 1 else None
-    literals = _content(words[1:8])
-    return Template(capability=cap.name, source="description",
-                    verb=(verb, particle) if particle else (verb,), literals=literals,
-                    weight=DESCRIPTION, text=cap.description)
+    out: list[Template] = []
+    for i, word in enumerate(words):
+        if i > 0 and words[i - 1] not in ("and", "then", "or") and words[i - 1] != ",":
+            continue
+        if i > 0 and not word.endswith("s"):
+            continue
+        forms = [f for f in base_forms(word) if f != word] or [word]
+        verb = min(forms, key=len) if word.endswith("s") else word
+        if i > 0 and verb not in _LEXICON_VERBS:
+            continue
+        if verb in FUNCTION_WORDS:
+            continue
+        particle = next((w for w in words[i + 1:i + 4] if w in PARTICLES and w not in (
+            "in", "on", "up")), None)
+        out.append(Template(capability=cap.name, source="description",
+                            verb=(verb, particle) if particle else (verb,),
+                            literals=_content(words[i + 1:i + 8]), weight=DESCRIPTION,
+                            text=cap.description))
+    return out
 
 
 def _roles(cap: Capability) -> Roles:
@@ -213,7 +227,7 @@ def build_vocabulary(domain: Domain) -> Vocabulary:
             for form in base_forms(words[0]):
                 lexicon[form].append((words, name))
 
-    def add(template: Template, synonyms: bool = True) -> None:
+    def add(template: Template, synonyms: bool = True, senses: tuple[str, ...] = ()) -> None:
         vocab.templates.append(template)
         seen: set[tuple[str, ...]] = set()
 
@@ -230,6 +244,8 @@ def build_vocabulary(domain: Domain) -> Vocabulary:
         key = template.verb
         synsets = {name for form in base_forms(key[0]) for words, name in lexicon.get(form, ())
                    if len(words) == len(key) and all(same_word(a, b) for a, b in zip(words, key))}
+        if senses and synsets & set(senses):
+            synsets &= set(senses)  # "take {item} to {place}": take in the sense of bring
         for name in sorted(synsets):
             for member in SYNSETS[name]:
                 entry(tuple(member.split()), template.weight - 1, True)
@@ -238,10 +254,18 @@ def build_vocabulary(domain: Domain) -> Vocabulary:
     holding: set[str] = set()
     for cap in domain.capabilities:
         words: set[str] = set()
+        roles = _roles(cap)
         for phrase in cap.phrases:
             template = _phrase_template(cap, phrase)
             if template is not None:
-                add(template)
+                directed = any(prep in ("to", "into", "onto", "towards") for _, prep in
+                               template.slots)
+                senses: tuple[str, ...] = ()
+                if directed and roles.put:
+                    senses = ROLE_SYNSETS[PUT]
+                elif directed and roles.move:
+                    senses = ROLE_SYNSETS[MOVE]
+                add(template, senses=senses)
             for w in words_of(_SLOT.sub(" ", phrase)):
                 words |= base_forms(w)
         name = _name_template(cap)
@@ -249,9 +273,8 @@ def build_vocabulary(domain: Domain) -> Vocabulary:
             add(name)
             for w in words_of(cap.name):
                 words |= base_forms(w)
-        description = _description_template(cap)
-        if description is not None:
-            add(description, synonyms=False)
+        for description in _description_templates(cap):
+            add(description)
         for w in words_of(cap.description):
             words |= base_forms(w)
         for p in cap.parameters:
@@ -260,7 +283,6 @@ def build_vocabulary(domain: Domain) -> Vocabulary:
             for choice in p.choices or ():
                 words |= base_forms(str(choice).lower())
         vocab.words[cap.name] = frozenset(w for w in words if w not in FUNCTION_WORDS)
-        roles = _roles(cap)
         vocab.roles[cap.name] = roles
         for role, param in ((MOVE, roles.move), (TAKE, roles.take),
                             (PUT, roles.put[0] if roles.put else None)):
@@ -288,12 +310,27 @@ def build_vocabulary(domain: Domain) -> Vocabulary:
                     holding.add(add_effect.predicate)
     vocab.robot_at = max(robot_at, key=lambda p: robot_at[p]) if robot_at else None
     vocab.holding = frozenset(holding)
+    opposites: dict[str, set[str]] = defaultdict(set)
+    for a, b in OPPOSITES:
+        opposites[a].add(b)
+        opposites[b].add(a)
     for pred in domain.predicates:
         words = set()
         for w in (*words_of(pred.name), *words_of(pred.description)):
             if w not in FUNCTION_WORDS or w in ("on", "off", "in", "at", "open", "full"):
                 words |= base_forms(w)
         vocab.predicate_words[pred.name] = frozenset(words)
+        if len(pred.args) == 1 and pred.name not in (vocab.robot_at, *vocab.holding):
+            # The words of its name that are not its argument's type: "door_open" -> open.
+            type_words = {f for t in domain.ancestors(pred.args[0]) for w in words_of(t)
+                          for f in base_forms(w)}
+            own = {w for w in words_of(pred.name) if w not in FUNCTION_WORDS or w in (
+                "on", "off", "open", "full", "in", "out", "up", "down")}
+            state = {f for w in own for f in base_forms(w)} - type_words
+            if state:
+                vocab.state_words[pred.name] = frozenset(state)
+                vocab.state_opposites[pred.name] = frozenset(
+                    f for w in own for o in opposites.get(w, ()) for f in base_forms(o)) - state
     return vocab
 
 

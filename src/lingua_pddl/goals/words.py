@@ -96,7 +96,9 @@ def tokenize(text: str, quotes: list[str] | None = None) -> list[Token]:
 
 
 def words_of(text: str) -> tuple[str, ...]:
-    """Lowercase words of a short text (a name, an alias, a phrase), hyphens and _ split."""
+    """Lowercase words of a short text (a name, an alias, a phrase), hyphens and _ split,
+    possessives dropped as in instructions ("children's ward" -> children ward)."""
+    text = re.sub(r"(\w)'s\b", r"\1", text.replace("’", "'"))
     return tuple(t.word for t in tokenize(text.replace("_", " ").replace("-", " "))
                  if t.kind in ("word", "number"))
 
