@@ -803,10 +803,12 @@ def _cmd_check(args: argparse.Namespace) -> int:
                           "findings": [f.to_json() for f in findings]}))
     else:
         for f in findings:
-            print(f"{bundle.source}: {f.kind}: {f.message}")
+            mark = "warning: " if f.severity == "warning" else ""
+            print(f"{bundle.source}: {mark}{f.kind}: {f.message}")
         if not findings:
             print(f"{bundle.source}: no findings")
-    return ExitCode.OK if not findings else ExitCode.NOT_PLANNED
+    errors = [f for f in findings if f.severity != "warning"]
+    return ExitCode.OK if not errors else ExitCode.NOT_PLANNED
 
 
 def _cmd_domains(args: argparse.Namespace) -> int:

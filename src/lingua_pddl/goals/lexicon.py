@@ -88,6 +88,8 @@ SYNSETS: dict[str, tuple[str, ...]] = {
     "lower": ("lower", "drop", "decrease", "reduce", "turn down"),
     "call": ("call", "page", "summon", "notify", "alert", "ring", "phone", "contact",
              "buzz"),
+    "answer": ("answer", "respond", "attend", "attend to", "see to", "deal with", "handle",
+               "reply"),
     "guide": ("guide", "escort", "lead", "accompany", "show", "take", "walk", "follow", "let",
               "let in", "let out", "herd", "drive", "usher", "move"),
     "dock": ("dock", "park", "berth"),
@@ -302,6 +304,13 @@ UNITS: dict[str, tuple[str, float]] = {
     "kilograms": ("mass", 1000), "kg": ("mass", 1000), "kilo": ("mass", 1000),
     "kilos": ("mass", 1000),
     "rpm": ("rate", 1), "times": ("count", 1), "time": ("count", 1),
+    "newton metres": ("torque", 1), "newton meters": ("torque", 1), "nm": ("torque", 1),
+    "newton metre": ("torque", 1), "newton meter": ("torque", 1),
+    "microlitre": ("volume", 1e-6), "microlitres": ("volume", 1e-6),
+    "microliter": ("volume", 1e-6), "microliters": ("volume", 1e-6), "ul": ("volume", 1e-6),
+    "watt": ("power", 1), "watts": ("power", 1), "w": ("power", 1), "volt": ("voltage", 1),
+    "volts": ("voltage", 1), "v": ("voltage", 1), "bar": ("pressure", 1),
+    "lux": ("light", 1), "decibels": ("sound", 1), "db": ("sound", 1),
 }
 
 # Irregular inflections: form -> base forms.

@@ -360,6 +360,8 @@ class _Finder:
             i += 1
         if i >= len(words) or i in self.taken:
             return None
+        if start == i and not index.objects_of_word(words[i]) and not words[i].isdigit():
+            return None  # a state word without "the" is no noun phrase ("start irrigating")
         # The longest run of words that together still describe some object.
         run_end = i
         scored: dict[str, int] = {}

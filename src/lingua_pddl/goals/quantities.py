@@ -137,12 +137,12 @@ def find_quantities(words: list[str], skip: frozenset[int] = frozenset()) -> lis
                 words[j + 1] in UNITS:
             j += 1  # "half a minute", "a couple of seconds"
         unit = None
-        if j < len(words) and words[j] in UNITS:
-            unit = words[j]
-            j += 1
-        elif j + 1 < len(words) and f"{words[j]} {words[j + 1]}" in UNITS:
+        if j + 1 < len(words) and f"{words[j]} {words[j + 1]}" in UNITS:
             unit = f"{words[j]} {words[j + 1]}"
             j += 2
+        elif j < len(words) and words[j] in UNITS:
+            unit = words[j]
+            j += 1
         if unit is None and value == 0.5 and words[i] in ("a", "an", "half") and j == i + used:
             i += used  # "half" alone is not a number
             continue
@@ -163,7 +163,9 @@ def param_unit(param: Param) -> tuple[str | None, float]:
     """
     words = list(words_of(f"{param.name} {param.description}"))
     for i, w in enumerate(words):
-        if w in UNITS and w not in ("s", "m", "c", "l", "g", "h", "time", "times"):
+        if i + 1 < len(words) and f"{w} {words[i + 1]}" in UNITS:
+            return UNITS[f"{w} {words[i + 1]}"]
+        if w in UNITS and w not in ("s", "m", "c", "l", "g", "h", "w", "v", "time", "times"):
             if i + 2 < len(words) and words[i + 1] == "per" and words[i + 2] in UNITS:
                 dimension, factor = UNITS[w]
                 per_dimension, per_factor = UNITS[words[i + 2]]

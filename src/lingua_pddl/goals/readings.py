@@ -10,6 +10,7 @@ explains better, and a reading that leaves words unexplained is `not_understood`
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -535,6 +536,13 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
                 reading.objects[param.name] = objects
                 reading.mentions[param.name] = inner
                 reading.score += 0.5
+                if expected != "source" and mention.unnarrowed:
+                    # "put the wrench on the wall": the wall is where it goes, so it does not
+                    # say which wrench (the one already there would need nothing done).
+                    wanted = [p for p in params if p.name == name][0].type
+                    reading.objects[name] = resolve(dataclasses.replace(
+                        mention, candidates=mention.unnarrowed, relation=None,
+                        unnarrowed=()), wanted)
                 break
         del name
 

@@ -155,7 +155,8 @@ class RulesInterpreter:
             start, end = strip_edges(words, 0, len(words))
             if start >= end:
                 continue
-            if self._is_stop(words, start, end):
+            if self._is_stop(words, start, end) and not self._names_objects(
+                    clause, start, end, turn):
                 return GoalSpec(status=GoalStatus.STOP, reason="stop requested",
                                 explanation=(f"{clause.source(start, end)!r}: stop",))
             self._clause(clause, start, end, turn)
@@ -190,12 +191,35 @@ class RulesInterpreter:
         return GoalSpec(status=GoalStatus.PLANNED, stages=tuple(stages), bindings=turn.bindings,
                         values=turn.values, explanation=explanation)
 
+    def _names_objects(self, clause: Clause, start: int, end: int, turn: _Turn) -> bool:
+        """True when a "stop" clause is about something: "stop the saw", "then stop it"."""
+        parse = self._parse(clause, start, end, turn)
+        if any(m.candidates and not m.pronoun for m in parse.mentions):
+            return True
+        return bool(turn.stages) and any(m.pronoun in ("it", "them") for m in parse.mentions)
+
     @staticmethod
     def _is_stop(words: list[str], start: int, end: int) -> bool:
         rest = [w for w in words[start:end] if w not in FUNCTION_WORDS and w not in (
             "everything", "emergency", "moving", "all", "immediately", "now", "that", "it")]
         return bool(words[start] in STOP_WORDS or (words[start] == "emergency" and
                                                    "stop" in words[start:end])) and not rest[1:]
+
+    def capability_for(self, text: str, context: DialogueContext | None = None) -> str | None:
+        """The capability the first clause of `text` reads as (None: no capability reading)."""
+        context = context or DialogueContext(world=self.world)
+        clauses = split_instruction(text, self.vocab.is_verb)
+        if not clauses:
+            return None
+        location = self.robot_location(context.world)
+        turn = _Turn(context=context, facts=set(context.world.facts), location=location,
+                     start=location, recent=list(context.mentioned))
+        words = clauses[0].words
+        start, end = strip_edges(words, 0, len(words))
+        if start >= end:
+            return None
+        self._clause(clauses[0], start, end, turn)
+        return turn.previous.capability if turn.previous is not None else None
 
     # -- one clause ---------------------------------------------------------------------
 
