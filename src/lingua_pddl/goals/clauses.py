@@ -112,7 +112,7 @@ def _split_sentence(tokens: list[Token], text: str,
     words = [t.word for t in tokens]
     # "after you open the vent, mist the zone": the part before the comma comes first;
     # "before you leave, close the door": it comes last.
-    lead = _starts(words, 0, _SUBORDINATE)
+    lead = _starts(words, 0, _SUBORDINATE) if not _starts(words, 0, _SEQUENCE) else 0
     if lead and "," in words[lead:]:
         comma = words.index(",", lead)
         sub = _split_sentence(tokens[lead:comma], text, is_verb)

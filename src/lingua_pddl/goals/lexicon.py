@@ -38,7 +38,7 @@ SYNSETS: dict[str, tuple[str, ...]] = {
               "boot up", "resume", "commence", "set off", "trigger", "open"),
     "stop": ("stop", "end", "turn off", "switch off", "power off", "power down", "shut off",
              "shut down", "deactivate", "disable", "halt", "kill", "cut off", "disengage",
-             "finish", "cease", "terminate", "close", "pause"),
+             "finish", "cease", "terminate", "pause"),
     "switch": ("switch", "turn", "toggle", "flip", "set"),
     "fill": ("fill", "refill", "fill up", "top up", "top off", "replenish", "reload",
              "recharge", "restock", "resupply", "load"),

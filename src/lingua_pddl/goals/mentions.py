@@ -34,9 +34,10 @@ Properties = Mapping[str, frozenset[str]]
 NAME, ALIAS, KIND, DESCRIBED, PART = 6, 5, 4, 3, 2
 _MAX_WORDS = 6
 _DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your",
-                          "our", "its", "their", "some", "any", "of"})
+                          "our", "its", "their", "his", "her", "some", "any", "of"})
+_POSSESSIVES = frozenset({"its", "their", "his", "her"})
 # Words that may sit inside a name or alias ("guide to rome", "bench of roses").
-_INNER = frozenset({"to", "of", "and", "the", "de", "on", "in"})
+_INNER = frozenset({"to", "of", "and", "the", "de", "on", "in", "'s"})
 
 
 @dataclass(frozen=True, slots=True)
@@ -63,6 +64,7 @@ class Mention:
     relation: Mention | None = None  # the mention inside the narrowing relation
     words: tuple[str, ...] = ()
     members: tuple[Mention, ...] = ()  # "the book and the bottle", "shelves 1 and 2": in order
+    possessor: tuple[str, ...] = ()  # "Ms. Novak's luggage", "her suitcase": whose
 
 
 @dataclass(slots=True)
@@ -102,6 +104,7 @@ class ObjectIndex:
         # the first word of a multi-word phrase -> longest phrase length, for quick matching
         self.longest: dict[str, int] = defaultdict(int)
         self.attribute_words: set[str] = set()
+        self.values: dict[str, set[str]] = {}  # object -> its attribute values (lowercase)
         for obj in objects:
             entry = _Entry(obj.name, obj.type)
             self.entries[obj.name] = entry
@@ -120,6 +123,10 @@ class ObjectIndex:
                         self._word(entry, word, PART if len(alias_words) > 1 else ALIAS)
             for key, value in obj.attributes.items():
                 value_words = words_of(str(value))
+                self.values.setdefault(obj.name, set()).add(str(value).lower())
+                for word in words_of(key):
+                    self._word(entry, word, PART)  # "the tube with barcode TB-1004"
+                    self.attribute_words.add(word)
                 for synonym in SYNONYMS.get(" ".join(value_words), ()):
                     for word in synonym.split():
                         self._word(entry, word, DESCRIBED)
@@ -211,7 +218,7 @@ class ObjectIndex:
             if word in _INNER and result is not None:
                 continue
             found = self.objects_of_word(word, properties)
-            if word.isdigit() or word in NUMBER_WORDS:
+            if (word.isdigit() or word in NUMBER_WORDS) and word not in self.attribute_words:
                 continue
             result = {n: (s, s) for n, s in found.items()} if result is None else {
                 n: (min(low, found[n]), total + found[n]) for n, (low, total) in result.items()
@@ -223,7 +230,8 @@ class ObjectIndex:
             scored[name] = max(scored.get(name, 0), (score + 2) * 100 + 99)
         # A number must be the digits of the object's name ("bench 2", "bench two").
         digits = [w if w.isdigit() else str(int(NUMBER_WORDS[w])) for w in words
-                  if w.isdigit() or (w in NUMBER_WORDS and w != "one")]
+                  if (w.isdigit() or (w in NUMBER_WORDS and w != "one"))
+                  and w not in self.attribute_words]
         if digits:
             scored = {n: s for n, s in scored.items()
                       if all(d in words_of(n) for d in digits)}
@@ -292,6 +300,7 @@ class _Finder:
     taken: frozenset[int]
     refs: Mapping[str, tuple[str, ...]]
     properties: Properties
+    last: tuple[str, ...] = ()  # the objects of the mention found last in this clause
 
     def run(self, start: int) -> list[Mention]:
         words = self.words
@@ -311,15 +320,16 @@ class _Finder:
                 i += 1
                 continue
             if w in PRONOUNS_ONE or w in PRONOUNS_MANY:
-                if w in ("that", "this", "those", "these") and i + 1 < len(words) and \
-                        self.index.is_descriptor(words[i + 1], self.properties):
-                    i += 1  # "that cup": a determiner
+                if w in ("that", "this", "those", "these", "her", "his") and \
+                        i + 1 < len(words) and self.index.is_descriptor(words[i + 1],
+                                                                         self.properties):
+                    pass  # "that cup", "her suitcase": a determiner
+                else:
+                    out.append(Mention(i, i + 1, w, prep=prep, words=(w,),
+                                       pronoun="them" if w in PRONOUNS_MANY else "it"))
+                    i += 1
+                    prep = ""
                     continue
-                out.append(Mention(i, i + 1, w, pronoun="them" if w in PRONOUNS_MANY else "it",
-                                   prep=prep, words=(w,)))
-                i += 1
-                prep = ""
-                continue
             if w in ("there", "here", "back") or (w == "inside" and (
                     i + 1 >= len(words) or words[i + 1] in ("and", "then", ","))):
                 out.append(Mention(i, i + 1, w, pronoun="there" if w == "inside" else w,
@@ -335,10 +345,34 @@ class _Finder:
                 continue
             mention = dataclasses.replace(mention, prep=prep)
             mention = self.coordination(self.post_modifiers(mention))
+            mention = self.possessed(mention)
             out.append(mention)
+            self.last = mention.possessor or mention.candidates or self.last
             i = mention.end
             prep = ""
         return out
+
+    def possessed(self, owner: Mention) -> Mention:
+        """ "Ms. Novak's luggage": the luggage that is hers (by a fact or an attribute)."""
+        k = owner.end
+        if k + 1 >= len(self.words) or self.words[k] != "'s" or not owner.candidates:
+            return owner
+        thing = self.noun_phrase(k + 1)
+        if thing is None:
+            return owner
+        thing = self.post_modifiers(thing)
+        owned = self.owned(thing.candidates, owner.candidates)
+        return dataclasses.replace(thing, start=owner.start, prep=owner.prep,
+                                   candidates=owned or thing.candidates,
+                                   possessor=owner.candidates)
+
+    def owned(self, candidates: Sequence[str], owners: Sequence[str]) -> tuple[str, ...]:
+        """The candidates a fact relates to an owner, or whose attribute names one."""
+        names = {o.lower() for o in owners} | {" ".join(words_of(o)) for o in owners}
+        by_value = tuple(c for c in candidates if self.index.values.get(c, set()) & names)
+        if by_value:
+            return by_value
+        return tuple(c for c in self.relations.related(candidates, owners) if c not in owners)
 
     def noun_phrase(self, i: int) -> Mention | None:
         """The noun phrase starting at words[i] (quantifiers and determiners included)."""
@@ -355,8 +389,9 @@ class _Finder:
             if words[i] in QUANTIFIERS_ALL:
                 every = True
                 both = both or words[i] == "both"
-            if words[i] in ("its", "their"):
-                possessor = self.refs.get(words[i], ())
+            if words[i] in _POSSESSIVES:
+                possessor = self.last or self.refs.get("their" if words[i] == "their"
+                                                       else "its", ())
             i += 1
         if i >= len(words) or i in self.taken:
             return None
@@ -390,9 +425,8 @@ class _Finder:
             return None
         candidates = best(scored)
         if possessor:
-            # "its trough": the one related to what was mentioned last.
-            owned = self.relations.related(candidates, possessor)
-            candidates = tuple(c for c in owned if c not in possessor) or candidates
+            # "its trough", "her suitcase": the one that belongs to what was named last.
+            candidates = self.owned(candidates, possessor) or candidates
         members: list[Mention] = []
         k = run_end
         if phrase[-1].isdigit() or phrase[-1] in NUMBER_WORDS:
@@ -412,10 +446,13 @@ class _Finder:
             return Mention(start, k, " ".join(words[start:k]), tuple(dict.fromkeys(
                 c for m in members for c in m.candidates)), words=tuple(words[i:k]),
                 members=tuple(members))
-        plural = is_plural(phrase[-1]) and phrase not in index.phrases
+        # A plural names several objects only when it is an object's own word: "the vitals
+        # of the patient" is one patient.
+        plural = is_plural(phrase[-1]) and phrase not in index.phrases and bool(
+            index.objects_of_word(phrase[-1]))
         return Mention(start, run_end, " ".join(words[start:run_end]), candidates,
                        every=every or (plural and len(candidates) > 1), both=both,
-                       words=phrase)
+                       words=phrase, possessor=possessor)
 
     def coordination(self, mention: Mention) -> Mention:
         """ "the book and the bottle": one mention whose members come in the order said."""
@@ -480,7 +517,12 @@ class _Finder:
         else:
             narrowed = self.relations.related(mention.candidates, inner.candidates)
         if narrowed:
-            return _narrow(mention, narrowed, (mention.end, inner.end), inner)
+            out = _narrow(mention, narrowed, (mention.end, inner.end), inner)
+            if set(narrowed) <= set(inner.candidates):
+                # "the tags of both mugs": the part names the objects themselves.
+                out = dataclasses.replace(out, every=out.every or inner.every or bool(
+                    inner.members), both=out.both or inner.both)
+            return out
         return mention
 
 

@@ -124,6 +124,12 @@ def find_quantities(words: list[str], skip: frozenset[int] = frozenset()) -> lis
             out.append(Quantity(i, i + 1, share, "percent", "percent"))
             i += 1
             continue
+        clock = _clock(words, i)
+        if clock is not None:
+            minutes, used_words = clock
+            out.append(Quantity(i, i + used_words, minutes, "clock", "clock"))
+            i += used_words
+            continue
         if word in ORDINALS and word != "second":
             i += 1
             continue
@@ -157,6 +163,53 @@ def find_quantities(words: list[str], skip: frozenset[int] = frozenset()) -> lis
     return out
 
 
+_CLOCK = re.compile(r"(\d{1,2}):(\d{2})")
+
+
+def _clock(words: list[str], i: int) -> tuple[float, int] | None:
+    """A time of day at words[i]: "6:30", "6:30 am", "7 pm", "noon"; (minutes after midnight,
+    words used), or None."""
+    word = words[i]
+    nxt = words[i + 1] if i + 1 < len(words) else ""
+    m = _CLOCK.fullmatch(word)
+    if m:
+        hour, minute = int(m.group(1)), int(m.group(2))
+        used = 1
+    elif word.isdigit() and nxt in ("am", "pm") and int(word) <= 12:
+        hour, minute, used = int(word), 0, 1
+    elif word in ("noon", "midday"):
+        return 12 * 60.0, 1
+    elif word == "midnight":
+        return 0.0, 1
+    else:
+        return None
+    if nxt in ("am", "pm"):
+        used += 1
+        if nxt == "pm" and hour < 12:
+            hour += 12
+        if nxt == "am" and hour == 12:
+            hour = 0
+    elif i + 1 < len(words) and nxt == "o" and i + 2 < len(words) and words[i + 2] == "clock":
+        used += 2
+    if hour > 23 or minute > 59:
+        return None
+    return hour * 60.0 + minute, used
+
+
+def clock_part(quantity: Quantity, param: Param) -> int | None:
+    """The hour or the minute of a time of day, for a parameter that asks for one of them."""
+    if quantity.dimension != "clock":
+        return None
+    words = set(words_of(param.name)) or set()
+    described = set(words_of(param.description))
+    if words & {"minute", "minutes", "min"} or (not words & {"hour", "hours"} and described
+                                                & {"minute", "minutes"}):
+        return int(quantity.value) % 60
+    if (words | described) & {"hour", "hours", "time", "clock"}:
+        return int(quantity.value) // 60
+    return None
+
+
 def param_unit(param: Param) -> tuple[str | None, float]:
     """The dimension and factor of the unit a numeric parameter declares in its name or
     description ("minutes", "seconds", "metres per second", "the discount in percent").
@@ -184,6 +237,9 @@ def param_unit(param: Param) -> tuple[str | None, float]:
 
 def convert(quantity: Quantity, param: Param) -> float | None:
     """The quantity in the parameter's unit, or None when the dimensions differ."""
+    if quantity.dimension == "clock":
+        part = clock_part(quantity, param)
+        return None if part is None else float(part)
     dimension, factor = param_unit(param)
     if quantity.dimension is None:
         return quantity.value

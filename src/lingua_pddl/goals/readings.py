@@ -29,7 +29,7 @@ from lingua_pddl.goals.lexicon import (
     SELF_WORDS,
 )
 from lingua_pddl.goals.mentions import SYNONYMS, Mention
-from lingua_pddl.goals.quantities import Quantity, convert, param_unit
+from lingua_pddl.goals.quantities import Quantity, clock_part, convert, param_unit
 from lingua_pddl.goals.spec import Ambiguity
 from lingua_pddl.goals.vocabulary import (
     NEEDS_DESTINATION,
@@ -281,7 +281,7 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
         if i in explained:
             continue
         w = words[i]
-        if w in FUNCTION_WORDS or w in (",", ":", '"') or w in SELF_WORDS:
+        if w in FUNCTION_WORDS or w in (",", ":", '"', "'s") or w in SELF_WORDS:
             if i == adjacent_particle and w in PARTICLES and w not in ("up", "down", "back",
                                                                        "over", "out", "in"):
                 reading.score -= 1.5
@@ -366,7 +366,9 @@ def _missing_value(param: Param) -> str:
 def _fill_number(parse: Parse, param: Param, reading: Reading, used: set[int]) -> bool:
     name_words = f"{param.name} {param.description}".lower()
     for q in parse.quantities:
-        if q.start in used or q.start in reading.explained:
+        if q.dimension == "clock" and q.start in used and clock_part(q, param) is not None:
+            pass  # one time of day gives both the hour and the minute
+        elif q.start in used or q.start in reading.explained:
             continue
         if parse.words[q.start] == "one" and q.unit is None:
             continue  # "the red one"

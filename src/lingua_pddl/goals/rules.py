@@ -90,6 +90,7 @@ class _Turn:
     recent: list[str] = field(default_factory=list)  # objects, newest last
     recent_set: tuple[str, ...] = ()  # the last mention of several objects ("them")
     place: str | None = None  # the last place named ("there")
+    nearby: tuple[str, ...] = ()  # owners named in this clause ("Ms. Ito's scarf ... to her")
     stages: list[_Stage] = field(default_factory=list)
     bindings: dict[str, str] = field(default_factory=dict)
     values: dict[str, dict[str, ArgValue]] = field(default_factory=dict)
@@ -147,9 +148,7 @@ class RulesInterpreter:
         clauses = split_instruction(text, self.vocab.is_verb)
         if not clauses:
             return GoalSpec(status=GoalStatus.NOT_UNDERSTOOD, reason="the instruction is empty")
-        location = self.robot_location(context.world)
-        turn = _Turn(context=context, facts=set(context.world.facts), location=location,
-                     start=location, recent=list(context.mentioned))
+        turn = self._new_turn(context)
         for clause in clauses:
             words = clause.words
             start, end = strip_edges(words, 0, len(words))
@@ -161,6 +160,14 @@ class RulesInterpreter:
                                 explanation=(f"{clause.source(start, end)!r}: stop",))
             self._clause(clause, start, end, turn)
         return self._result(turn)
+
+    def _new_turn(self, context: DialogueContext) -> _Turn:
+        location = self.robot_location(context.world)
+        # "there" in a new turn: the place named last in the conversation.
+        place = next((m for m in reversed(context.mentioned) if self.place_type is not None
+                      and self.is_type(m, self.place_type)), None)
+        return _Turn(context=context, facts=set(context.world.facts), location=location,
+                     start=location, recent=list(context.mentioned), place=place)
 
     def _result(self, turn: _Turn) -> GoalSpec:
         explanation = tuple(turn.explanation)
@@ -211,9 +218,7 @@ class RulesInterpreter:
         clauses = split_instruction(text, self.vocab.is_verb)
         if not clauses:
             return None
-        location = self.robot_location(context.world)
-        turn = _Turn(context=context, facts=set(context.world.facts), location=location,
-                     start=location, recent=list(context.mentioned))
+        turn = self._new_turn(context)
         words = clauses[0].words
         start, end = strip_edges(words, 0, len(words))
         if start >= end:
@@ -250,6 +255,7 @@ class RulesInterpreter:
             mentions = [m for m in find_mentions(words[:first], self.index, relations, start,
                                                  taken=quotes, refs=refs,
                                                  properties=properties)] + mentions
+        turn.nearby = tuple(o for m in mentions for o in m.possessor)
         in_names = frozenset(i for m in mentions if not m.pronoun for i in range(m.start, m.end))
         quantities = find_quantities(words, skip=in_names | quotes)
         return Parse(clause=clause, words=list(words), start=start, end=end,
@@ -273,6 +279,8 @@ class RulesInterpreter:
             pool = {n for n in self.types if self.is_type(n, pred.args[0])}
             for word in self.vocab.state_opposites.get(pred.name, frozenset()):
                 out.setdefault(word, set()).update(pool - true)
+            for word in self.vocab.part_words.get(pred.name, frozenset()):
+                out.setdefault(word, set()).update(pool)
         return {k: frozenset(v) for k, v in out.items() if v}
 
     def _clause(self, clause: Clause, start: int, end: int, turn: _Turn) -> None:
@@ -330,6 +338,11 @@ class RulesInterpreter:
             turn.ambiguous += best.ambiguous
             return
         if not best.valid:
+            if best.unused and best.verb and best.score < 2:
+                # Only a far synonym reads this verb, and it cannot take what was named:
+                # the verb is what is not understood ("open the door" for a robot without
+                # doors to open).
+                turn.unknown.append(parse.words[best.verb[0]])
             turn.unknown += best.unknown
             turn.problems += best.problems
             for m in best.unused:
@@ -431,7 +444,7 @@ class RulesInterpreter:
         """The objects of `type_name` a mention can mean (pronouns from context)."""
         if mention.pronoun == "it":
             held = self._held(turn)
-            for name in [*reversed(turn.recent), *held]:
+            for name in [*turn.nearby, *reversed(turn.recent), *held]:
                 if self.is_type(name, type_name):
                     return (name,)
             return ()
@@ -439,7 +452,13 @@ class RulesInterpreter:
             if turn.recent_set and all(self.is_type(n, type_name) for n in turn.recent_set):
                 return turn.recent_set
             held = [h for h in self._held(turn) if self.is_type(h, type_name)]
-            return tuple(held)
+            if held:
+                return tuple(held)
+            # "lead the seniors ... give them the tour": one group named before.
+            for name in reversed(turn.recent):
+                if self.is_type(name, type_name):
+                    return (name,)
+            return ()
         if mention.pronoun == "there":
             for place in (turn.place, turn.location):
                 if place is not None and self.is_type(place, type_name):

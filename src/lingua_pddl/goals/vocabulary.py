@@ -97,6 +97,8 @@ class Vocabulary:
     # ("dirty", "open", "call light"), and of their opposites ("closed" for door_open)
     state_words: dict[str, frozenset[str]] = field(default_factory=dict)
     state_opposites: dict[str, frozenset[str]] = field(default_factory=dict)
+    # ... and of the part of the object it is about ("the curtains" of curtains_open, every room)
+    part_words: dict[str, frozenset[str]] = field(default_factory=dict)
     robot_at: str | None = None  # the predicate saying where the robot is
     holding: frozenset[str] = frozenset()  # predicates saying the robot holds an object
 
@@ -169,6 +171,20 @@ def _name_template(cap: Capability) -> Template | None:
                     weight=EXACT, text=" ".join(words))
 
 
+def _third_person_base(word: str) -> str:
+    """ "drives" -> "drive", "pushes" -> "push", "carries" -> "carry"; other words as they are."""
+    known = [f for f in base_forms(word) if f != word and f in _LEXICON_VERBS]
+    if known:
+        return max(known, key=len)
+    if word.endswith(("sses", "shes", "ches", "xes", "zes", "oes")):
+        return word[:-2]
+    if word.endswith("ies") and len(word) > 4:
+        return word[:-3] + "y"
+    if word.endswith("s") and not word.endswith("ss") and len(word) > 3:
+        return word[:-1]
+    return word
+
+
 def _description_templates(cap: Capability) -> list[Template]:
     """The verbs a capability's description uses: its first word ("Picks the ripe fruit") and
     verbs after "and" or a comma ("... and switches it off"), with a particle nearby."""
@@ -179,14 +195,15 @@ def _description_templates(cap: Capability) -> list[Template]:
             continue
         if i > 0 and not word.endswith("s"):
             continue
-        forms = [f for f in base_forms(word) if f != word] or [word]
-        verb = min(forms, key=len) if word.endswith("s") else word
+        verb = _third_person_base(word)
         if i > 0 and verb not in _LEXICON_VERBS:
             continue
         if verb in FUNCTION_WORDS:
             continue
-        particle = next((w for w in words[i + 1:i + 4] if w in PARTICLES and w not in (
-            "in", "on", "up")), None)
+        # A particle right after the verb, or after a pronoun: "switches it off".
+        near = words[i + 1:i + 2] if words[i + 1:i + 2] and words[i + 1] not in (
+            "it", "them") else words[i + 2:i + 3]
+        particle = next((w for w in near if w in PARTICLES and w not in ("in", "on")), None)
         out.append(Template(capability=cap.name, source="description",
                             verb=(verb, particle) if particle else (verb,),
                             literals=_content(words[i + 1:i + 8]), weight=DESCRIPTION,
@@ -324,13 +341,19 @@ def build_vocabulary(domain: Domain) -> Vocabulary:
             # The words of its name that are not its argument's type: "door_open" -> open.
             type_words = {f for t in domain.ancestors(pred.args[0]) for w in words_of(t)
                           for f in base_forms(w)}
-            own = {w for w in words_of(pred.name) if w not in FUNCTION_WORDS or w in (
-                "on", "off", "open", "full", "in", "out", "up", "down")}
-            state = {f for w in own for f in base_forms(w)} - type_words
+            own = [w for w in words_of(pred.name) if w not in FUNCTION_WORDS or w in (
+                "on", "off", "open", "full", "in", "out", "up", "down")]
+            # "curtains_open": "open" is the state, "curtains" a part every room has;
+            # "dirty", "running": the whole name is the state.
+            last = own[-1:] if own else []
+            state = {f for w in last for f in base_forms(w)} - type_words
+            parts = {f for w in own[:-1] for f in base_forms(w)} - type_words - state
             if state:
                 vocab.state_words[pred.name] = frozenset(state)
                 vocab.state_opposites[pred.name] = frozenset(
-                    f for w in own for o in opposites.get(w, ()) for f in base_forms(o)) - state
+                    f for w in last for o in opposites.get(w, ()) for f in base_forms(o)) - state
+            if parts:
+                vocab.part_words[pred.name] = frozenset(parts)
     return vocab
 
 

@@ -31,7 +31,7 @@ _CONTRACTIONS = (
                                                        r"\1 would"),
     (r"\b(it|that|there|here|what|where|he|she)'s\b", r"\1 is"),
 )
-_TOKEN = re.compile(r"\x00(\d+)\x00|(?:(?<=\s)|^)-\d+(?:\.\d+)?|\d+(?:\.\d+)?|[A-Za-z]+(?:'[A-Za-z]+)?|%|:|,|[.;!?]")
+_TOKEN = re.compile(r"\x00(\d+)\x00|(?<=\s)'s\b|\d{1,2}:\d{2}|(?:(?<=\s)|^)-\d+(?:\.\d+)?|\d+(?:\.\d+)?|[A-Za-z]+(?:'[A-Za-z]+)?|%|:|,|[.;!?]")
 
 
 @dataclass(frozen=True, slots=True)
@@ -67,11 +67,16 @@ def normalise(text: str) -> tuple[str, list[str]]:
 
     text = _QUOTE.sub(keep, text)
     text = text.replace("’", "'").replace("‘", "'").replace("–", "-").replace("—", " - ")
+    text = re.sub(r"\b([ap])\.\s?m\.(?=\s|$|,|\?|!)", r"\1m", text, flags=re.I)
+    text = re.sub(r"[µμ]\s?([lL])\b", r"ul", text).replace("°", " ")
     text = _INITIALISM.sub(lambda m: "".join(g for g in m.groups() if g), text)
     text = _ABBREVIATION.sub(r"\1", text)
     for pattern, replacement in _CONTRACTIONS:
         text = re.sub(pattern, replacement, text, flags=re.I)
-    text = re.sub(r"(\w)'s\b", r"\1", text)  # possessives: "Patel's" -> "Patel"
+    # Possessives: "Mr. Patel's book" keeps a mark the mention finder reads; "nurses' station"
+    # loses the apostrophe.
+    text = re.sub(r"(\w)'s\b", r"\1 's", text)
+    text = re.sub(r"(\w)s'(?=\s)", r"\1s", text)
     return text, quotes
 
 
@@ -83,6 +88,8 @@ def tokenize(text: str, quotes: list[str] | None = None) -> list[Token]:
         if m.group(1) is not None:
             quoted = (quotes or [])[int(m.group(1))] if quotes else ""
             out.append(Token(text=quoted, word='"', start=m.start(), end=m.end(), kind="quote"))
+        elif raw == "'s":
+            out.append(Token(text=raw, word="'s", start=m.start(), end=m.end(), kind="punct"))
         elif raw[0].isdigit() or raw[0] == "-":
             out.append(Token(text=raw, word=raw, start=m.start(),
                              end=m.end(), kind="number"))
@@ -97,10 +104,11 @@ def tokenize(text: str, quotes: list[str] | None = None) -> list[Token]:
 
 def words_of(text: str) -> tuple[str, ...]:
     """Lowercase words of a short text (a name, an alias, a phrase), hyphens and _ split,
-    possessives dropped as in instructions ("children's ward" -> children ward)."""
-    text = re.sub(r"(\w)'s\b", r"\1", text.replace("’", "'"))
+    possessives marked as in instructions ("children's ward" -> children 's ward)."""
+    text = re.sub(r"(\w)'s\b", r"\1 's", text.replace("’", "'"))
+    text = re.sub(r"(\w)s'(?=\s|$)", r"\1s", text)
     return tuple(t.word for t in tokenize(text.replace("_", " ").replace("-", " "))
-                 if t.kind in ("word", "number"))
+                 if t.kind in ("word", "number") or t.word == "'s")
 
 
 @lru_cache(maxsize=8192)
@@ -137,6 +145,12 @@ def base_forms(word: str) -> frozenset[str]:
         add(stem + "e")
         if len(stem) > 2 and stem[-1] == stem[-2]:
             add(stem[:-1])
+    if n > 5 and word.endswith("ally"):
+        add(word[:-2])  # "visually" -> visual
+    elif n > 4 and word.endswith("ily"):
+        add(word[:-3] + "y")  # "easily" -> easy
+    elif n > 4 and word.endswith("ly") and not word.endswith("lly"):
+        add(word[:-2])  # "quickly" -> quick
     for form in list(out):
         for british, american in SPELLINGS:
             if form.endswith(british):
