@@ -29,8 +29,8 @@ SYNSETS: dict[str, tuple[str, ...]] = {
               "send"),
     "give": ("give", "hand", "hand over", "pass", "hand out", "offer", "serve", "present",
              "provide", "bring", "deliver", "return", "give back", "hand back"),
-    "open": ("open", "open up", "unlatch", "unseal", "prop open"),
-    "close": ("close", "shut", "close up", "seal", "latch", "shut tight"),
+    "open": ("open", "open up", "unlatch", "unseal", "prop open", "raise", "draw back"),
+    "close": ("close", "shut", "close up", "seal", "latch", "shut tight", "lower", "draw"),
     "lock": ("lock", "lock up", "secure", "bolt", "padlock"),
     "unlock": ("unlock", "unbolt", "unsecure", "open up"),
     "start": ("start", "begin", "turn on", "switch on", "power on", "power up", "activate",
@@ -40,6 +40,10 @@ SYNSETS: dict[str, tuple[str, ...]] = {
              "shut down", "deactivate", "disable", "halt", "kill", "cut off", "disengage",
              "finish", "cease", "terminate", "pause"),
     "switch": ("switch", "turn", "toggle", "flip", "set"),
+    "set": ("set", "adjust", "change", "raise", "lower", "increase", "decrease", "reduce",
+            "turn up", "turn down", "bring up", "bring down", "dial", "tune"),
+    "change": ("change", "replace", "swap", "swap out", "exchange", "switch out", "renew",
+               "refresh", "freshen", "freshen up", "put fresh"),
     "fill": ("fill", "refill", "fill up", "top up", "top off", "replenish", "reload",
              "recharge", "restock", "resupply", "load"),
     "empty": ("empty", "drain", "pour out", "dump", "unload", "clear", "clear out"),
@@ -56,14 +60,16 @@ SYNSETS: dict[str, tuple[str, ...]] = {
                "send a report", "send in"),
     "say": ("say", "tell", "announce", "speak", "utter", "state", "shout", "call out",
             "declare", "broadcast", "read out", "proclaim", "voice", "relay", "repeat",
-            "let know", "inform"),
+            "let know", "inform", "leave a message", "send a message", "pass on",
+            "give a message", "radio"),
     "greet": ("greet", "welcome", "say hello", "salute", "hail"),
     "wait": ("wait", "pause", "hold on", "stay", "sleep", "idle", "rest", "hang on",
              "stand by", "wait around", "linger", "stand still"),
     "wave": ("wave", "wave hello", "wave goodbye", "gesture"),
     "feed": ("feed", "fertilize", "nourish", "nurture", "dose", "give food"),
     "water": ("water", "irrigate", "hydrate", "sprinkle", "soak", "moisten"),
-    "spray": ("spray", "mist", "spritz", "atomize", "fog", "sprinkle"),
+    "spray": ("spray", "mist", "spritz", "atomize", "fog", "sprinkle", "hose", "hose down",
+              "wet", "damp down"),
     "harvest": ("harvest", "pick", "gather", "reap", "collect", "crop", "pluck"),
     "cut": ("cut", "trim", "prune", "chop", "slice", "dice", "mince", "snip", "clip"),
     "cook": ("cook", "heat", "heat up", "warm", "warm up", "boil", "fry", "bake", "roast",
@@ -208,6 +214,8 @@ POLITE_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
 ))
 POLITE_CLOSERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "please", "thanks", "thank you", "thank you very much", "if you can", "if you could",
+    "afterwards", "after that", "afterward", "at the end", "at the same time", "first",
+    "next", "then", "later",
     "if possible", "for me", "right now", "now", "asap", "as soon as possible", "again",
     "when you can", "quickly", "carefully", "right away", "too", "as well", "immediately",
     "at once", "straight away", "ok", "okay",
@@ -249,6 +257,13 @@ PREPOSITIONS_RELATION = frozenset({"on", "in", "at", "inside", "by", "near", "be
                                    "behind", "next", "of", "from", "within", "above", "below",
                                    "with", "off", "underneath", "there", "here", "outside",
                                    "between", "opposite", "across"})
+# Words after a noun that relate it to another object: "the case containing the vase", "the
+# case that holds the coin" (relative verbs are skipped).
+RELATIVE_WORDS = frozenset({"containing", "holding", "showing", "displaying", "carrying",
+                            "housing", "storing", "that", "which", "where", "whose", "who"})
+RELATIVE_VERBS = frozenset({"is", "are", "holds", "contains", "has", "have", "sits", "stands",
+                            "lies", "hangs", "keeps", "shows", "displays", "houses", "stores",
+                            "carries", "belongs", "was", "were", "in", "on", "at", "to"})
 PARTICLES = frozenset({"up", "down", "off", "on", "out", "in", "back", "over", "away",
                        "around", "through", "aside", "together", "apart"})
 NEGATIONS = frozenset({"not", "no", "never", "nothing", "none", "nobody", "nowhere"})

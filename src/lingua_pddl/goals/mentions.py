@@ -24,6 +24,8 @@ from lingua_pddl.goals.lexicon import (
     PRONOUNS_MANY,
     PRONOUNS_ONE,
     QUANTIFIERS_ALL,
+    RELATIVE_VERBS,
+    RELATIVE_WORDS,
 )
 from lingua_pddl.goals.words import base_forms, is_plural, words_of
 from lingua_pddl.world import WorldObject
@@ -480,6 +482,21 @@ class _Finder:
         door behind you", "the gate between pen 1 and the parlour")."""
         words, index = self.words, self.index
         k = mention.end
+        if k < len(words) and words[k] in RELATIVE_WORDS:
+            # "the case containing the vase", "the case that holds the coin"
+            j = k + 1
+            while j < len(words) and words[j] in RELATIVE_VERBS and j < k + 3:
+                j += 1
+            inner = self.noun_phrase(j) if j < len(words) and j > k + (
+                words[k] not in ("containing", "holding", "showing", "displaying", "carrying",
+                                 "housing", "storing")) else None
+            if inner is None:
+                return mention
+            inner = self.post_modifiers(inner)
+            narrowed = self.relations.related(mention.candidates, inner.candidates)
+            if narrowed and set(narrowed) != set(inner.candidates):
+                return _narrow(mention, narrowed, (mention.end, inner.end), inner)
+            return mention
         if k >= len(words) or words[k] not in PREPOSITIONS_RELATION:
             return mention
         prep = words[k]

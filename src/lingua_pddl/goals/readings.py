@@ -39,13 +39,13 @@ from lingua_pddl.goals.vocabulary import (
     VerbEntry,
     Vocabulary,
 )
-from lingua_pddl.goals.words import base_forms, same_word
+from lingua_pddl.goals.words import base_forms, same_word, words_of
 
 UNKNOWN = -3.0  # a content word nothing explains
 UNUSED = -3.0  # an object mentioned that no parameter takes
 FILLED, PLANNING_FILLED, UNFILLED = 2.0, 1.5, -1.0
 LITERAL, MISSING_LITERAL, ABSORBED = 2.0, -0.3, 0.2
-SOURCE_BONUS = {"phrase": 0.3, "name": 0.2, "role": 0.1, "description": 0.0}
+SOURCE_BONUS = {"phrase": 0.3, "name": 0.2, "role": 0.1, "description": 0.0, "choice": 0.0}
 _GOAL_NAMES = frozenset({"destination", "to", "target", "goal", "surface", "location", "place",
                          "where", "dest", "recipient", "customer", "person", "patient", "guest"})
 _SOURCE_NAMES = frozenset({"from", "source", "origin", "start", "at"})
@@ -105,19 +105,31 @@ def match_verbs(parse: Parse, vocab: Vocabulary) -> list[tuple[VerbEntry, tuple[
         positions = _verb_positions(entry.words, words, p, parse.end, taken_by_mentions)
         if positions is not None:
             out.append((entry, positions))
-    # "make an announcement", "do a scan of": a light verb and the noun of the act.
+    # "make an announcement", "run a thermal check", "do a load test": a light verb and the
+    # noun of the act, maybe after a word or two that say how.
     if words[p] in LIGHT_VERBS:
         q = p + 1
         while q < parse.end and words[q] in ("a", "an", "the", "some", "quick", "short",
                                              "new", "full", "final"):
             q += 1
-        if q < parse.end:
-            for stem in _verb_stems(words[q]):
+        for r in range(q, min(parse.end, q + 3)):
+            found = []
+            for entry in vocab.entries(words[r]):
+                positions = _verb_positions(entry.words, words, r, parse.end, taken_by_mentions)
+                if positions is not None and (len(entry.words) > 1 or entry.template.source in (
+                        "choice",)):
+                    found.append((entry, positions))
+            for stem in _verb_stems(words[r]):
                 for entry in vocab.entries(stem):
                     if len(entry.words) == 1 and same_word(entry.words[0], stem):
-                        weighted = VerbEntry(entry.words, entry.template, entry.weight - 0.5,
-                                             entry.synonym)
-                        out.append((weighted, tuple(range(p, q + 1))))
+                        found.append((entry, (r,)))
+            for entry, positions in found:
+                weighted = VerbEntry(entry.words, entry.template, entry.weight - 0.5,
+                                     entry.synonym)
+                out.append((weighted, (p, *range(q, r), *positions) if r == q else
+                            (p, *positions)))
+            if found:
+                break
     return out
 
 
@@ -261,10 +273,16 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
         if not param.is_value and not param.planning_only and param.name not in \
                 reading.objects and any(param.name in a.args for a in cap.add_effects):
             reading.score += UNFILLED
-    for mention in reading.mentions.values():
-        # A literal inside a mention that fills a parameter was counted twice.
+    for name, mention in reading.mentions.items():
+        # A literal that is the filled object's own name or type ("pick tote" for "tote 3")
+        # was counted twice; "remove the tags from both mugs" keeps both.
+        param = cap.param(name)
+        own = {f for t in (domain.ancestors(param.type) if param else ()) for w in words_of(t)
+               for f in base_forms(w)}
+        own |= {f for o in reading.objects.get(name, ()) for w in words_of(o)
+                for f in base_forms(w)}
         for i in range(mention.start, mention.end):
-            if i in literal_at:
+            if i in literal_at and base_forms(literal_at[i]) & own:
                 reading.score -= LITERAL
     # A "bring" or "give" verb puts something somewhere only when the words name where.
     if template.role == PUT and template.verb[0] in ("bring", "give") and \
@@ -450,64 +468,31 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
                   reading: Reading, resolve: Resolve, synonym: bool = False) -> None:
     params = [p for p in cap.parameters if not p.is_value]
     absorbed = vocab.words.get(cap.name, frozenset())
-    # Objects named outright first, then "there", "here" and "back".
-    for mention in sorted(parse.mentions, key=lambda m: m.pronoun in ("there", "here", "back")):
-        if any(i in reading.verb for i in range(mention.start, mention.end)):
-            continue  # the verb's own words ("feed", "gift wrap", "return")
-        literal = mention.pronoun == "" and any(
-            i in reading.explained for i in range(mention.start, mention.end))
-        if literal and not any(resolve(mention, p.type) for p in params
-                               if p.name not in reading.objects and not p.planning_only):
-            reading.explained.update(range(mention.start, mention.end))
-            continue  # words of a literal: "refill the water tank"
-        best: tuple[float, Param, tuple[str, ...]] | None = None
+    mentions = [m for m in parse.mentions
+                if not any(i in reading.verb for i in range(m.start, m.end))]
+    # Words of a literal ("refill the water tank", "put the lids on"): such a mention fills a
+    # parameter only when no other mention does.
+    literal = [m.pronoun == "" and any(i in reading.explained for i in range(m.start, m.end))
+               for m in mentions]
+    # score[k][j]: what mention k filling parameter j scores (None: it cannot).
+    scores: list[list[tuple[float, tuple[str, ...]] | None]] = []
+    for k, mention in enumerate(mentions):
+        row: list[tuple[float, tuple[str, ...]] | None] = []
         for param in params:
-            if param.name in reading.objects or (literal and param.planning_only):
-                continue
-            objects = _resolve_members(mention, param.type, resolve)
-            if not objects:
-                continue
-            score = PLANNING_FILLED if param.planning_only else FILLED
-            if not mention.pronoun and not mention.members and not set(objects) & set(
-                    mention.candidates):
-                score -= 1.0  # reached through a fact ("to the tower": where it is seen)
-            expected = _expected_class(cap, param, template, vocab)
-            got = _prep_class(mention.prep)
-            if mention.pronoun == "back" and expected != "goal":
-                continue  # "back" is where the robot or an object goes
-            if mention.pronoun in ("there", "here", "back"):
-                got = "goal" if mention.pronoun != "back" or expected == "goal" else got
-            if expected is not None:
-                if expected == got or (expected == "goal" and got in ("for", "by") and
-                                       mention.pronoun == ""):
-                    score += 0.5
-                elif {expected, got} == {"goal", "source"}:
-                    score -= 1.5
-                elif expected == "" and got == "goal":
-                    score -= 1.0
-                elif expected == "source" and got == "":
-                    score -= 1.0
-                elif expected == "goal" and got == "" and not param.planning_only:
-                    score -= 0.2
-            if best is None or score > best[0]:
-                best = (score, param, objects)
-        if best is not None and best[0] < 1.0:
-            best = None  # only a parameter the preposition contradicts would take it
-        if best is None:
-            if mention.pronoun in ("there", "here", "back"):
-                reading.explained.update(range(mention.start, mention.end))
-                reading.score -= 0.5
-                continue
-            if all(i in reading.explained or _absorbed(parse.words[i], absorbed)
-                   or parse.words[i] in FUNCTION_WORDS for i in range(mention.start, mention.end)):
-                reading.explained.update(range(mention.start, mention.end))
-                reading.score += ABSORBED
-                continue  # "wrap it as a present": words of the capability itself
-            reading.unused.append(mention)
-            reading.explained.update(range(mention.start, mention.end))
-            reading.score += UNUSED
+            row.append(_slot_score(mention, param, literal[k], cap, template, vocab, resolve))
+        scores.append(row)
+    idle = [0.0 if literal[k] else -0.5 if m.pronoun in ("there", "here", "back") else UNUSED
+            for k, m in enumerate(mentions)]
+    choice = _best_assignment(scores, idle)
+    for k, mention in enumerate(mentions):
+        j = choice[k]
+        if j is None:
+            _leave(mention, literal[k], parse, reading, absorbed)
             continue
-        score, param, objects = best
+        param = params[j]
+        entry = scores[k][j]
+        assert entry is not None
+        score, objects = entry
         reading.objects[param.name] = objects
         reading.mentions[param.name] = mention
         if mention.members:
@@ -517,8 +502,110 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
         reading.score += score
         reading.explained.update(range(mention.start, mention.end))
         if mention.start > 0 and parse.words[mention.start - 1] in (
-                "to", "into", "onto", "from", "for", "with", "at", "on", "in", "by", "inside"):
+                "to", "into", "onto", "from", "for", "with", "at", "on", "in", "by", "inside",
+                "of"):
             reading.explained.add(mention.start - 1)
+    _fill_from_relations(parse, cap, template, vocab, reading, resolve, synonym, params)
+
+
+def _slot_score(mention: Mention, param: Param, literal: bool, cap: Capability,
+                template: Template, vocab: Vocabulary, resolve: Resolve
+                ) -> tuple[float, tuple[str, ...]] | None:
+    """What a mention scores as this parameter, with the objects it then means."""
+    if literal and param.planning_only:
+        return None
+    objects = _resolve_members(mention, param.type, resolve)
+    if not objects:
+        return None
+    score = PLANNING_FILLED if param.planning_only else FILLED
+    if not mention.pronoun and not mention.members and not set(objects) & set(
+            mention.candidates):
+        score -= 1.0  # reached through a fact ("to the tower": where it is seen)
+    expected = _expected_class(cap, param, template, vocab)
+    got = _prep_class(mention.prep)
+    if mention.pronoun == "back" and expected != "goal":
+        return None  # "back" is where the robot or an object goes
+    if mention.pronoun in ("there", "here", "back"):
+        got = "goal" if mention.pronoun != "back" or expected == "goal" else got
+    if expected is not None:
+        if expected == got or (expected == "goal" and got in ("for", "by") and
+                               mention.pronoun == ""):
+            score += 0.5
+        elif {expected, got} == {"goal", "source"}:
+            score -= 1.5
+        elif expected == "" and got == "goal":
+            score -= 1.0
+        elif expected == "source" and got == "":
+            score -= 1.0
+        elif expected == "goal" and got == "" and not param.planning_only:
+            score -= 0.2
+    if score < 1.0:
+        return None  # only a parameter the preposition contradicts would take it
+    if literal:
+        score -= 0.5
+    return score, objects
+
+
+def _best_assignment(scores: list[list[tuple[float, tuple[str, ...]] | None]],
+                     idle: list[float]) -> list[int | None]:
+    """The parameter each mention fills (None: none), maximising the total score; `idle` is
+    what each mention costs when it fills nothing."""
+    n = len(scores)
+    best: tuple[float, list[int | None]] = (float("-inf"), [None] * n)
+
+    def search(k: int, used: frozenset[int], total: float, picked: list[int | None]) -> None:
+        nonlocal best
+        if k == n:
+            if total > best[0]:
+                best = (total, list(picked))
+            return
+        row = scores[k]
+        for j, entry in enumerate(row):
+            if entry is not None and j not in used:
+                picked.append(j)
+                search(k + 1, used | {j}, total + entry[0], picked)
+                picked.pop()
+        picked.append(None)
+        search(k + 1, used, total + idle[k], picked)
+        picked.pop()
+
+    if n <= 7:
+        search(0, frozenset(), 0.0, [])
+        return best[1]
+    # Many mentions: take them in order, each the best parameter left.
+    used: set[int] = set()
+    out: list[int | None] = []
+    for row in scores:
+        options = [(e[0], j) for j, e in enumerate(row) if e is not None and j not in used]
+        pick = max(options)[1] if options else None
+        if pick is not None:
+            used.add(pick)
+        out.append(pick)
+    return out
+
+
+def _leave(mention: Mention, literal: bool, parse: Parse, reading: Reading,
+           absorbed: frozenset[str]) -> None:
+    """A mention no parameter takes: explained by the capability's words, or unused."""
+    if mention.pronoun in ("there", "here", "back"):
+        reading.explained.update(range(mention.start, mention.end))
+        reading.score -= 0.5
+        return
+    if literal or all(i in reading.explained or _absorbed(parse.words[i], absorbed)
+                      or parse.words[i] in FUNCTION_WORDS
+                      for i in range(mention.start, mention.end)):
+        reading.explained.update(range(mention.start, mention.end))
+        if not literal:
+            reading.score += ABSORBED  # "wrap it as a present": words of the capability
+        return
+    reading.unused.append(mention)
+    reading.explained.update(range(mention.start, mention.end))
+    reading.score += UNUSED
+
+
+def _fill_from_relations(parse: Parse, cap: Capability, template: Template, vocab: Vocabulary,
+                         reading: Reading, resolve: Resolve, synonym: bool,
+                         params: list[Param]) -> None:
     # The objects of a relation that narrowed a mention may also be arguments ("take Emma from
     # the returns cart": where it is taken from).
     for name, mention in list(reading.mentions.items()):
@@ -546,7 +633,6 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
                         mention, candidates=mention.unnarrowed, relation=None,
                         unnarrowed=()), wanted)
                 break
-        del name
 
 
 def _resolve_members(mention: Mention, type_name: str, resolve: Resolve) -> tuple[str, ...]:

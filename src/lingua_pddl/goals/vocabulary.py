@@ -292,6 +292,14 @@ def build_vocabulary(domain: Domain) -> Vocabulary:
                 words |= base_forms(w)
         for description in _description_templates(cap):
             add(description)
+        for param in cap.robot_parameters():
+            # A choice can name the act: "dim the lights" (scene: dim), "a load test".
+            for choice in param.choices or ():
+                said = words_of(str(choice))
+                if param.type == "text" and said and said[0] not in FUNCTION_WORDS:
+                    add(Template(capability=cap.name, source="choice", verb=said,
+                                 weight=SYNONYM, text=f"{param.name}: {choice}"),
+                        synonyms=False)
         for w in words_of(cap.description):
             words |= base_forms(w)
         for p in cap.parameters:
