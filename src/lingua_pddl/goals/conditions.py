@@ -14,10 +14,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from lingua_pddl.domain import Domain
+from lingua_pddl.domain import Domain, value_label
+from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.goals.lexicon import COPULAS, FUNCTION_WORDS, NEGATIONS, OPPOSITES
 from lingua_pddl.goals.mentions import Mention
+from lingua_pddl.goals.quantities import Quantity, convert
 from lingua_pddl.goals.readings import Parse, Resolve
 from lingua_pddl.goals.vocabulary import Vocabulary
 from lingua_pddl.goals.words import base_forms
@@ -28,6 +30,10 @@ OPENERS = tuple(tuple(p.split()) for p in (
     "double check that", "ensure that", "i want", "leave"))
 _MODALS = frozenset({"should", "must", "needs", "need", "has", "have", "ought"})
 _HAVE = frozenset({"has", "have", "had", "carries", "carry", "with", "without"})
+# After "should", "need to", "has to": where something ends up ("the bricks need to go to
+# zone B", "the luggage should end up in room 205").
+_MOTION = frozenset({"go", "end", "get", "wind", "arrive", "stay", "remain", "sit", "stand",
+                     "lie"})
 
 
 def _opposites() -> dict[str, set[str]]:
@@ -49,6 +55,7 @@ class Condition:
     subject: Mention | None  # None: the robot ("you")
     negated: bool
     words: list[tuple[int, str]] = field(default_factory=list)  # predicate words (index, word)
+    quantities: list[Quantity] = field(default_factory=list)  # numbers after the copula
     relations: list[Mention] = field(default_factory=list)  # mentions after the copula
     explained: set[int] = field(default_factory=set)
 
@@ -62,7 +69,8 @@ def find_condition(parse: Parse) -> Condition | None:
             n = len(opener)
     body = p + n
     copula = next((i for i in range(body, parse.end) if words[i] in COPULAS | _HAVE
-                   | {"holding", "hold", "carrying"}), None)
+                   | {"holding", "hold", "carrying"} or (
+                       words[i] in _MOTION and any(w in _MODALS for w in words[body:i]))), None)
     if copula is None:
         return None
     modal = any(words[i] in _MODALS for i in range(body, copula + 1))
@@ -88,7 +96,7 @@ def find_condition(parse: Parse) -> Condition | None:
             negated = not negated if w != "longer" else negated
             condition.explained.add(i)
             continue
-        if i >= after:
+        if i > after:
             if any(m.start <= i < m.end for m in parse.mentions if m is not subject):
                 continue
             if w not in FUNCTION_WORDS or w in ("on", "off", "open", "up", "down", "in", "out",
@@ -98,6 +106,9 @@ def find_condition(parse: Parse) -> Condition | None:
         condition.explained.add(i)
     condition.negated = negated
     condition.relations = [m for m in parse.mentions if m is not subject and m.start > copula]
+    condition.quantities = [q for q in parse.quantities if q.start > copula]
+    inside = {i for q in condition.quantities for i in range(q.start, q.end)}
+    condition.words = [(i, w) for i, w in condition.words if i not in inside]
     return condition
 
 
@@ -117,6 +128,10 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
     subject_words = set()
     if condition.subject is not None:
         subject_words = {f for w in condition.subject.words for f in base_forms(w)}
+    if condition.quantities and condition.subject is not None:
+        found = _value_literals(condition, domain, resolve)
+        if found:
+            return found, set()
     for pred in domain.predicates:
         if pred.name.startswith("lingua-"):
             continue
@@ -176,6 +191,37 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
     if best is None:
         return None
     return best[1], best[2]
+
+
+def _value_literals(condition: Condition, domain: Domain, resolve: Resolve) -> list[Literal]:
+    """ "room 205 is at 22 degrees": the fact with the value that a capability makes true."""
+    assert condition.subject is not None
+    quantity = condition.quantities[0]
+    for cap in domain.capabilities:
+        for effect in cap.add_effects:
+            params = [cap.param(a) for a in effect.args]
+            if len(params) != 2 or any(p is None for p in params):
+                continue
+            thing, value = params
+            assert thing is not None and value is not None
+            if thing.is_value or not value.is_value or value.type not in ("int", "float"):
+                continue
+            amount = convert(quantity, value)
+            if amount is None or quantity.dimension is None:
+                continue
+            objects = resolve(condition.subject, thing.type)
+            if not objects:
+                continue
+            try:
+                checked = value.check_value(int(amount) if value.type == "int" and float(
+                    amount).is_integer() else amount)
+            except CapabilityError:
+                continue
+            label = value_label(checked, value.type)
+            return [Literal(Atom(effect.predicate, tuple(o if a == thing.name else label
+                                                         for a in effect.args)))
+                    for o in objects]
+    return []
 
 
 def unexplained(condition: Condition, explained: set[int]) -> list[str]:

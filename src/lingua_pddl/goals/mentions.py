@@ -284,14 +284,17 @@ class Relations:
 def find_mentions(words: Sequence[str], index: ObjectIndex, relations: Relations,
                   start: int = 0, taken: frozenset[int] = frozenset(),
                   refs: Mapping[str, tuple[str, ...]] | None = None,
-                  properties: Properties | None = None) -> list[Mention]:
+                  properties: Properties | None = None,
+                  nouns: frozenset[str] = frozenset()) -> list[Mention]:
     """Mentions of objects in words[start:], left to right (positions in `taken` are skipped).
 
     `refs` says what "there", "here" and "you" (a place), "its" (the object mentioned last)
     and "their" (the objects mentioned last) mean inside a noun phrase ("the tray there",
-    "the door behind you", "its trough"); `properties` what state words describe now.
+    "the door behind you", "its trough"); `properties` what state words describe now, and
+    `nouns` which of those words are nouns ("the sash" of sash_open names the fume hood).
     """
-    return _Finder(words, index, relations, taken, refs or {}, properties or {}).run(start)
+    return _Finder(words, index, relations, taken, refs or {}, properties or {},
+                   nouns=nouns).run(start)
 
 
 @dataclass(slots=True)
@@ -302,6 +305,7 @@ class _Finder:
     taken: frozenset[int]
     refs: Mapping[str, tuple[str, ...]]
     properties: Properties
+    nouns: frozenset[str] = frozenset()
     last: tuple[str, ...] = ()  # the objects of the mention found last in this clause
 
     def run(self, start: int) -> list[Mention]:
@@ -420,8 +424,8 @@ class _Finder:
         if run_end == i:
             return None
         phrase = tuple(words[i:run_end])
-        if not any(index.objects_of_word(w) or w.isdigit() for w in phrase) and not (
-                every or (is_plural(phrase[-1]) and start < i)):
+        if not any(index.objects_of_word(w) or w.isdigit() or base_forms(w) & self.nouns
+                   for w in phrase) and not (every or (is_plural(phrase[-1]) and start < i)):
             # State words alone name objects only as "all the call lights", "the open ones";
             # "is closed" and "the battery" are not a mention.
             return None

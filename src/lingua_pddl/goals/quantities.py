@@ -247,4 +247,4 @@ def convert(quantity: Quantity, param: Param) -> float | None:
         return quantity.value if quantity.dimension in ("percent", "degrees", "count") else None
     if dimension != quantity.dimension:
         return None
-    return quantity.value * quantity.factor / factor
+    return float(f"{quantity.value * quantity.factor / factor:.10g}")

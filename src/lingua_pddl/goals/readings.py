@@ -325,13 +325,24 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
         if param.choices is not None:
             # "mince the onion" and "chop it into slices" give the choice minced or sliced;
             # a verb's word may be the choice, a particle too ("switch the lights off").
-            found = next(((i, c) for i in range(parse.start, parse.end) for c in param.choices
-                          if (i not in explained or words[i] in PARTICLES or i in reading.verb)
-                          and _is_choice(words[i], str(c).lower())), None)
+            found = None
+            for i in range(parse.start, parse.end):
+                for c in param.choices:
+                    said = words_of(str(c))
+                    span = range(i, i + len(said))
+                    if span.stop > parse.end or not all(
+                            k not in explained or words[k] in PARTICLES or k in reading.verb
+                            for k in span):
+                        continue
+                    if all(_is_choice(words[k], w) for k, w in zip(span, said)):
+                        found = (span, c)
+                        break
+                if found:
+                    break
             if found is not None:
-                at, choice = found
+                span, choice = found
                 reading.values[param.name] = choice
-                explained.add(at)
+                explained.update(span)
                 reading.score += FILLED
                 continue
         elif param.type in ("int", "float"):
@@ -426,7 +437,10 @@ def _fill_number(parse: Parse, param: Param, reading: Reading, used: set[int]) -
 
 
 _MESSAGE_LEAD = re.compile(r"^(?:that|out loud|aloud|the words?|the message|the following|"
-                           r"this|something like)\s+", re.I)
+                           r"this|something like|as|saying|reading|with the text)\s+", re.I)
+# Words before a message that say it is one: "a label reading 'batch 7'", "a sign saying".
+_INTRODUCERS = frozenset({"reading", "saying", "says", "titled", "called", "named", "labelled",
+                          "labeled", "that", "with", "text", "words", "as", "message"})
 _RECIPIENT = re.compile(r"^(?:me|us|them|him|her|you|everyone|everybody|all|the (?:user|team|"
                         r"people|guests|room|visitors?|customers?|staff|shop|store))\s+", re.I)
 _TRAILING_RECIPIENT = re.compile(r"\s+(?:to|for) (?:me|us|them|him|her|you|everyone|everybody|"
@@ -440,6 +454,10 @@ def _text_value(parse: Parse, template: Template, reading: Reading) -> str:
     for i in range(parse.start, parse.end):
         if parse.clause.tokens[i].kind == "quote":
             reading.explained.add(i)
+            k = i - 1
+            while k >= parse.start and words[k] in _INTRODUCERS | {"the", "a", ":"}:
+                reading.explained.add(k)  # "a label reading 'batch 7'"
+                k -= 1
             return parse.clause.tokens[i].text.strip()
     used = {i for m in reading.mentions.values() for i in range(m.start, m.end)}
     after = max((*reading.verb, *used, *reading.literal_at), default=parse.start - 1) + 1

@@ -91,6 +91,7 @@ class _Turn:
     recent_set: tuple[str, ...] = ()  # the last mention of several objects ("them")
     place: str | None = None  # the last place named ("there")
     nearby: tuple[str, ...] = ()  # owners named in this clause ("Ms. Ito's scarf ... to her")
+    named_place: str | None = None  # a place an earlier clause of this instruction named
     stages: list[_Stage] = field(default_factory=list)
     bindings: dict[str, str] = field(default_factory=dict)
     values: dict[str, dict[str, ArgValue]] = field(default_factory=dict)
@@ -185,7 +186,9 @@ class RulesInterpreter:
         stages: list[tuple[Literal, ...]] = []
         lines = []
         for stage in turn.stages:
-            if not stages or set(stages[-1]) != set(stage.literals):
+            # A stage the previous one already reaches adds nothing ("lead the seniors to the
+            # gallery and give them the tour": one tour).
+            if not stages or not set(stage.literals) <= set(stages[-1]):
                 stages.append(stage.literals)
                 lines.append(f"stage {len(stages)}: {', '.join(map(str, stage.literals))} "
                              f"(from {stage.source!r})")
@@ -248,13 +251,14 @@ class RulesInterpreter:
                 len(e.words) > 1 and e.words[1] == words[first]
                 for e in self.vocab.entries(words[start])):
             first += 1  # "switch off the light": the particle belongs to the verb
+        nouns = self.vocab.part_nouns
         mentions = find_mentions(words, self.index, relations, first, taken=quotes, refs=refs,
-                                 properties=properties)
+                                 properties=properties, nouns=nouns)
         if first != start:
             # ... unless the first word is a name as well ("return" of "returns cart").
             mentions = [m for m in find_mentions(words[:first], self.index, relations, start,
-                                                 taken=quotes, refs=refs,
-                                                 properties=properties)] + mentions
+                                                 taken=quotes, refs=refs, properties=properties,
+                                                 nouns=nouns)] + mentions
         turn.nearby = tuple(o for m in mentions for o in m.possessor)
         in_names = frozenset(i for m in mentions if not m.pronoun for i in range(m.start, m.end))
         quantities = find_quantities(words, skip=in_names | quotes)
@@ -565,6 +569,7 @@ class RulesInterpreter:
                     binding[p.name] = value_label(p.check_value(p.default), p.type)
         self._infer(cap, binding, turn)
         self._infer(cap, binding, turn, robot=True)
+        words = {**words, **self._here(cap, binding, turn)}
         constants = {c.name for c in self.domain.constants}
 
         def ground(atom: Atom) -> Atom | None:
@@ -653,6 +658,24 @@ class RulesInterpreter:
                         binding[p.name] = found.pop()
                         break
 
+    def _here(self, cap: Capability, binding: dict[str, str], turn: _Turn) -> dict[str, str]:
+        """A place parameter the words leave open, where an earlier clause took the robot:
+        "head up to room 305 and take the sign off the door" is room 305's door. Returns the
+        parameters it filled."""
+        place = turn.named_place
+        filled: dict[str, str] = {}
+        if place is None:
+            return filled
+        roles = self.vocab.roles.get(cap.name)
+        for p in cap.parameters:
+            if p.name in binding or p.is_value or not self.is_type(place, p.type):
+                continue
+            at_robot = any(a.predicate == self.vocab.robot_at and a.args == (p.name,)
+                           for a in cap.preconditions)
+            if at_robot or (roles is not None and roles.move == p.name):
+                binding[p.name] = filled[p.name] = place
+        return filled
+
     def _record(self, reading: Reading, stages: list[tuple[Literal, ...]], parse: Parse,
                 turn: _Turn) -> None:
         cap = self.domain.capability(reading.capability)
@@ -691,6 +714,7 @@ class RulesInterpreter:
                         turn.bindings[f"{mention.text} ({obj})"] = obj
             if not self._is_thing(cap, name):
                 turn.place = objects[0]
+                turn.named_place = objects[0]
         # Where the robot is after this clause.
         binding = {n: o[0] for n, o in reading.objects.items()}
         self._infer(cap, binding, turn)
@@ -707,6 +731,7 @@ class RulesInterpreter:
                 turn.facts.add(Atom(self.vocab.robot_at, (moved,)))
             turn.location = moved
             turn.place = turn.place or moved
+            turn.named_place = moved
         turn.previous = reading
 
     def _is_thing(self, cap: Capability, param: str) -> bool:

@@ -99,6 +99,7 @@ class Vocabulary:
     state_opposites: dict[str, frozenset[str]] = field(default_factory=dict)
     # ... and of the part of the object it is about ("the curtains" of curtains_open, every room)
     part_words: dict[str, frozenset[str]] = field(default_factory=dict)
+    part_nouns: frozenset[str] = frozenset()  # every part word
     robot_at: str | None = None  # the predicate saying where the robot is
     holding: frozenset[str] = frozenset()  # predicates saying the robot holds an object
 
@@ -362,6 +363,7 @@ def build_vocabulary(domain: Domain) -> Vocabulary:
                     f for w in last for o in opposites.get(w, ()) for f in base_forms(o)) - state
             if parts:
                 vocab.part_words[pred.name] = frozenset(parts)
+    vocab.part_nouns = frozenset(w for words in vocab.part_words.values() for w in words)
     return vocab
 
 
