@@ -136,6 +136,20 @@ def encode_task(task: PlanningTask) -> EncodedTask:
         return Atom(atom.predicate, tuple(args))
 
     init = frozenset(encode_atom(a) for a in world.facts)
+    # Values a step can take without a fact naming them: a parameter's default and choices
+    # ("refuel the generator" fills 20 litres into refuelled(generator, litres)).
+    for cap in domain.capabilities:
+        for p in cap.pddl_parameters():
+            if not p.is_value:
+                continue
+            for value in (p.default, *(p.choices or ())):
+                if value is None:
+                    continue
+                try:
+                    label = value_label(p.check_value(value), p.type)
+                except CapabilityError:
+                    continue
+                value_objects[names.symbol(label)] = p.type
     stages = [tuple(Literal(encode_atom(lit.atom), lit.positive) for lit in stage)
               for stage in task.stages]
     extra_caps: list[Capability] = []

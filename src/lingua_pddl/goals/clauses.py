@@ -38,6 +38,9 @@ class Clause:
     tokens: tuple[Token, ...]
     text: str
     sequenced: bool = False  # started by "then", "after that", ... (not just "and")
+    # The sentence's tokens and where this clause lies in them (None after reordering).
+    sentence: tuple[Token, ...] = ()
+    span: tuple[int, int] | None = None
 
     @property
     def words(self) -> list[str]:
@@ -87,10 +90,12 @@ def strip_edges(words: list[str], start: int, end: int) -> tuple[int, int]:
     return start, end
 
 
-def split_instruction(text: str, is_verb: Callable[[str], bool]) -> list[Clause]:
+def split_instruction(text: str, is_verb: Callable[[str], bool],
+                      joined: Callable[[list[str], int], bool] | None = None) -> list[Clause]:
     """The clauses of an instruction in the order they are to be reached.
 
-    `is_verb` says whether a word can start a request (the domain's and the lexicon's verbs).
+    `is_verb` says whether a word can start a request (the domain's and the lexicon's verbs);
+    `joined(words, i)` whether the "and" at words[i] is inside a name ("lost and found").
     """
     normal, quotes = normalise(text)
     out: list[Clause] = []
@@ -100,23 +105,23 @@ def split_instruction(text: str, is_verb: Callable[[str], bool]) -> list[Clause]
         for token in [*tokens, None]:
             if token is None or (token.kind == "punct" and token.word in ".;!?"):
                 if sentence:
-                    out += _split_sentence(sentence, line, is_verb)
+                    out += _split_sentence(sentence, line, is_verb, joined)
                 sentence = []
             else:
                 sentence.append(token)
     return [c for c in out if c.tokens]
 
 
-def _split_sentence(tokens: list[Token], text: str,
-                    is_verb: Callable[[str], bool]) -> list[Clause]:
+def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], bool],
+                    joined: Callable[[list[str], int], bool] | None = None) -> list[Clause]:
     words = [t.word for t in tokens]
     # "after you open the vent, mist the zone": the part before the comma comes first;
     # "before you leave, close the door": it comes last.
     lead = _starts(words, 0, _SUBORDINATE) if not _starts(words, 0, _SEQUENCE) else 0
     if lead and "," in words[lead:]:
         comma = words.index(",", lead)
-        sub = _split_sentence(tokens[lead:comma], text, is_verb)
-        main = _split_sentence(tokens[comma + 1:], text, is_verb)
+        sub = _split_sentence(tokens[lead:comma], text, is_verb, joined)
+        main = _split_sentence(tokens[comma + 1:], text, is_verb, joined)
         if words[0] == "before":
             return [*main, *sub]
         return [*sub, *(Clause(c.tokens, c.text, True) for c in main)]
@@ -142,6 +147,9 @@ def _split_sentence(tokens: list[Token], text: str,
             while j < len(words) and words[j] in (",", "and", "please", "also", "then"):
                 j += 1
             k = j + _starts(words, j, POLITE_OPENERS)
+            if joined is not None and joined(words, i):
+                i += 1
+                continue  # "the lost and found": a name
             lone = [w for w in words[start:i] if w not in ("please", "now", "just")]
             if lone in (["go"], ["come"], ["run"], ["hurry"], ["try"]):
                 i += 1
@@ -155,8 +163,20 @@ def _split_sentence(tokens: list[Token], text: str,
         i += 1
     if start < len(words):
         pieces.append((start, len(words), sequenced))
-    clauses = [Clause(tuple(tokens[a:b]), text, seq) for a, b, seq in pieces if b > a]
+    sentence = tuple(tokens)
+    clauses = [Clause(tuple(tokens[a:b]), text, seq, sentence, (a, b))
+               for a, b, seq in pieces if b > a]
     return _reorder(clauses, is_verb)
+
+
+def merge(first: Clause, second: Clause) -> Clause | None:
+    """The two clauses as one ("phone Mr. Okafor and tell him ..."), when "and" or a comma
+    joined them in one sentence; None otherwise."""
+    if first.span is None or second.span is None or second.sequenced or \
+            first.sentence is not second.sentence or first.span[1] > second.span[0]:
+        return None
+    a, b = first.span[0], second.span[1]
+    return Clause(first.sentence[a:b], first.text, first.sequenced, first.sentence, (a, b))
 
 
 def _in_list(words: list[str], i: int) -> bool:

@@ -422,6 +422,13 @@ class _Finder:
                 continue
             break
         if run_end == i:
+            if words[i].isdigit() and start == i and i > 0 and words[i - 1] in (
+                    "in", "at", "to", "into", "from", "of", "near", "by", "on"):
+                # "Mrs. Kim in 204": the one object whose name ends with that number.
+                named = sorted(n for n, e in index.entries.items()
+                               if words_of(n)[-1:] == (words[i],))
+                if len(named) == 1:
+                    return Mention(i, i + 1, words[i], (named[0],), words=(words[i],))
             return None
         phrase = tuple(words[i:run_end])
         if not any(index.objects_of_word(w) or w.isdigit() or base_forms(w) & self.nouns

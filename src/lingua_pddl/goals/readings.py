@@ -128,8 +128,6 @@ def match_verbs(parse: Parse, vocab: Vocabulary) -> list[tuple[VerbEntry, tuple[
                                      entry.synonym)
                 out.append((weighted, (p, *range(q, r), *positions) if r == q else
                             (p, *positions)))
-            if found:
-                break
     return out
 
 
@@ -261,9 +259,13 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
     message = [p.name for p in cap.parameters if p.type == "text" and not p.choices
                and p.name in reading.values]
     if message:
+        # Objects inside a message are its words; those between the verb and the message are
+        # who hears it ("tell the visitors 'the gallery is open'").
         kept = []
         for mention in reading.unused:
-            if mention.start >= reading.text_start:
+            if mention.start >= reading.text_start or (
+                    verb and mention.start > verb[-1] and mention.end <= reading.text_start
+                    and words[verb[0]] in _TELLING):
                 reading.score -= UNUSED
             else:
                 kept.append(mention)
@@ -284,11 +286,26 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
         for i in range(mention.start, mention.end):
             if i in literal_at and base_forms(literal_at[i]) & own:
                 reading.score -= LITERAL
+    roles = vocab.roles.get(cap.name)
+    if template.role == PUT and roles is not None and roles.put and \
+            cap.param(roles.put[1]) is None:
+        # The place is fixed ("file the umbrella" puts it in the lost and found): a mention of
+        # it says so.
+        fixed = roles.put[1]
+        taken = list(reading.mentions.values())
+        said = next((m for m in parse.mentions if fixed in m.candidates and m not in taken),
+                    None)
+        if said is not None:
+            if said in reading.unused:
+                reading.unused.remove(said)
+                reading.score -= UNUSED
+            reading.score += FILLED
+            reading.objects.setdefault(fixed, (fixed,))
     # A "bring" or "give" verb puts something somewhere only when the words name where.
     if template.role == PUT and template.verb[0] in ("bring", "give") and \
             " ".join(words[i] for i in verb) in NEEDS_DESTINATION:
-        assert vocab.roles[cap.name].put is not None
-        destination = vocab.roles[cap.name].put[1]  # type: ignore[index]
+        assert roles is not None and roles.put is not None
+        destination = roles.put[1]
         if destination not in reading.objects:
             reading.score -= 5
             reading.problems.append("where to?")
@@ -417,27 +434,48 @@ def _fill_number(parse: Parse, param: Param, reading: Reading, used: set[int]) -
             value).is_integer() else value
         reading.score += FILLED
         return True
-    if "speed" in name_words and param.max is not None:
-        text = " ".join(parse.words[parse.start:parse.end])
-        for pattern, share in ((r"\b(full|max|maximum|top) speed\b|\bas fast as\b", 1.0),
-                               (r"\bhalf speed\b", 0.5)):
-            m = re.search(pattern, text)
-            if m:
-                value = param.max * share
-                if param.min is not None:
-                    value = max(value, param.min)
-                reading.values[param.name] = value
-                found = m.group(0).split()
-                for i in range(parse.start, parse.end):
-                    if parse.words[i] in found:
-                        reading.explained.add(i)
-                reading.score += FILLED
-                return True
+    # "full speed", "maximum brightness", "lowest power": the ends of the range. The noun
+    # must be the parameter's own word (its name or description) or the only numbers asked.
+    own = {f for w in words_of(name_words) for f in base_forms(w)}
+    words = parse.words
+    for i in range(parse.start, parse.end - 1):
+        if i in reading.explained:
+            continue
+        end = {"full": "max", "max": "max", "maximum": "max", "top": "max", "highest": "max",
+               "min": "min", "minimum": "min", "lowest": "min", "half": "half"}.get(words[i])
+        if end is None or not (base_forms(words[i + 1]) & own or words[i + 1] in (
+                "power", "level", "setting", "speed", "blast", "volume")):
+            continue
+        high = param.max
+        low = param.min if param.min is not None else 0.0
+        if end == "max" and high is not None:
+            value: float = high
+        elif end == "min" and param.min is not None:
+            value = param.min
+        elif end == "half" and high is not None:
+            value = max(low, high / 2) if "speed" in name_words or high <= 1 else (
+                low + high) / 2
+        else:
+            continue
+        reading.values[param.name] = int(value) if param.type == "int" else value
+        reading.explained.update((i, i + 1))
+        reading.score += FILLED
+        return True
+    if "speed" in name_words and param.max is not None and re.search(
+            r"\bas fast as\b", " ".join(words[parse.start:parse.end])):
+        reading.values[param.name] = param.max
+        reading.explained.update(i for i in range(parse.start, parse.end)
+                                 if words[i] in ("as", "fast", "possible", "you", "can"))
+        reading.score += FILLED
+        return True
     return False
 
 
 _MESSAGE_LEAD = re.compile(r"^(?:that|out loud|aloud|the words?|the message|the following|"
                            r"this|something like|as|saying|reading|with the text)\s+", re.I)
+# Verbs whose object can be who hears the message.
+_TELLING = frozenset({"tell", "inform", "remind", "notify", "ask", "warn", "greet", "call",
+                      "phone", "radio", "text", "message", "page", "alert"})
 # Words before a message that say it is one: "a label reading 'batch 7'", "a sign saying".
 _INTRODUCERS = frozenset({"reading", "saying", "says", "titled", "called", "named", "labelled",
                           "labeled", "that", "with", "text", "words", "as", "message"})
@@ -504,6 +542,12 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
     choice = _best_assignment(scores, idle)
     for k, mention in enumerate(mentions):
         j = choice[k]
+        robot = [i for i, p in enumerate(params) if not p.planning_only]
+        if j is None and mention.pronoun in ("it", "them") and robot and all(
+                i in choice for i in robot):
+            # "phone Mr. Okafor and tell him": "him" is who already fills the parameter.
+            reading.explained.update(range(mention.start, mention.end))
+            continue
         if j is None:
             _leave(mention, literal[k], parse, reading, absorbed)
             continue

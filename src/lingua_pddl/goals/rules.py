@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 from lingua_pddl.domain import VALUE_TYPES, ArgValue, Capability, Domain, value_label
 from lingua_pddl.facts import Atom, Literal
-from lingua_pddl.goals.clauses import Clause, split_instruction, strip_edges
+from lingua_pddl.goals.clauses import Clause, merge, split_instruction, strip_edges
 from lingua_pddl.goals.conditions import (
     condition_literals,
     find_condition,
@@ -116,6 +116,7 @@ class RulesInterpreter:
         ancestors = {t: domain.ancestors(t) for t in set(self.types.values())}
         self.index = ObjectIndex(objects, ancestors)
         self.user = self._user(objects)
+        self._and_names = [p for p in self.index.phrases if "and" in p and p[0] != "and"]
         # The type of the places the robot stands at (None when the domain does not say).
         at = domain.predicate(self.vocab.robot_at) if self.vocab.robot_at else None
         self.place_type = at.args[0] if at is not None and at.args else None
@@ -146,21 +147,46 @@ class RulesInterpreter:
             A GoalSpec: planned stages, or ambiguous / not_understood / stop with a reason.
         """
         context = context or DialogueContext(world=self.world)
-        clauses = split_instruction(text, self.vocab.is_verb)
+        clauses = split_instruction(text, self.vocab.is_verb, self._joined)
         if not clauses:
             return GoalSpec(status=GoalStatus.NOT_UNDERSTOOD, reason="the instruction is empty")
         turn = self._new_turn(context)
-        for clause in clauses:
+        k = 0
+        while k < len(clauses):
+            clause = clauses[k]
             words = clause.words
             start, end = strip_edges(words, 0, len(words))
+            k += 1
             if start >= end:
                 continue
             if self._is_stop(words, start, end) and not self._names_objects(
                     clause, start, end, turn):
                 return GoalSpec(status=GoalStatus.STOP, reason="stop requested",
                                 explanation=(f"{clause.source(start, end)!r}: stop",))
+            before = _snapshot(turn)
             self._clause(clause, start, end, turn)
+            merged = merge(clause, clauses[k]) if k < len(clauses) and _failed(
+                before, turn) else None
+            if merged is not None:
+                # "phone Mr. Okafor and tell him ...": the clause was half of one request.
+                first = _snapshot(turn)
+                _restore(turn, before)
+                words = merged.words
+                start, end = strip_edges(words, 0, len(words))
+                self._clause(merged, start, end, turn)
+                if _failed(before, turn):
+                    _restore(turn, first)
+                else:
+                    k += 1
         return self._result(turn)
+
+    def _joined(self, words: list[str], i: int) -> bool:
+        """True when the "and" at words[i] is inside an object's name ("lost and found")."""
+        for phrase in self._and_names:
+            at = phrase.index("and")
+            if tuple(words[i - at:i - at + len(phrase)]) == phrase:
+                return True
+        return False
 
     def _new_turn(self, context: DialogueContext) -> _Turn:
         location = self.robot_location(context.world)
@@ -218,7 +244,7 @@ class RulesInterpreter:
     def capability_for(self, text: str, context: DialogueContext | None = None) -> str | None:
         """The capability the first clause of `text` reads as (None: no capability reading)."""
         context = context or DialogueContext(world=self.world)
-        clauses = split_instruction(text, self.vocab.is_verb)
+        clauses = split_instruction(text, self.vocab.is_verb, self._joined)
         if not clauses:
             return None
         turn = self._new_turn(context)
@@ -568,8 +594,13 @@ class RulesInterpreter:
                 elif p.default is not None:
                     binding[p.name] = value_label(p.check_value(p.default), p.type)
         self._infer(cap, binding, turn)
+        known = set(binding)
         self._infer(cap, binding, turn, robot=True)
-        words = {**words, **self._here(cap, binding, turn)}
+        # Parameters sent to the robot that the state or an earlier clause decides count as
+        # named: "feed Rosie" (the feed in the hopper), "take the sign off the door" (of the
+        # room the robot went to).
+        inferred = {k: v for k, v in binding.items() if k not in known}
+        words = {**words, **inferred, **self._here(cap, binding, turn)}
         constants = {c.name for c in self.domain.constants}
 
         def ground(atom: Atom) -> Atom | None:
@@ -770,6 +801,28 @@ class RulesInterpreter:
                                         f"{'+'.join(reading.objects[name])}")
         if reading.unknown:
             turn.explanation.append(f"  not understood: {', '.join(reading.unknown)}")
+
+
+def _snapshot(turn: _Turn) -> dict[str, object]:
+    """A copy of what interpreting a clause may change."""
+    return {"facts": set(turn.facts), "location": turn.location, "recent": list(turn.recent),
+            "recent_set": turn.recent_set, "place": turn.place, "stages": list(turn.stages),
+            "bindings": dict(turn.bindings),
+            "values": {k: dict(v) for k, v in turn.values.items()},
+            "ambiguous": list(turn.ambiguous), "unknown": list(turn.unknown),
+            "problems": list(turn.problems), "explanation": list(turn.explanation),
+            "previous": turn.previous, "nearby": turn.nearby, "named_place": turn.named_place}
+
+
+def _restore(turn: _Turn, state: dict[str, object]) -> None:
+    for key, value in state.items():
+        setattr(turn, key, value)
+
+
+def _failed(before: dict[str, object], turn: _Turn) -> bool:
+    """True when the clause just read left words, problems or questions."""
+    return any(len(getattr(turn, key)) > len(before[key])  # type: ignore[arg-type]
+               for key in ("unknown", "problems", "ambiguous"))
 
 
 def _forms(word: str) -> frozenset[str]:

@@ -212,10 +212,11 @@ def _description_templates(cap: Capability) -> list[Template]:
     return out
 
 
-def _roles(cap: Capability) -> Roles:
+def _roles(cap: Capability, constants: frozenset[str] = frozenset()) -> Roles:
     roles = Roles()
     robot = {p.name for p in cap.parameters if not p.is_value and not p.planning_only}
-    objects = {p.name for p in cap.parameters if not p.is_value}
+    # A constant can be where things go: item_at(item, lost_and_found).
+    objects = {p.name for p in cap.parameters if not p.is_value} | constants
     for add in cap.add_effects:
         if len(add.args) == 1 and add.args[0] in robot:
             moved = any(d.predicate == add.predicate and len(d.args) == 1 and d.args != add.args
@@ -227,6 +228,8 @@ def _roles(cap: Capability) -> Roles:
                 roles.take = add.args[0]
         if len(add.args) == 2 and all(a in objects for a in add.args):
             for thing, place in (add.args, add.args[::-1]):
+                if thing in constants:
+                    continue
                 released = any(thing in d.args and place not in d.args
                                for d in cap.delete_effects)
                 if released and roles.put is None:
@@ -272,7 +275,7 @@ def build_vocabulary(domain: Domain) -> Vocabulary:
     holding: set[str] = set()
     for cap in domain.capabilities:
         words: set[str] = set()
-        roles = _roles(cap)
+        roles = _roles(cap, frozenset(c.name for c in domain.constants))
         for phrase in cap.phrases:
             template = _phrase_template(cap, phrase)
             if template is not None:
