@@ -93,3 +93,53 @@ def small_tasks(draw, costs: bool = False):
         stage = tuple(Literal(a, positive=draw(st.integers(0, 5)) > 0) for a in lits)
         stages.append(stage)
     return domain, world, tuple(stages)
+
+
+@st.composite
+def phrase_instructions(draw, domain, world, cap, phrase):
+    """A capability's phrase with each `{slot}` filled: an object of the parameter's type said
+    by its name ("bench 2"), or a valid value of a value parameter (a choice, a number in its
+    range, a short message)."""
+    import re
+
+    from lingua_pddl.goals.samples import spoken_name
+    from lingua_pddl.world import world_objects
+
+    objects = world_objects(domain, world)
+    text = phrase
+    for name in re.findall(r"\{(\w+)\}", phrase):
+        param = cap.param(name)
+        if param.is_value:
+            if param.choices:
+                value = str(draw(st.sampled_from(list(param.choices))))
+            elif param.type == "text":
+                value = draw(st.sampled_from(["hello", "dinner is ready", "good morning team",
+                                              "the door is open"]))
+            elif param.type in ("int", "float"):
+                low = int(param.min if param.min is not None else 1)
+                high = int(param.max if param.max is not None else low + 20)
+                low += 1 if param.exclusive_min else 0
+                value = str(draw(st.integers(max(low, 1), max(min(high, low + 40), 1))))
+            else:
+                value = draw(st.sampled_from(["true", "false"]))
+        else:
+            pool = sorted(o for o, t in objects.items() if domain.is_subtype(t, param.type))
+            value = spoken_name(draw(st.sampled_from(pool)))
+        text = text.replace("{" + name + "}", value, 1)
+    return text
+
+
+# Words no bundled or test domain uses: filler for word salad.
+SALAD_WORDS = ["blorp", "quantum", "zebra", "marmalade", "sideways", "glimmer", "tractor",
+               "velvet", "purple", "yesterday", "ocean", "piano", "xylophone", "umbra",
+               "the", "a", "of", "very", "quickly", "and", "to", "with"]
+
+
+@st.composite
+def word_salad(draw, domain_words):
+    """Random words: unknown ones mixed with a domain's own object words, in any order."""
+    words = draw(st.lists(st.sampled_from(SALAD_WORDS + list(domain_words)), min_size=1,
+                          max_size=7))
+    # at least one word nothing declares, so that no reading can explain every word
+    words.insert(draw(st.integers(0, len(words))), draw(st.sampled_from(SALAD_WORDS[:14])))
+    return " ".join(words)

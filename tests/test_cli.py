@@ -138,8 +138,11 @@ def test_check_reports_findings(capsys, tmp_path):
                     "capabilities:\n  - name: a\n    preconditions: [q]\n    effects: [p]\n"
                     "world: {objects: {r: room}}\n")
     code, out, _ = run(capsys, "check", "--domain", str(file), "--json")
-    kinds = {f["kind"] for f in json.loads(out)["findings"]}
-    assert code == 10 and kinds == {"unproduced-predicate", "unused-type", "never-applies"}
+    kinds = {f["kind"]: f["severity"] for f in json.loads(out)["findings"]}
+    # a capability called "a" with no phrases is also a word nobody says: a warning
+    assert code == 10 and kinds == {"unproduced-predicate": "error", "unused-type": "error",
+                                    "never-applies": "error",
+                                    "unreachable-capability": "warning"}
 
 
 def read_ipc_plan(text):
@@ -505,3 +508,49 @@ def test_a_killed_solve_leaves_no_planner_running(tmp_path, planner):
     while children() and time.monotonic() < deadline:
         time.sleep(0.05)
     assert children() == []
+
+
+def test_explain_says_how_the_words_were_read(capsys):
+    code, out, _ = run(capsys, "plan", "go to the door and say hello", "--domain", "humanoid",
+                       "--explain")
+    assert code == 0
+    reading = out.split("bindings:")[0]
+    assert "'go to the door': 'go' -> navigate_to_location(location_name=door" in reading
+    assert "'the door' -> door" in reading
+    assert "stage 2: said(hello) (from 'say hello')" in reading
+    code, out, _ = run(capsys, "plan", "go to the door", "--domain", "humanoid", "--explain",
+                       "--json")
+    obj = json.loads(out)
+    assert any("navigate_to_location" in line for line in obj["explanation"])
+
+
+def test_check_warns_about_words_without_failing(tmp_path, capsys):
+    domain = tmp_path / "d.yaml"
+    domain.write_text("""\
+name: d
+types: {room: object, cup: object}
+predicates: {at: [room], frobbed: [cup], cup_at: [cup, room]}
+capabilities:
+  - name: go
+    parameters: {to: room, f: {type: room, planning_only: true}}
+    preconditions: [at(f)]
+    effects: [at(to), not at(f)]
+    phrases: ["go to {to}"]
+  - name: zqx_frob
+    parameters: {c: cup}
+    effects: [frobbed(c)]
+world:
+  objects:
+    a: room
+    b: room
+    cup_1: {type: cup, aliases: [cup]}
+    cup_2: {type: cup, aliases: [cup]}
+  facts: [at(a), "cup_at(cup_1, a)", "cup_at(cup_2, a)"]
+""")
+    code, out, _ = run(capsys, "check", "--domain", str(domain))
+    assert code == 0
+    assert "warning: unreachable-capability: nothing in zqx_frob's name" in out
+    assert "warning: indistinct-objects: cup_1, cup_2 share the alias 'cup'" in out
+    code, out, _ = run(capsys, "check", "--domain", str(domain), "--json")
+    kinds = {(f["kind"], f["severity"]) for f in json.loads(out)["findings"]}
+    assert ("unreachable-capability", "warning") in kinds

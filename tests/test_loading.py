@@ -112,3 +112,53 @@ def test_world_with_facts_replaces_facts_only():
 
 def test_domains_dir_exists():
     assert (domains_dir() / "humanoid.yaml").is_file()
+
+
+BLOCKS = """\
+name: blocks
+types: {block: object}
+predicates:
+  on: {args: [block, block]}
+  clear: {args: [block]}
+  yes: {}
+capabilities:
+  - name: stack
+    parameters: {x: block, y: block}
+    preconditions: [clear(y), x != y]
+    effects: ["on(x, y)", not clear(y), yes]
+world:
+  objects: {a: block, b: block}
+  facts: [clear(a), clear(b)]
+"""
+
+
+def test_yaml_reads_on_off_yes_no_as_names(tmp_path):
+    """YAML 1.2 core booleans: only true/false are booleans, so a blocksworld `on` is a name."""
+    path = tmp_path / "blocks.yaml"
+    path.write_text(BLOCKS)
+    bundle = load_domain(path)
+    assert [p.name for p in bundle.domain.predicates] == ["on", "clear", "yes"]
+    assert load_domain(path).domain.capability("stack").add_effects[0].predicate == "on"
+
+
+def test_a_flag_that_is_true_is_still_a_boolean(tmp_path):
+    path = tmp_path / "d.yaml"
+    path.write_text(BLOCKS.replace("effects: [", "requires_confirmation: True\n    effects: ["))
+    assert load_domain(path).domain.capability("stack").requires_confirmation is True
+
+
+@pytest.mark.parametrize(("edit", "words"), [
+    (("    effects:", "    effect:"), ["capability 'stack'", "unknown field 'effect'",
+                                        "did you mean 'effects'?"]),
+    (("  clear: {args: [block]}", "  12: {args: [block]}"), ["predicate '12'",
+                                                             'quote it: "12"']),
+])
+def test_validation_errors_name_the_item_and_the_fix(tmp_path, edit, words):
+    path = tmp_path / "d.yaml"
+    path.write_text(BLOCKS.replace(*edit))
+    with pytest.raises(CapabilityError) as e:
+        load_domain(path)
+    message = str(e.value)
+    assert str(path) in message and "\n" not in message
+    for word in words:
+        assert word in message

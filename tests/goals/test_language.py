@@ -182,3 +182,39 @@ def test_explanation_says_how_each_part_was_read(bundles):
     assert "'the red spanner' -> wrench_1" in text
     assert "fetch_tool(tool=wrench_1" in text and "hand_over(" in text
     assert "stage 1: given(wrench_1,sam) (from 'give it to Sam')" in text
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    # possessives through an owner attribute, and "her" for the person just named
+    ("put Sam's hammer on bench 1", [["tool_at(hammer,bench_1)"]]),
+    ("bring Dr. Kim her drill", [["given(drill,dr_kim)"]]),
+    # times of day fill an hour and a minute
+    ("set the alarm for 6:30 am", [["alarm_at(6,30)"]]),
+    ("set the alarm to 7 pm", [["alarm_at(19,0)"]]),
+    # half of one request across "and"
+    ("call Sam and tell him the saw is free", [["told(sam,the saw is free)"]]),
+    # a place the capability always uses
+    ("throw the red wrench in the scrap bin", [["tool_at(wrench_1,scrap_bin)"]]),
+    # a clause without a verb keeps the previous one's values
+    ("paint the bracket red, then the frame", [["painted(bracket,red)"], ["painted(frame,red)"]]),
+    # the ends of a parameter's range
+    ("tighten the frame to maximum torque", [["tightened(frame,50)"]]),
+    # relations through relative clauses and "the one in"
+    ("fetch the tool in the locker", [["holding(drill)"]]),
+    ("start the machine that is on bench 2", [["running(saw)"]]),
+])
+def test_references_values_and_requests_across_clauses(bundles, text, expected):
+    assert planned(bundles, "workshop", text) == expected
+
+
+def test_a_place_named_earlier_fills_an_open_place_parameter(bundles):
+    # "there" is the bench the robot was sent to; tightening happens where the part is
+    assert planned(bundles, "workshop", "drive to bench 2 and vacuum it") == [
+        ["robot_at(bench_2)"], ["not dusty(bench_2)"]]
+
+
+def test_conditions_with_values_and_where_things_end_up(bundles):
+    assert planned(bundles, "workshop", "the hammer should end up on bench 1") == [
+        ["tool_at(hammer,bench_1)"]]
+    assert planned(bundles, "workshop", "make sure the frame is tightened to 30 newton metres"
+                   ) == [["tightened(frame,30)"]]

@@ -30,6 +30,11 @@ predicates:
   worker_at: {args: [worker, place], description: the worker stands at the place}
   announced: {args: [text], description: the robot has announced the message}
   waited: {args: [int], description: the robot has waited that many minutes}
+  alarm_at: {args: [int, int], description: the shift alarm is set to that hour and minute}
+  told: {args: [worker, text], description: the worker has been told the message}
+
+constants:
+  scrap_bin: place
 
 capabilities:
   - name: drive_to
@@ -150,6 +155,28 @@ capabilities:
     effects: [waited(minutes)]
     phrases: ["wait {minutes} minutes"]
 
+  - name: scrap_tool
+    description: Drops the held tool into the scrap bin.
+    parameters:
+      tool: tool
+    preconditions: [holding(tool), robot_at(scrap_bin)]
+    effects: ["tool_at(tool, scrap_bin)", gripper_empty, not holding(tool)]
+
+  - name: set_alarm
+    description: Sets the shift alarm to a time of day on the 24-hour clock.
+    parameters:
+      hour: {type: int, min: 0, max: 23, description: hour of the day}
+      minute: {type: int, min: 0, max: 59, default: 0, description: minutes past the hour}
+    effects: ["alarm_at(hour, minute)"]
+
+  - name: call_worker
+    description: Calls a worker on the intercom and says a message.
+    parameters:
+      worker: worker
+      message: text
+    effects: ["told(worker, message)"]
+    phrases: ["call {worker} and say {message}"]
+
 world:
   objects:
     charger: {type: place, aliases: [dock, charging point]}
@@ -159,8 +186,8 @@ world:
     steel_cabinet: {type: cabinet, aliases: [cabinet, locker], attributes: {colour: grey}}
     wrench_1: {type: tool, aliases: [wrench, spanner], attributes: {colour: red, size: large}}
     wrench_2: {type: tool, aliases: [wrench, spanner], attributes: {colour: blue, size: small}}
-    drill: {type: tool, aliases: [power drill], attributes: {kind: cordless drill, colour: yellow}}
-    hammer: {type: tool, attributes: {kind: claw hammer}}
+    drill: {type: tool, aliases: [power drill], attributes: {kind: cordless drill, colour: yellow, owner: dr_kim}}
+    hammer: {type: tool, attributes: {kind: claw hammer, owner: sam}}
     lathe: {type: machine, attributes: {kind: metal lathe}}
     saw: {type: machine, aliases: [band saw]}
     bracket: {type: part, aliases: [steel bracket]}

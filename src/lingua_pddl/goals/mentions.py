@@ -26,6 +26,7 @@ from lingua_pddl.goals.lexicon import (
     QUANTIFIERS_ALL,
     RELATIVE_VERBS,
     RELATIVE_WORDS,
+    UNITS,
 )
 from lingua_pddl.goals.words import base_forms, is_plural, words_of
 from lingua_pddl.world import WorldObject
@@ -422,8 +423,10 @@ class _Finder:
                 continue
             break
         if run_end == i:
+            after = words[i + 1] if i + 1 < len(words) else ""
             if words[i].isdigit() and start == i and i > 0 and words[i - 1] in (
-                    "in", "at", "to", "into", "from", "of", "near", "by", "on"):
+                    "in", "at", "to", "into", "from", "near") and after not in UNITS and \
+                    after not in ("and", "or", "percent", "%"):
                 # "Mrs. Kim in 204": the one object whose name ends with that number.
                 named = sorted(n for n, e in index.entries.items()
                                if words_of(n)[-1:] == (words[i],))

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import re
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from lingua_pddl.domain import ArgValue, Capability, Domain, Param
@@ -27,6 +27,7 @@ from lingua_pddl.goals.lexicon import (
     PREPOSITIONS_SOURCE,
     QUALITY_NOUNS,
     SELF_WORDS,
+    SYNSETS,
 )
 from lingua_pddl.goals.mentions import SYNONYMS, Mention
 from lingua_pddl.goals.quantities import Quantity, clock_part, convert, param_unit
@@ -222,8 +223,12 @@ def _expected_class(cap: Capability, param: Param, template: Template, vocab: Vo
 
 
 def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domain: Domain,
-                    vocab: Vocabulary, resolve: Resolve) -> Reading | None:
+                    vocab: Vocabulary, resolve: Resolve,
+                    inherited: Mapping[str, ArgValue] | None = None) -> Reading | None:
     """Score one reading of the clause: `entry`'s capability with the arguments the words give.
+
+    `inherited` are values a clause without its own verb keeps from the previous one ("paint
+    the bracket red, then the frame").
 
     Returns None when the capability is not in the domain (a tag filter removed it).
     """
@@ -251,11 +256,11 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
             explained.add(at)
             literal_at[at] = literal
             reading.score += LITERAL
-    _fill_values(parse, cap, template, reading, text=False)
+    _fill_values(parse, cap, template, reading, text=False, inherited=inherited)
     _fill_objects(parse, cap, template, vocab, reading, resolve, entry.synonym)
     # A message is what is left after the verb and the objects: "tell Nurse Omar that Noah is
     # awake" pages Nurse Omar with "Noah is awake"; objects inside a message are its words.
-    _fill_values(parse, cap, template, reading, text=True)
+    _fill_values(parse, cap, template, reading, text=True, inherited=inherited)
     message = [p.name for p in cap.parameters if p.type == "text" and not p.choices
                and p.name in reading.values]
     if message:
@@ -331,7 +336,7 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
 
 
 def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Reading,
-                 text: bool) -> None:
+                 text: bool, inherited: Mapping[str, ArgValue] | None = None) -> None:
     """Fill value parameters: messages (`text`) after the objects, the others before."""
     words = parse.words
     explained = reading.explained
@@ -378,6 +383,9 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
                 reading.values[param.name] = words[at] in ("true", "yes")
                 explained.add(at)
                 continue
+        if inherited and param.name in inherited:
+            reading.values[param.name] = inherited[param.name]
+            continue
         if param.default is None and (param.choices is not None or param.type != "bool"):
             reading.problems.append(_missing_value(param))
     for value_name, value in list(reading.values.items()):
@@ -473,6 +481,8 @@ def _fill_number(parse: Parse, param: Param, reading: Reading, used: set[int]) -
 
 _MESSAGE_LEAD = re.compile(r"^(?:that|out loud|aloud|the words?|the message|the following|"
                            r"this|something like|as|saying|reading|with the text)\s+", re.I)
+_SAY_VERBS = frozenset(m for m in SYNSETS["say"] if " " not in m)
+_HEARERS = frozenset({"him", "her", "them", "me", "us", "you", "everyone", "everybody"})
 # Verbs whose object can be who hears the message.
 _TELLING = frozenset({"tell", "inform", "remind", "notify", "ask", "warn", "greet", "call",
                       "phone", "radio", "text", "message", "page", "alert"})
@@ -502,9 +512,19 @@ def _text_value(parse: Parse, template: Template, reading: Reading) -> str:
     colon = next((i for i in range(parse.start, parse.end) if words[i] == ":"), None)
     if colon is not None:
         after = colon + 1
-    # Literal words of the template between the verb and the message ("tell them {message}").
-    while after < parse.end and any(same_word(lit, words[after]) for lit in template.literals):
-        after += 1
+    # Literal words of the template between the verb and the message ("tell them {message}"),
+    # and a second verb of saying with its hearer ("call Sam and tell him the saw is free").
+    saying = False
+    lead = after
+    while after < parse.end:
+        w = words[after]
+        if any(same_word(lit, w) for lit in template.literals) or w in ("and", ",") or (
+                w in _SAY_VERBS) or (saying and w in _HEARERS):
+            saying = saying or w in _SAY_VERBS or any(same_word(lit, w) and lit in _SAY_VERBS
+                                                       for lit in template.literals)
+            after += 1
+            continue
+        break
     if after >= parse.end:
         return ""
     reading.text_start = after
@@ -516,7 +536,7 @@ def _text_value(parse: Parse, template: Template, reading: Reading) -> str:
     text = _TRAILING_RECIPIENT.sub("", text)
     text = text.strip(" \"'“”")
     if text:
-        reading.explained.update(range(after, parse.end))
+        reading.explained.update(range(lead, parse.end))
     return text
 
 
@@ -683,7 +703,9 @@ def _fill_from_relations(parse: Parse, cap: Capability, template: Template, voca
                 continue
             # The object already is there: that is where it is taken from, or, for a verb of
             # putting said outright ("put the book on the shelf"), where it stays.
-            if expected == "source" or (not synonym and template.verb[0] in PUT_VERBS):
+            slotted = any(slot == param.name for slot, _ in template.slots)
+            if expected == "source" or (not synonym and (template.verb[0] in PUT_VERBS
+                                                         or slotted)):
                 reading.objects[param.name] = objects
                 reading.mentions[param.name] = inner
                 reading.score += 0.5

@@ -344,7 +344,8 @@ class RulesInterpreter:
         if not readings and turn.previous is not None and parse.mentions:
             # "go to the bedroom and then the kitchen": the verb carries over.
             entry = VerbEntry((), turn.previous.template, turn.previous.template.weight, False)
-            reading = read_capability(parse, entry, (), self.domain, self.vocab, resolve)
+            reading = read_capability(parse, entry, (), self.domain, self.vocab, resolve,
+                                      inherited=turn.previous.values)
             if reading is not None:
                 readings.append(reading)
         if not readings:
