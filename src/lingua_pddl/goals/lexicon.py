@@ -30,8 +30,10 @@ SYNSETS: dict[str, tuple[str, ...]] = {
               "send"),
     "give": ("give", "hand", "hand over", "pass", "hand out", "offer", "serve", "present",
              "provide", "bring", "deliver", "return", "give back", "hand back"),
-    "open": ("open", "open up", "unlatch", "unseal", "prop open", "raise", "draw back"),
-    "close": ("close", "shut", "close up", "seal", "latch", "shut tight", "lower", "draw"),
+    "open": ("open", "open up", "unlatch", "unseal", "prop open", "raise", "draw back",
+             "pull up", "roll up", "draw up"),
+    "close": ("close", "shut", "close up", "seal", "latch", "shut tight", "lower", "draw",
+              "pull down", "roll down", "let down", "draw down"),
     "lock": ("lock", "lock up", "secure", "bolt", "padlock"),
     "unlock": ("unlock", "unbolt", "unsecure", "open up"),
     "start": ("start", "begin", "turn on", "switch on", "power on", "power up", "activate",
@@ -93,8 +95,10 @@ SYNSETS: dict[str, tuple[str, ...]] = {
     "land": ("land", "touch down", "set down", "come down", "descend"),
     "takeoff": ("takeoff", "take off", "launch", "lift off", "ascend", "go up", "fly up"),
     "press": ("press", "push", "hit", "tap", "click", "punch"),
-    "raise": ("raise", "lift", "elevate", "hoist", "increase", "turn up"),
-    "lower": ("lower", "drop", "decrease", "reduce", "turn down"),
+    "raise": ("raise", "lift", "elevate", "hoist", "increase", "turn up", "pull up",
+              "roll up"),
+    "lower": ("lower", "drop", "decrease", "reduce", "turn down", "pull down", "roll down",
+              "let down"),
     "call": ("call", "page", "summon", "notify", "alert", "ring", "phone", "contact",
              "buzz"),
     "answer": ("answer", "respond", "attend", "attend to", "see to", "deal with", "handle",
@@ -250,6 +254,11 @@ FUNCTION_WORDS = frozenset({
     "ie", "etc", "instead", "together", "separately", "alone", "yourself", "mine", "yours",
     "currently", "presently", "later", "today", "tonight", "tomorrow", "someone", "anyone",
     "everyone", "everybody", "somebody", "anybody", "nobody",
+    # titles before a name ("Mr. Garcia" for an object called garcia)
+    "mr", "mrs", "ms", "miss", "mx", "dr", "prof", "sir", "madam", "mister", "missus",
+    # words around a number that do not change it
+    "max", "maximum", "min", "minimum", "approximately", "roughly", "about", "around",
+    "exactly", "precisely", "least", "most", "limit", "total",
 })
 
 PREPOSITIONS_GOAL = frozenset({"to", "into", "onto", "on", "in", "at", "towards", "toward",
@@ -259,7 +268,7 @@ PREPOSITIONS_SOURCE = frozenset({"from", "off", "out"})
 PREPOSITIONS_RELATION = frozenset({"on", "in", "at", "inside", "by", "near", "beside", "under",
                                    "behind", "next", "of", "from", "within", "above", "below",
                                    "with", "off", "underneath", "there", "here", "outside",
-                                   "between", "opposite", "across"})
+                                   "between", "opposite", "across", "for"})
 # Words after a noun that relate it to another object: "the case containing the vase", "the
 # case that holds the coin" (relative verbs are skipped).
 RELATIVE_WORDS = frozenset({"containing", "holding", "showing", "displaying", "carrying",
@@ -280,7 +289,7 @@ SELF_WORDS = frozenset({"me", "myself", "us"})
 STOP_WORDS = frozenset({"stop", "halt", "cancel", "abort", "freeze", "quit"})
 
 NUMBER_WORDS: dict[str, float] = {
-    "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+    "zero": 0, "once": 1, "twice": 2, "thrice": 3, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
     "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
     "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
     "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60,

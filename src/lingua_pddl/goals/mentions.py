@@ -397,8 +397,9 @@ class _Finder:
                 every = True
                 both = both or words[i] == "both"
             if words[i] in _POSSESSIVES:
-                possessor = self.last or self.refs.get("their" if words[i] == "their"
-                                                       else "its", ())
+                # "her room": whose, if someone owned something already; else what was named
+                possessor = self.last or self.refs.get(words[i], ()) or self.refs.get(
+                    "their" if words[i] == "their" else "its", ())
             i += 1
         if i >= len(words) or i in self.taken:
             return None
@@ -426,7 +427,7 @@ class _Finder:
             after = words[i + 1] if i + 1 < len(words) else ""
             if words[i].isdigit() and start == i and i > 0 and words[i - 1] in (
                     "in", "at", "to", "into", "from", "near") and after not in UNITS and \
-                    after not in ("and", "or", "percent", "%"):
+                    after not in ("and", "or", "percent", "%", "am", "pm", "o"):
                 # "Mrs. Kim in 204": the one object whose name ends with that number.
                 named = sorted(n for n, e in index.entries.items()
                                if words_of(n)[-1:] == (words[i],))
@@ -434,6 +435,8 @@ class _Finder:
                     return Mention(i, i + 1, words[i], (named[0],), words=(words[i],))
             return None
         phrase = tuple(words[i:run_end])
+        if all(w.isdigit() for w in phrase) and not index.exact(phrase):
+            return None  # "print 12 copies": a number, not the object with 12 in its name
         if not any(index.objects_of_word(w) or w.isdigit() or base_forms(w) & self.nouns
                    for w in phrase) and not (every or (is_plural(phrase[-1]) and start < i)):
             # State words alone name objects only as "all the call lights", "the open ones";
@@ -547,12 +550,22 @@ class _Finder:
                 self.relations.related((c,), g) for g in groups))
         else:
             narrowed = self.relations.related(mention.candidates, inner.candidates)
+            if not narrowed or set(narrowed) == set(mention.candidates):
+                # "the parcel for Tom", "the letter from Dr. Patel": an attribute names him.
+                named = tuple(c for c in mention.candidates if self.index.values.get(c, set())
+                              & {o.lower() for o in inner.candidates})
+                narrowed = named or narrowed
         if narrowed:
             out = _narrow(mention, narrowed, (mention.end, inner.end), inner)
             if set(narrowed) <= set(inner.candidates):
                 # "the tags of both mugs": the part names the objects themselves.
                 out = dataclasses.replace(out, every=out.every or inner.every or bool(
                     inner.members), both=out.both or inner.both)
+            # "the parcel for Tom in the mail room": a second relation may follow.
+            further = self.post_modifiers(out)
+            if further.end > out.end and set(further.candidates) <= set(out.candidates):
+                return dataclasses.replace(further, relation=out.relation, unnarrowed=(
+                    out.unnarrowed or further.unnarrowed))
             return out
         return mention
 

@@ -152,6 +152,8 @@ def find_quantities(words: list[str], skip: frozenset[int] = frozenset()) -> lis
         if unit is None and value == 0.5 and words[i] in ("a", "an", "half") and j == i + used:
             i += used  # "half" alone is not a number
             continue
+        if unit and words[j:j + 3] == ["and", "a", "half"]:
+            value, j = value + 0.5, j + 3  # "an hour and a half"
         dimension, factor = UNITS[unit] if unit else (None, 1.0)
         if unit and j + 1 < len(words) and words[j] == "per" and words[j + 1] in UNITS:
             per_dimension, per_factor = UNITS[words[j + 1]]
@@ -200,12 +202,14 @@ def clock_part(quantity: Quantity, param: Param) -> int | None:
     """The hour or the minute of a time of day, for a parameter that asks for one of them."""
     if quantity.dimension != "clock":
         return None
-    words = set(words_of(param.name)) or set()
-    described = set(words_of(param.description))
-    if words & {"minute", "minutes", "min"} or (not words & {"hour", "hours"} and described
-                                                & {"minute", "minutes"}):
+    words = set(words_of(param.name))
+    described = " ".join(words_of(param.description))
+    # A minute of the hour ("minute", "minutes past the hour"), not a duration in minutes.
+    if words & {"minute", "min"} or "past the hour" in described or "of the hour" in described:
         return int(quantity.value) % 60
-    if (words | described) & {"hour", "hours", "time", "clock"}:
+    if words & {"hour", "hours", "time", "clock"} or any(
+            w in described for w in ("hour of the day", "start hour", "24 hour", "o clock",
+                                     "time of day", "hour")):
         return int(quantity.value) // 60
     return None
 
@@ -240,6 +244,9 @@ def convert(quantity: Quantity, param: Param) -> float | None:
     if quantity.dimension == "clock":
         part = clock_part(quantity, param)
         return None if part is None else float(part)
+    if quantity.dimension == "time" and clock_part(Quantity(0, 0, 0, "clock", "clock"),
+                                                   param) is not None:
+        return None  # "for an hour and a half" is no hour of the day
     dimension, factor = param_unit(param)
     if quantity.dimension is None:
         return quantity.value

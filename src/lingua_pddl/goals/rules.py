@@ -50,6 +50,10 @@ from lingua_pddl.world import World, WorldObject
 
 _USER_NAMES = ("user", "me", "person", "operator", "you")
 _MAX_ASKED = 8  # a question lists at most this many candidates
+# Verbs after a subject that make a clause a statement, not a request.
+_TELLING_VERBS = frozenset({"is", "are", "was", "were", "has", "have", "had", "keeps", "keep",
+                            "seems", "looks", "would", "will", "can", "could", "wants",
+                            "needs", "just", "still", "already", "left"})
 # Vocabularies by domain: built once per domain object (domains are immutable).
 _VOCABULARIES: dict[int, tuple[Domain, Vocabulary]] = {}
 
@@ -92,6 +96,7 @@ class _Turn:
     place: str | None = None  # the last place named ("there")
     nearby: tuple[str, ...] = ()  # owners named in this clause ("Ms. Ito's scarf ... to her")
     named_place: str | None = None  # a place an earlier clause of this instruction named
+    owners: list[str] = field(default_factory=list)  # possessors named ("Mrs. Ward's frame")
     stages: list[_Stage] = field(default_factory=list)
     bindings: dict[str, str] = field(default_factory=dict)
     values: dict[str, dict[str, ArgValue]] = field(default_factory=dict)
@@ -172,13 +177,39 @@ class RulesInterpreter:
                 first = _snapshot(turn)
                 _restore(turn, before)
                 words = merged.words
-                start, end = strip_edges(words, 0, len(words))
-                self._clause(merged, start, end, turn)
+                m_start, m_end = strip_edges(words, 0, len(words))
+                self._clause(merged, m_start, m_end, turn)
                 if _failed(before, turn):
                     _restore(turn, first)
                 else:
                     k += 1
+                    continue
+            if k < len(clauses) and _failed(before, turn) and self._is_statement(
+                    clause, start, end, turn):
+                # "The projector in room 2 is still running, switch it off": what the user
+                # tells says what "it" is; it asks for nothing itself.
+                _restore(turn, before)
+                parse = self._parse(clause, start, end, turn)
+                for mention in parse.mentions:
+                    if len(mention.candidates) == 1:
+                        self._remember(mention.candidates[0], turn)
+                turn.explanation.append(f"{clause.source(start, end)!r}: a statement (context "
+                                        "for what follows, no goal)")
         return self._result(turn)
+
+    def _is_statement(self, clause: Clause, start: int, end: int, turn: _Turn) -> bool:
+        """True for a clause that tells something ("Gate 12 has finished boarding"): it opens
+        with a noun phrase, then a verb that is no imperative."""
+        words = clause.words
+        if self.vocab.is_verb(words[start]) and not self.index.exact(words[start:start + 1]):
+            return False
+        parse = self._parse(clause, start, end, turn)
+        first = next((m for m in parse.mentions if not m.pronoun), None)
+        if first is None or first.start != start or first.end >= end:
+            return False
+        nxt = words[first.end]
+        return nxt in _TELLING_VERBS or nxt.endswith(("s", "ed", "ing")) and nxt not in (
+            "is", "as", "its", "this", "us")
 
     def _joined(self, words: list[str], i: int) -> bool:
         """True when the "and" at words[i] is inside an object's name ("lost and found")."""
@@ -266,6 +297,8 @@ class RulesInterpreter:
                 refs[key] = (value,)
         if turn.recent:
             refs["its"] = (turn.recent[-1],)
+        if turn.owners:
+            refs["her"] = refs["his"] = (turn.owners[-1],)
         if turn.recent_set:
             refs["their"] = turn.recent_set
         quotes = frozenset(i for i, t in enumerate(clause.tokens) if t.kind == "quote")
@@ -286,7 +319,8 @@ class RulesInterpreter:
                                                  taken=quotes, refs=refs, properties=properties,
                                                  nouns=nouns)] + mentions
         turn.nearby = tuple(o for m in mentions for o in m.possessor)
-        in_names = frozenset(i for m in mentions if not m.pronoun for i in range(m.start, m.end))
+        in_names = frozenset(i for m in mentions if not m.pronoun and not all(
+            w.isdigit() for w in m.words) for i in range(m.start, m.end))
         quantities = find_quantities(words, skip=in_names | quotes)
         return Parse(clause=clause, words=list(words), start=start, end=end,
                      mentions=tuple(mentions), quantities=tuple(quantities))
@@ -729,6 +763,15 @@ class RulesInterpreter:
                     turn.facts.add(lit.atom)
                 else:
                     turn.facts.discard(lit.atom)
+        # Everyone named on the way is someone "him" or "her" can mean next ("the parcel for
+        # Tom ... deliver it to him"), before the objects the capability took.
+        for mention in parse.mentions:
+            for inner in (mention.relation, *mention.members):
+                if inner is not None and len(inner.candidates) == 1:
+                    self._remember(inner.candidates[0], turn)
+            for owner in mention.possessor:
+                self._remember(owner, turn)
+                turn.owners.append(owner)
         for name, mention in reading.mentions.items():
             objects = reading.objects[name]
             if mention.pronoun in ("", "it", "them"):
@@ -765,6 +808,12 @@ class RulesInterpreter:
             turn.place = turn.place or moved
             turn.named_place = moved
         turn.previous = reading
+
+    @staticmethod
+    def _remember(name: str, turn: _Turn) -> None:
+        if name in turn.recent:
+            turn.recent.remove(name)
+        turn.recent.append(name)
 
     def _is_thing(self, cap: Capability, param: str) -> bool:
         """True for a parameter naming a thing handled, not a place or a person."""
@@ -812,11 +861,17 @@ def _snapshot(turn: _Turn) -> dict[str, object]:
             "values": {k: dict(v) for k, v in turn.values.items()},
             "ambiguous": list(turn.ambiguous), "unknown": list(turn.unknown),
             "problems": list(turn.problems), "explanation": list(turn.explanation),
-            "previous": turn.previous, "nearby": turn.nearby, "named_place": turn.named_place}
+            "previous": turn.previous, "nearby": turn.nearby, "named_place": turn.named_place,
+            "owners": list(turn.owners)}
 
 
 def _restore(turn: _Turn, state: dict[str, object]) -> None:
+    """Put back what `_snapshot` copied (copying again: the snapshot stays as it was)."""
     for key, value in state.items():
+        if isinstance(value, (list, set)):
+            value = type(value)(value)
+        elif isinstance(value, dict):
+            value = {k: dict(v) if isinstance(v, dict) else v for k, v in value.items()}
         setattr(turn, key, value)
 
 

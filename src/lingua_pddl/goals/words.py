@@ -67,7 +67,7 @@ def normalise(text: str) -> tuple[str, list[str]]:
 
     text = _QUOTE.sub(keep, text)
     text = text.replace("’", "'").replace("‘", "'").replace("–", "-").replace("—", " - ")
-    text = re.sub(r"\b([ap])\.\s?m\.(?=\s|$|,|\?|!)", r"\1m", text, flags=re.I)
+    text = re.sub(r"\b([ap])\.\s?m\.(?=\s|$|[,?!:;\"'\x00])", r"\1m", text, flags=re.I)
     text = re.sub(r"[µμ]\s?([lL])\b", r"ul", text).replace("°", " ")
     text = _INITIALISM.sub(lambda m: "".join(g for g in m.groups() if g), text)
     text = _ABBREVIATION.sub(r"\1", text)
