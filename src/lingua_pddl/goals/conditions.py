@@ -159,6 +159,13 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
             objects = resolve(condition.subject, pred.args[0])
             if not objects:
                 continue
+            if condition.relations:
+                # "the blinds are down in the huddle room": the room named after them
+                place = set(condition.relations[0].candidates)
+                if place & set(objects):
+                    objects = tuple(o for o in objects if o in place)
+                    explained |= set(range(condition.relations[0].start,
+                                           condition.relations[0].end))
             literals += [Literal(Atom(pred.name, (o,)), positive=not negate) for o in objects]
         elif len(pred.args) == 1 and condition.subject is None and condition.relations:
             # "you are holding the book", "you are at the door"

@@ -542,8 +542,12 @@ class _Finder:
         if attribute_only:
             narrowed = tuple(c for c in mention.candidates if c in described)
             if narrowed:
-                return _narrow(mention, narrowed, (mention.end, inner.end), None)
-        inner = self.coordination(self.post_modifiers(inner))
+                out = _narrow(mention, narrowed, (mention.end, inner.end), None)
+                further = self.post_modifiers(out)  # "... in the mail room"
+                if further.end > out.end and set(further.candidates) <= set(out.candidates):
+                    return further
+                return out
+        inner = self.coordination(self.post_modifiers(self.possessed(inner)))
         groups = [m.candidates for m in (inner.members or (inner,))]
         if prep == "between":
             narrowed = tuple(c for c in mention.candidates if all(

@@ -88,6 +88,7 @@ class Reading:
     verb: tuple[int, ...] = ()  # positions of the verb's words
     text_start: int = 1 << 30  # where a message starts (its words are not checked)
     literal_at: dict[int, str] = field(default_factory=dict)  # position -> literal it matched
+    text_from_rest: bool = False  # the message is what was left, not a quote or after ":"
 
     @property
     def valid(self) -> bool:
@@ -375,6 +376,11 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
             if text:
                 reading.values[param.name] = text
                 reading.score += FILLED
+                said = reading.verb and parse.words[reading.verb[0]] in _SAY_VERBS | _TELLING
+                if reading.text_from_rest and not said and template.source != "phrase":
+                    # The rest of a clause is a message only after a verb of saying or a
+                    # phrase's {slot}: "get Dr. Patel a latte" is no reminder "a latte".
+                    reading.score -= 2.5
                 continue
         elif param.type == "bool":
             at = next((i for i in range(parse.start, parse.end) if words[i] in (
@@ -419,13 +425,25 @@ def _missing_value(param: Param) -> str:
 
 def _fill_number(parse: Parse, param: Param, reading: Reading, used: set[int]) -> bool:
     name_words = f"{param.name} {param.description}".lower()
+    own = {f for w in words_of(name_words) for f in base_forms(w)} - {
+        "number", "of", "the", "a", "in", "how", "many"}
+    words = parse.words
+    # "no sugar", "without sugar": none of what the parameter counts.
+    for i in range(parse.start, parse.end - 1):
+        if words[i] in ("no", "without", "zero") and i not in reading.explained and \
+                base_forms(words[i + 1]) & own:
+            reading.values[param.name] = 0
+            reading.explained.update((i, i + 1))
+            reading.score += FILLED
+            return True
     for q in parse.quantities:
         if q.dimension == "clock" and q.start in used and clock_part(q, param) is not None:
             pass  # one time of day gives both the hour and the minute
         elif q.start in used or q.start in reading.explained:
             continue
-        if parse.words[q.start] == "one" and q.unit is None:
-            continue  # "the red one"
+        counted = q.end < len(words) and bool(base_forms(words[q.end]) & own)
+        if parse.words[q.start] == "one" and q.unit is None and not counted:
+            continue  # "the red one" (but "one sugar")
         value: float | None
         if "speed" in name_words and param.max is not None and param.max <= 1 and \
                 q.dimension == "percent":
@@ -436,16 +454,15 @@ def _fill_number(parse: Parse, param: Param, reading: Reading, used: set[int]) -
             continue
         used.add(q.start)
         reading.explained.update(range(q.start, q.end))
-        if q.end < len(parse.words) and parse.words[q.end] in ("speed", "off", "price"):
-            reading.explained.add(q.end)
+        if q.end < len(parse.words) and (parse.words[q.end] in ("speed", "off", "price")
+                                         or counted):
+            reading.explained.add(q.end)  # "two sugars", "12 copies"
         reading.values[param.name] = int(value) if param.type == "int" and float(
             value).is_integer() else value
         reading.score += FILLED
         return True
     # "full speed", "maximum brightness", "lowest power": the ends of the range. The noun
     # must be the parameter's own word (its name or description) or the only numbers asked.
-    own = {f for w in words_of(name_words) for f in base_forms(w)}
-    words = parse.words
     for i in range(parse.start, parse.end - 1):
         if i in reading.explained:
             continue
@@ -516,8 +533,13 @@ def _text_value(parse: Parse, template: Template, reading: Reading) -> str:
     # and a second verb of saying with its hearer ("call Sam and tell him the saw is free").
     saying = False
     lead = after
+    unused = {i for m in reading.unused for i in range(m.start, m.end)}
+    read = reading.explained - unused  # what the verb, literals, values and objects took
     while after < parse.end:
         w = words[after]
+        if after in read or (w in ("at", "on", "by", "for") and after + 1 in read):
+            after += 1  # a time or value already read: "remind Mr. Hughes at 3 pm to ..."
+            continue
         if any(same_word(lit, w) for lit in template.literals) or w in ("and", ",") or (
                 w in _SAY_VERBS) or (saying and w in _HEARERS):
             saying = saying or w in _SAY_VERBS or any(same_word(lit, w) and lit in _SAY_VERBS
@@ -527,11 +549,14 @@ def _text_value(parse: Parse, template: Template, reading: Reading) -> str:
         break
     if after >= parse.end:
         return ""
+    reading.text_from_rest = colon is None
     reading.text_start = after
     text = parse.clause.source(after, parse.end).strip()
     verb_word = words[reading.verb[0]] if reading.verb else ""
-    if verb_word in ("tell", "greet", "inform", "notify", "remind", "ask"):
+    if verb_word in ("tell", "greet", "inform", "notify", "remind", "ask", "warn"):
         text = _RECIPIENT.sub("", text)
+        # "remind Tom to call the plumber": the message is what to do.
+        text = re.sub(r"^to\s+(?=\w)", "", text, flags=re.I)
     text = _MESSAGE_LEAD.sub("", text)
     text = _TRAILING_RECIPIENT.sub("", text)
     text = text.strip(" \"'“”")

@@ -346,7 +346,7 @@ def build_vocabulary(domain: Domain) -> Vocabulary:
     for pred in domain.predicates:
         words = set()
         for w in (*words_of(pred.name), *words_of(pred.description)):
-            if w not in FUNCTION_WORDS or w in ("on", "off", "in", "at", "open", "full"):
+            if w not in FUNCTION_WORDS or w in PARTICLES or w in ("at", "open", "full"):
                 words |= base_forms(w)
         vocab.predicate_words[pred.name] = frozenset(words)
         if len(pred.args) == 1 and pred.name not in (vocab.robot_at, *vocab.holding):
