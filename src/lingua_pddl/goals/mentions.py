@@ -39,6 +39,9 @@ _MAX_WORDS = 6
 _DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your",
                           "our", "its", "their", "his", "her", "some", "any", "of"})
 _POSSESSIVES = frozenset({"its", "their", "his", "her"})
+# Titles a name may carry in speech but not in the domain ("Mr. Garcia" for garcia).
+_TITLES = frozenset({"mr", "mrs", "ms", "miss", "mx", "dr", "prof", "sir", "madam", "mister",
+                     "doctor", "nurse", "captain", "officer"})
 # Words that may sit inside a name or alias ("guide to rome", "bench of roses").
 _INNER = frozenset({"to", "of", "and", "the", "de", "on", "in", "'s"})
 
@@ -332,8 +335,9 @@ class _Finder:
                                                                          self.properties):
                     pass  # "that cup", "her suitcase": a determiner
                 else:
-                    out.append(Mention(i, i + 1, w, prep=prep, words=(w,),
-                                       pronoun="them" if w in PRONOUNS_MANY else "it"))
+                    kind = "them" if w in PRONOUNS_MANY else "person" if w in (
+                        "him", "her") else "it"
+                    out.append(Mention(i, i + 1, w, prep=prep, words=(w,), pronoun=kind))
                     i += 1
                     prep = ""
                     continue
@@ -392,7 +396,9 @@ class _Finder:
             # An object named like a determiner: block "a" of "put a on b".
             return Mention(i, i + 1, words[i], best(index.phrases[(words[i],)]),
                            words=(words[i],))
-        while i < len(words) and (words[i] in _DETERMINERS or words[i] in QUANTIFIERS_ALL):
+        while i < len(words) and (words[i] in _DETERMINERS or words[i] in QUANTIFIERS_ALL or (
+                words[i] in _TITLES and i + 1 < len(words) and not index.exact(
+                    words[i:i + 2]) and index.is_descriptor(words[i + 1]))):
             if words[i] in QUANTIFIERS_ALL:
                 every = True
                 both = both or words[i] == "both"
@@ -542,7 +548,7 @@ class _Finder:
         if attribute_only:
             narrowed = tuple(c for c in mention.candidates if c in described)
             if narrowed:
-                out = _narrow(mention, narrowed, (mention.end, inner.end), None)
+                out = _narrow(mention, narrowed, (mention.end, inner.end), inner)
                 further = self.post_modifiers(out)  # "... in the mail room"
                 if further.end > out.end and set(further.candidates) <= set(out.candidates):
                     return further

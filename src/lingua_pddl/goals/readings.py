@@ -588,7 +588,7 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
     for k, mention in enumerate(mentions):
         j = choice[k]
         robot = [i for i, p in enumerate(params) if not p.planning_only]
-        if j is None and mention.pronoun in ("it", "them") and robot and all(
+        if j is None and mention.pronoun in ("it", "them", "person") and robot and all(
                 i in choice for i in robot):
             # "phone Mr. Okafor and tell him": "him" is who already fills the parameter.
             reading.explained.update(range(mention.start, mention.end))

@@ -263,7 +263,7 @@ class RulesInterpreter:
         parse = self._parse(clause, start, end, turn)
         if any(m.candidates and not m.pronoun for m in parse.mentions):
             return True
-        return bool(turn.stages) and any(m.pronoun in ("it", "them") for m in parse.mentions)
+        return bool(turn.stages) and any(m.pronoun in ("it", "them", "person") for m in parse.mentions)
 
     @staticmethod
     def _is_stop(words: list[str], start: int, end: int) -> bool:
@@ -507,10 +507,11 @@ class RulesInterpreter:
 
     def _resolve(self, mention: Mention, type_name: str, turn: _Turn) -> tuple[str, ...]:
         """The objects of `type_name` a mention can mean (pronouns from context)."""
-        if mention.pronoun == "it":
+        if mention.pronoun in ("it", "person"):
             held = self._held(turn)
             for name in [*turn.nearby, *reversed(turn.recent), *held]:
-                if self.is_type(name, type_name):
+                if self.is_type(name, type_name) and not (
+                        mention.pronoun == "person" and self._is_thing_or_place(name)):
                     return (name,)
             return ()
         if mention.pronoun == "them":
@@ -553,6 +554,20 @@ class RulesInterpreter:
             if len(related) == 1:
                 return (related.pop(),)
         return objects
+
+    def _is_thing_or_place(self, name: str) -> bool:
+        """True for an object "him" or "her" cannot mean: a place the robot goes to, or a
+        thing it takes."""
+        if self.place_type is not None and self.is_type(name, self.place_type):
+            return True
+        return any(roles.take is not None and self._param_type(cap, roles.take) is not None
+                   and self.is_type(name, self._param_type(cap, roles.take) or "")
+                   for cap, roles in self.vocab.roles.items())
+
+    def _param_type(self, capability: str, param: str) -> str | None:
+        cap = self.domain.capability(capability)
+        p = cap.param(param) if cap is not None else None
+        return p.type if p is not None else None
 
     def _narrow(self, objects: tuple[str, ...], turn: _Turn) -> tuple[str, ...]:
         """One of several candidates when context says which: held, then last mentioned."""
@@ -774,7 +789,7 @@ class RulesInterpreter:
                 turn.owners.append(owner)
         for name, mention in reading.mentions.items():
             objects = reading.objects[name]
-            if mention.pronoun in ("", "it", "them"):
+            if mention.pronoun in ("", "it", "them", "person"):
                 if len(objects) > 1:
                     turn.recent_set = objects
                 for obj in objects:
