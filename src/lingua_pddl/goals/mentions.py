@@ -551,7 +551,8 @@ class _Finder:
                 out = _narrow(mention, narrowed, (mention.end, inner.end), inner)
                 further = self.post_modifiers(out)  # "... in the mail room"
                 if further.end > out.end and set(further.candidates) <= set(out.candidates):
-                    return further
+                    return dataclasses.replace(further, relation=inner,
+                                               unnarrowed=out.unnarrowed)
                 return out
         inner = self.coordination(self.post_modifiers(self.possessed(inner)))
         groups = [m.candidates for m in (inner.members or (inner,))]

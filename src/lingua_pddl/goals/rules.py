@@ -121,6 +121,7 @@ class RulesInterpreter:
         ancestors = {t: domain.ancestors(t) for t in set(self.types.values())}
         self.index = ObjectIndex(objects, ancestors)
         self.user = self._user(objects)
+        self.attributes = {o.name: dict(o.attributes) for o in objects}
         self._and_names = [p for p in self.index.phrases if "and" in p and p[0] != "and"]
         # The type of the places the robot stands at (None when the domain does not say).
         at = domain.predicate(self.vocab.robot_at) if self.vocab.robot_at else None
@@ -646,6 +647,7 @@ class RulesInterpreter:
         self._infer(cap, binding, turn)
         known = set(binding)
         self._infer(cap, binding, turn, robot=True)
+        self._from_attributes(cap, binding)
         # Parameters sent to the robot that the state or an earlier clause decides count as
         # named: "feed Rosie" (the feed in the hopper), "take the sign off the door" (of the
         # room the robot went to).
@@ -738,6 +740,22 @@ class RulesInterpreter:
                     if len(found) == 1:
                         binding[p.name] = found.pop()
                         break
+
+    def _from_attributes(self, cap: Capability, binding: dict[str, str]) -> None:
+        """A parameter that an object's attribute names: "deliver the letter" goes to the
+        letter's recipient (`recipient: lena`), "serve the order" to its guest."""
+        for p in cap.parameters:
+            if p.name in binding or p.is_value:
+                continue
+            for value in list(binding.values()):
+                named = self.attributes.get(value, {})
+                for key in (p.name, p.type):
+                    target = named.get(key, "").lower().replace(" ", "_")
+                    if target and self.is_type(target, p.type):
+                        binding[p.name] = target
+                        break
+                if p.name in binding:
+                    break
 
     def _here(self, cap: Capability, binding: dict[str, str], turn: _Turn) -> dict[str, str]:
         """A place parameter the words leave open, where an earlier clause took the robot:
