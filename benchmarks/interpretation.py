@@ -1,5 +1,6 @@
-"""Score the installed `lingua-plan` on the dev instructions and dialogues, and time the rules
-interpreter.
+"""Score the installed `lingua-plan` on the dev instructions and dialogues and on the new-domain
+set (two robots a new user wrote; judged by its own standard-library judge), and time the rules
+interpreter per instruction on all four domains.
 
 Each printed plan is judged by simulation: it must be valid, reach every expected goal stage in
 order (a fact of a later stage counts only when it became true after the earlier stage, or held
@@ -13,7 +14,9 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
+import statistics
 import subprocess
 import sys
 import time
@@ -130,19 +133,45 @@ def judge_dialogue(case: dict) -> tuple[bool, str]:
     return judge_plan(domain, objs[-1], case["stages"], None, world)
 
 
-def interpreter_ms(cases: list[dict]) -> float:
-    total, n = 0.0, 0
-    for name in ("humanoid", "household"):
-        bundle = load_domain(name)
+def interpreter_ms(cases: list[dict], data: Path) -> dict[str, float]:
+    """Median milliseconds per instruction of the rules interpreter, per domain (after one
+    warm-up pass; each instruction read 5 times)."""
+    texts = {name: [c["text"] for c in cases if c["domain"] == name]
+             for name in ("humanoid", "household")}
+    sources: dict[str, str | Path] = {"humanoid": "humanoid", "household": "household"}
+    for name in ("greenhouse", "store"):
+        path = data / "newdomains" / f"{name}_cases.jsonl"
+        texts[name] = [json.loads(line)["text"] for line in path.read_text().splitlines()
+                       if line.strip()]
+        sources[name] = data / "newdomains" / f"{name}.yaml"
+    out = {}
+    for name, lines in texts.items():
+        bundle = load_domain(sources[name])
         interpreter = RulesInterpreter(bundle.domain, bundle.world)
-        for case in cases:
-            if case["domain"] != name:
-                continue
-            start = time.perf_counter()
-            interpreter.interpret(case["text"], DialogueContext(world=bundle.world))
-            total += time.perf_counter() - start
-            n += 1
-    return 1000 * total / max(n, 1)
+        for text in lines:
+            interpreter.interpret(text, DialogueContext(world=bundle.world))
+        times = []
+        for _ in range(5):
+            for text in lines:
+                start = time.perf_counter()
+                interpreter.interpret(text, DialogueContext(world=bundle.world))
+                times.append(1000 * (time.perf_counter() - start))
+        out[name] = statistics.median(times)
+    return out
+
+
+def new_domain_accuracy(data: Path) -> tuple[float, list[str]]:
+    """The new-domain set's own judge, run the way its README says, with the backend options
+    of this run; (accuracy, the per-domain lines and the failures)."""
+    judge = data / "newdomains" / "judge_dev.py"
+    env = dict(os.environ, LINGUA_PLAN=" ".join(["lingua-plan", "plan", *BACKEND_ARGS]))
+    proc = subprocess.run([sys.executable, str(judge), "--jobs", "2"], capture_output=True,
+                          text=True, timeout=3600, env=env)
+    lines = proc.stdout.splitlines()
+    accuracy = next((float(line.split()[-1]) for line in reversed(lines)
+                     if line.startswith("accuracy:")), 0.0)
+    kept = [line for line in lines if line.startswith(("FAIL", "greenhouse:", "store:"))]
+    return accuracy, kept
 
 
 def prompt_tokens() -> str:
@@ -210,20 +239,28 @@ def main() -> int:
             misses.append(f"{case['id']} {case['turns']!r}: {why}")
     for miss in misses:
         print("miss:", miss)
+    accuracy, judged = new_domain_accuracy(data)
+    timing = interpreter_ms(cases, data) if args.backend == "rules" else {}
     summary = (f"instructions {ok}/{len(cases)} = {ok / len(cases):.0%}; dialogues "
-               f"{dok}/{len(dialogues)}; rules interpreter {interpreter_ms(cases):.2f} ms per "
-               "instruction")
+               f"{dok}/{len(dialogues)}; new domains {accuracy:.4f}")
+    speed = ("rules interpreter, median ms per instruction: " + ", ".join(
+        f"{name} {ms:.2f}" for name, ms in timing.items())) if timing else ""
     tokens = prompt_tokens()
-    print(summary)
-    print(tokens)
+    for line in (summary, speed, tokens, *judged):
+        if line:
+            print(line)
     from common import RESULTS, machine
 
     RESULTS.mkdir(parents=True, exist_ok=True)
     (RESULTS / "interpretation.md").write_text(
         f"# Interpretation ({args.backend} backend{', ' + args.model if args.model else ''})"
-        "\n\n" + f"Machine: {machine()}.\n\n- {summary}\n- "
-        + tokens + "\n" + "".join(f"- miss: {m}\n" for m in misses))
-    return 0 if ok / len(cases) >= 0.95 and dok == len(dialogues) else 1
+        "\n\n" + f"Machine: {machine()}.\n\n- {summary}\n"
+        + (f"- {speed}\n" if speed else "") + f"- {tokens}\n"
+        + "".join(f"- miss: {m}\n" for m in misses)
+        + "".join(f"- new domains: {line}\n" for line in judged))
+    fast = all(ms <= 5.0 for ms in timing.values())
+    return 0 if ok / len(cases) >= 0.95 and dok == len(dialogues) and accuracy >= 0.9 \
+        and fast else 1
 
 
 if __name__ == "__main__":
