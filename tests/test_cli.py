@@ -554,3 +554,12 @@ world:
     code, out, _ = run(capsys, "check", "--domain", str(domain), "--json")
     kinds = {(f["kind"], f["severity"]) for f in json.loads(out)["findings"]}
     assert ("unreachable-capability", "warning") in kinds
+
+
+def test_readme_explain_example_is_what_the_cli_prints(capsys):
+    readme = (ROOT / "README.md").read_text()
+    shown = re.findall(r'\$ lingua-plan plan "bring the cup to the shelf" --domain humanoid '
+                       r"--explain\n(.*?)\.\.\.\n", readme, re.S)[0]
+    code, out, _ = run(capsys, "plan", "bring the cup to the shelf", "--domain", "humanoid",
+                       "--explain")
+    assert code == 0 and out.startswith(shown)
