@@ -752,7 +752,8 @@ def _model_fields(kind: str) -> list[str]:
              "type": TypeDef, "constant": Constant, "domain": Domain}.get(kind)
     if model is None:
         return []
-    return [*model.model_fields, *_FILE_KEYS.get(kind, ())]
+    fields: dict[str, Any] = model.model_fields  # type: ignore[attr-defined]
+    return [*fields, *_FILE_KEYS.get(kind, ())]
 
 
 def describe_error(error: dict[str, Any], data: Any) -> str:

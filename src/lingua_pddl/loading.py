@@ -52,15 +52,17 @@ _YAML_LOADER: Any = None
 
 
 def _yaml_loader() -> Any:
-    """A YAML SafeLoader with YAML 1.2 core booleans: only true and false are booleans, so
-    predicates and values named on, off, yes, no stay names."""
+    """A YAML SafeLoader with YAML 1.2 core booleans.
+
+    Only true and false are booleans, so predicates and values named on, off, yes, no stay names.
+    """
     global _YAML_LOADER
     if _YAML_LOADER is None:
         import re
 
         import yaml
 
-        class Loader(yaml.SafeLoader):
+        class Loader(yaml.SafeLoader):  # type: ignore[misc]
             pass
 
         resolvers = {key: [(tag, regexp) for tag, regexp in value
@@ -86,7 +88,7 @@ def _read_mapping(path: Path) -> dict[str, Any]:
         else:
             import yaml
 
-            data = yaml.load(text, Loader=_yaml_loader())  # noqa: S506 (a SafeLoader)
+            data = yaml.load(text, Loader=_yaml_loader())
     except json.JSONDecodeError as e:
         raise CapabilityError(f"line {e.lineno}: invalid JSON: {e.msg}", source=str(path),
                               fix="fix the JSON syntax") from None

@@ -47,23 +47,23 @@ def test_noun_phrases(workshop, text, candidates, every):
 
 def test_lists_and_coordination_keep_their_order(workshop):
     index, relations = workshop
-    words = "benches 2 and 1".split()
+    words = ["benches", "2", "and", "1"]
     (m,) = find_mentions(words, index, relations)
     assert [member.candidates for member in m.members] == [("bench_2",), ("bench_1",)]
-    words = "the hammer and the drill".split()
+    words = ["the", "hammer", "and", "the", "drill"]
     (m,) = find_mentions(words, index, relations)
     assert [member.candidates for member in m.members] == [("hammer",), ("drill",)]
 
 
 def test_pronouns_and_references(workshop):
     index, relations = workshop
-    words = "put it there".split()
+    words = ["put", "it", "there"]
     found = find_mentions(words, index, relations)
     assert [(m.pronoun, m.candidates) for m in found] == [("it", ()), ("there", ())]
-    words = "the machine there".split()
+    words = ["the", "machine", "there"]
     (m,) = find_mentions(words, index, relations, refs={"there": ("bench_2",)})
     assert m.candidates == ("saw",)
-    words = "its wrench".split()
+    words = ["its", "wrench"]
     (m,) = find_mentions(words, index, relations, refs={"its": ("bench_1",)})
     assert m.candidates == ("wrench_2",)
 
@@ -71,7 +71,7 @@ def test_pronouns_and_references(workshop):
 def test_state_words_need_a_noun_or_a_plural(workshop):
     index, relations = workshop
     properties = {"dusty": frozenset({"bench_2"})}
-    (m,) = find_mentions("the dusty bench".split(), index, relations, properties=properties)
+    (m,) = find_mentions(["the", "dusty", "bench"], index, relations, properties=properties)
     assert m.candidates == ("bench_2",)
-    assert find_mentions("it is dusty".split(), index, relations, properties=properties)[1:] \
+    assert find_mentions(["it", "is", "dusty"], index, relations, properties=properties)[1:] \
         == []

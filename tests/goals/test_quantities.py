@@ -18,8 +18,8 @@ def test_parse_number(text, value, used):
 
 def test_no_number():
     assert parse_number(["the"], 0) is None
-    assert find_quantities("the red one".split()) == [
-        q for q in find_quantities("the red one".split()) if q.unit is None]
+    assert find_quantities(["the", "red", "one"]) == [
+        q for q in find_quantities(["the", "red", "one"]) if q.unit is None]
 
 
 @pytest.mark.parametrize(("text", "value", "unit"), [
@@ -45,5 +45,5 @@ def test_convert_to_the_parameter_unit(description, text, value):
 
 def test_dimensions_that_differ_do_not_convert():
     param = Param(name="p", type="float", description="seconds")
-    (q,) = find_quantities("5 metres".split())
+    (q,) = find_quantities(["5", "metres"])
     assert param_unit(param) == ("time", 1.0) and convert(q, param) is None

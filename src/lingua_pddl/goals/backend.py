@@ -85,8 +85,8 @@ def interpret_with_model(backend: GoalBackend, text: str, domain: Domain, world:
 
     Every problem of a reply (unknown predicate or object, arity, type, range, contradiction)
     goes back to the model in one repair turn. With a dialogue `context`, the instruction
-    carries what "it", "them", "there", "here" and "back" refer to. When the replies stay invalid, the result is
-    `not_understood` listing every problem.
+    carries what "it", "them", "there", "here" and "back" refer to. When the replies stay
+    invalid, the result is `not_understood` listing every problem.
 
     Raises:
         BackendUnavailableError, ModelNotFoundError: not retried.
@@ -98,7 +98,8 @@ def interpret_with_model(backend: GoalBackend, text: str, domain: Domain, world:
     policy = policy or RetryPolicy()
     schema = goal_schema(domain, world)
     messages: list[Message] = [{"role": "system", "content": system_prompt(domain, world)},
-                               {"role": "user", "content": user_prompt(text, context_lines(domain, context))}]
+                               {"role": "user",
+                                "content": user_prompt(text, context_lines(domain, context))}]
     issues: tuple[str, ...] = ()
     for turn in range(repairs + 1):
         reply = with_retries(functools.partial(backend.complete, list(messages), schema), policy)

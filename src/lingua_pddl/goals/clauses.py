@@ -170,8 +170,10 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
 
 
 def merge(first: Clause, second: Clause) -> Clause | None:
-    """The two clauses as one ("phone Mr. Okafor and tell him ..."), when "and" or a comma
-    joined them in one sentence; None otherwise."""
+    """The two clauses as one ("phone Mr. Okafor and tell him ...").
+
+    Returns None unless "and" or a comma joined them in one sentence.
+    """
     if first.span is None or second.span is None or second.sequenced or \
             first.sentence is not second.sentence or first.span[1] > second.span[0]:
         return None

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
-"""Goals stated as conditions: "make sure the vent is closed", "the tank should be full",
-"ensure the first edition has no security tag", "make sure the cup is not on the table".
+"""Goals stated as conditions: "make sure the vent is closed", "the tank should be full".
 
+Also "ensure the first edition has no security tag", "make sure the cup is not on the table".
 A condition names a subject (objects, or "you" for the robot), maybe a negation, and what
 should hold: an adjective or participle, a relation to other objects, or "has (no) N". It is
 read against the domain's predicates (their names and descriptions, and the opposites of their
@@ -74,10 +74,10 @@ def find_condition(parse: Parse) -> Condition | None:
     if copula is None:
         return None
     modal = any(words[i] in _MODALS for i in range(body, copula + 1))
-    if n == 0 and not modal and not (copula > body and words[copula - 1] in _MODALS):
-        # Without "make sure", only "X should/must be ..." is a condition.
-        if not any(w in ("should", "must") for w in words[body:parse.end]):
-            return None
+    # Without "make sure", only "X should/must be ..." is a condition.
+    if n == 0 and not modal and not (copula > body and words[copula - 1] in _MODALS) and \
+            not any(w in ("should", "must") for w in words[body:parse.end]):
+        return None
     if n and words[p] == "leave" and not any(w in ("nothing", "no") for w in words[body:]):
         return None
     subject = next((m for m in parse.mentions if body <= m.start < copula), None)
@@ -201,7 +201,7 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
 
 
 def _value_literals(condition: Condition, domain: Domain, resolve: Resolve) -> list[Literal]:
-    """ "room 205 is at 22 degrees": the fact with the value that a capability makes true."""
+    """The fact with a value a capability makes true: "room 205 is at 22 degrees"."""
     assert condition.subject is not None
     quantity = condition.quantities[0]
     for cap in domain.capabilities:

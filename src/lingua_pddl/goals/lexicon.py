@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: MIT
-"""The built-in English lexicon: robot verbs with synonyms, noun synonyms, opposites, and the
-small words of instructions.
+"""The built-in English lexicon: robot verbs, noun synonyms, opposites and small words.
 
 Everything here is domain-independent English. Which capability a verb means in a domain is
 decided from the domain's own words (phrases, capability names and descriptions, predicate names,
@@ -238,27 +237,27 @@ FUNCTION_WORDS = frozenset({
     "have", "has", "had", "will", "would", "shall", "should", "can", "could", "may", "might",
     "must", "to", "of", "for", "with", "at", "on", "in", "into", "onto", "from", "by", "up",
     "down", "over", "off", "out", "inside", "outside", "within", "under", "underneath",
-    "below", "above", "onto", "upon", "near", "next", "beside", "behind", "through", "across",
+    "below", "above", "upon", "near", "next", "beside", "behind", "through", "across",
     "around", "along", "toward", "towards", "back", "away", "there", "here", "then", "and",
     "also", "now", "please", "just", "again", "too", "so", "as", "well", "very", "really",
     "quickly", "slowly", "carefully", "gently", "right", "straight", "immediately", "soon",
-    "first", "next", "finally", "afterwards", "after", "before", "once", "when", "while",
+    "first", "finally", "afterwards", "after", "before", "once", "when", "while",
     "thanks", "thank", "okay", "ok", "hey", "kindly", "let", "lets", "want", "need", "like",
     "robot", "all", "every", "each", "both", "whole", "entire", "same", "other", "another",
-    "how", "what", "which", "where", "whether", "if", "is", "way",
+    "how", "what", "which", "where", "whether", "if", "way",
     "still", "already", "yet", "not", "no", "never", "longer",
-    "nothing", "none", "either", "neither", "nor", "or", "but", "than", "about", "around",
-    "lot", "bit", "little", "more", "less", "enough", "own",
+    "nothing", "none", "either", "neither", "nor", "or", "but", "than", "about", "lot", "bit",
+    "little", "more", "less", "enough", "own",
     "please,", "anything", "something", "everything", "thing", "things", "stuff", "item",
-    "items", "object", "objects", "place", "spot", "location", "where", "again", "e", "g",
-    "ie", "etc", "instead", "together", "separately", "alone", "yourself", "mine", "yours",
+    "items", "object", "objects", "place", "spot", "location", "e", "g",
+    "ie", "etc", "instead", "together", "separately", "alone", "mine", "yours",
     "currently", "presently", "later", "today", "tonight", "tomorrow", "someone", "anyone",
     "everyone", "everybody", "somebody", "anybody", "nobody",
     # titles before a name ("Mr. Garcia" for an object called garcia)
     "mr", "mrs", "ms", "miss", "mx", "dr", "prof", "sir", "madam", "mister", "missus",
     # words around a number that do not change it
-    "max", "maximum", "min", "minimum", "approximately", "roughly", "about", "around",
-    "exactly", "precisely", "least", "most", "limit", "total",
+    "max", "maximum", "min", "minimum", "approximately", "roughly", "exactly", "precisely",
+    "least", "most", "limit", "total",
 })
 
 PREPOSITIONS_GOAL = frozenset({"to", "into", "onto", "on", "in", "at", "towards", "toward",
@@ -289,7 +288,8 @@ SELF_WORDS = frozenset({"me", "myself", "us"})
 STOP_WORDS = frozenset({"stop", "halt", "cancel", "abort", "freeze", "quit"})
 
 NUMBER_WORDS: dict[str, float] = {
-    "zero": 0, "once": 1, "twice": 2, "thrice": 3, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+    "zero": 0, "once": 1, "twice": 2, "thrice": 3, "one": 1, "two": 2, "three": 3, "four": 4,
+    "five": 5, "six": 6, "seven": 7,
     "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
     "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
     "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60,

@@ -175,8 +175,10 @@ class ObjectIndex:
 
     def objects_of_word(self, word: str, properties: Properties | None = None
                         ) -> dict[str, int]:
-        """Objects a descriptor word can describe, with scores (a synonym scores one less);
-        `properties` adds the objects a state word describes now ("the dirty plate")."""
+        """Objects a descriptor word can describe, with scores (a synonym scores one less).
+
+        `properties` adds the objects a state word describes now ("the dirty plate").
+        """
         found: dict[str, int] = {}
         for form in base_forms(word):
             for name, score in self.word_objects.get(form, {}).items():
@@ -276,8 +278,11 @@ class Relations:
         return cls({k: frozenset(v) for k, v in pairs.items()})
 
     def related(self, candidates: Iterable[str], others: Iterable[str]) -> tuple[str, ...]:
-        """The candidates that some fact relates to one of `others` (or that are one of them:
-        "the call light in room 14" when the call light is room 14's)."""
+        """The candidates that some fact relates to one of `others`.
+
+        Among several candidates, one of `others` itself counts too: "the call light in room
+        14" is room 14's.
+        """
         wanted = set(others)
         candidates = tuple(candidates)
         same = len(candidates) > 1
@@ -364,7 +369,7 @@ class _Finder:
         return out
 
     def possessed(self, owner: Mention) -> Mention:
-        """ "Ms. Novak's luggage": the luggage that is hers (by a fact or an attribute)."""
+        """The thing an owner has: "Ms. Novak's luggage" (by a fact or an attribute)."""
         k = owner.end
         if k + 1 >= len(self.words) or self.words[k] != "'s" or not owner.candidates:
             return owner
@@ -480,7 +485,7 @@ class _Finder:
                        words=phrase, possessor=possessor)
 
     def coordination(self, mention: Mention) -> Mention:
-        """ "the book and the bottle": one mention whose members come in the order said."""
+        """One mention for "the book and the bottle", its members in the order said."""
         words = self.words
         members = list(mention.members or (mention,))
         k = mention.end
@@ -501,8 +506,10 @@ class _Finder:
             words=tuple(w for m in members for w in m.words), members=tuple(members))
 
     def post_modifiers(self, mention: Mention) -> Mention:
-        """Attributes after the noun ("by Frank Herbert") and relations ("on bench 1", "the
-        door behind you", "the gate between pen 1 and the parlour")."""
+        """Attributes after the noun ("by Frank Herbert") and relations ("on bench 1").
+
+        Also "the door behind you", "the gate between pen 1 and the parlour".
+        """
         words, index = self.words, self.index
         k = mention.end
         if k < len(words) and words[k] in RELATIVE_WORDS:

@@ -103,8 +103,10 @@ def user_prompt(text: str, context: list[str] | None = None) -> str:
 
 
 def context_lines(domain: Domain, context: DialogueContext | None) -> list[str]:
-    """What earlier turns left behind, in words a model reads: the robot's place, what it
-    holds, the objects mentioned last, and what "there" and "back" mean now."""
+    """What earlier turns left behind, in words a model reads.
+
+    The robot's place, what it holds, the objects mentioned last, what "there" and "back" mean.
+    """
     if context is None:
         return []
     from lingua_pddl.goals.rules import vocabulary_of

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
-"""Numbers and quantities in words: "3", "twenty five", "half an hour", "15%", "half price",
-converted to the unit a parameter declares.
+"""Numbers and quantities in words, converted to the unit a parameter declares.
+
+"3", "twenty five", "half an hour", "15%", "half price", "6:30 am".
 """
 
 from __future__ import annotations
@@ -64,7 +65,7 @@ def parse_number(words: list[str], start: int) -> tuple[float, int] | None:
 
 
 def _number_words(words: list[str], start: int) -> tuple[float, int]:
-    """ "twenty five", "a hundred and twenty", "two thousand three hundred": (value, used)."""
+    """(value, words used) of "twenty five", "a hundred and twenty", "two thousand ..."."""
     total, current, i = 0.0, 0.0, start
     seen = False
     while i < len(words):
@@ -83,8 +84,8 @@ def _number_words(words: list[str], start: int) -> tuple[float, int]:
             total += max(current, 1.0) * 1000
             current = 0.0
         elif w in NUMBER_WORDS and w not in ("hundred", "thousand", "dozen") and (
-                not seen or NUMBER_WORDS[w] < 100 and (current % 100 == 0 or (
-                    current % 100 >= 20 and NUMBER_WORDS[w] < 10 and current % 10 == 0))):
+                not seen or (NUMBER_WORDS[w] < 100 and (current % 100 == 0 or (
+                    current % 100 >= 20 and NUMBER_WORDS[w] < 10 and current % 10 == 0)))):
             if seen and NUMBER_WORDS[w] >= 10 and current % 100 != 0:
                 break
             current += NUMBER_WORDS[w]
@@ -169,8 +170,11 @@ _CLOCK = re.compile(r"(\d{1,2}):(\d{2})")
 
 
 def _clock(words: list[str], i: int) -> tuple[float, int] | None:
-    """A time of day at words[i]: "6:30", "6:30 am", "7 pm", "noon"; (minutes after midnight,
-    words used), or None."""
+    """A time of day at words[i] ("6:30", "6:30 am", "7 pm", "noon").
+
+    Returns:
+        (minutes after midnight, words used), or None.
+    """
     word = words[i]
     nxt = words[i + 1] if i + 1 < len(words) else ""
     m = _CLOCK.fullmatch(word)
@@ -215,8 +219,9 @@ def clock_part(quantity: Quantity, param: Param) -> int | None:
 
 
 def param_unit(param: Param) -> tuple[str | None, float]:
-    """The dimension and factor of the unit a numeric parameter declares in its name or
-    description ("minutes", "seconds", "metres per second", "the discount in percent").
+    """The dimension and factor of the unit a numeric parameter's name or description gives.
+
+    "minutes", "seconds", "metres per second", "the discount in percent".
     """
     words = list(words_of(f"{param.name} {param.description}"))
     for i, w in enumerate(words):

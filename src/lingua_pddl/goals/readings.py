@@ -284,8 +284,8 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
     for name, mention in reading.mentions.items():
         # A literal that is the filled object's own name or type ("pick tote" for "tote 3")
         # was counted twice; "remove the tags from both mugs" keeps both.
-        param = cap.param(name)
-        own = {f for t in (domain.ancestors(param.type) if param else ()) for w in words_of(t)
+        filled = cap.param(name)
+        own = {f for t in (domain.ancestors(filled.type) if filled else ()) for w in words_of(t)
                for f in base_forms(w)}
         own |= {f for o in reading.objects.get(name, ()) for w in words_of(o)
                 for f in base_forms(w)}
@@ -372,12 +372,13 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
             if _fill_number(parse, param, reading, used_quantities):
                 continue
         elif param.type == "text":
-            text = _text_value(parse, template, reading)
-            if text:
-                reading.values[param.name] = text
+            message = _text_value(parse, template, reading)
+            if message:
+                reading.values[param.name] = message
                 reading.score += FILLED
-                said = reading.verb and parse.words[reading.verb[0]] in _SAY_VERBS | _TELLING
-                if reading.text_from_rest and not said and template.source != "phrase":
+                saying = bool(reading.verb) and parse.words[reading.verb[0]] in (
+                    _SAY_VERBS | _TELLING)
+                if reading.text_from_rest and not saying and template.source != "phrase":
                     # The rest of a clause is a message only after a verb of saying or a
                     # phrase's {slot}: "get Dr. Patel a latte" is no reminder "a latte".
                     reading.score -= 2.5
@@ -395,12 +396,12 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
         if param.default is None and (param.choices is not None or param.type != "bool"):
             reading.problems.append(_missing_value(param))
     for value_name, value in list(reading.values.items()):
-        param = cap.param(value_name)
-        assert param is not None
-        if (param.type == "text" and not param.choices) != text:
+        checked = cap.param(value_name)
+        assert checked is not None
+        if (checked.type == "text" and not checked.choices) != text:
             continue
         try:
-            reading.values[value_name] = param.check_value(value)
+            reading.values[value_name] = checked.check_value(value)
         except CapabilityError as e:
             reading.problems.append(f"{cap.name}: {e.detail}")
 
@@ -474,15 +475,15 @@ def _fill_number(parse: Parse, param: Param, reading: Reading, used: set[int]) -
         high = param.max
         low = param.min if param.min is not None else 0.0
         if end == "max" and high is not None:
-            value: float = high
+            amount: float = high
         elif end == "min" and param.min is not None:
-            value = param.min
+            amount = param.min
         elif end == "half" and high is not None:
-            value = max(low, high / 2) if "speed" in name_words or high <= 1 else (
+            amount = max(low, high / 2) if "speed" in name_words or high <= 1 else (
                 low + high) / 2
         else:
             continue
-        reading.values[param.name] = int(value) if param.type == "int" else value
+        reading.values[param.name] = int(amount) if param.type == "int" else amount
         reading.explained.update((i, i + 1))
         reading.score += FILLED
         return True
@@ -640,9 +641,7 @@ def _slot_score(mention: Mention, param: Param, literal: bool, cap: Capability,
             score += 0.5
         elif {expected, got} == {"goal", "source"}:
             score -= 1.5
-        elif expected == "" and got == "goal":
-            score -= 1.0
-        elif expected == "source" and got == "":
+        elif (expected == "" and got == "goal") or (expected == "source" and got == ""):
             score -= 1.0
         elif expected == "goal" and got == "" and not param.planning_only:
             score -= 0.2
@@ -655,8 +654,10 @@ def _slot_score(mention: Mention, param: Param, literal: bool, cap: Capability,
 
 def _best_assignment(scores: list[list[tuple[float, tuple[str, ...]] | None]],
                      idle: list[float]) -> list[int | None]:
-    """The parameter each mention fills (None: none), maximising the total score; `idle` is
-    what each mention costs when it fills nothing."""
+    """The parameter each mention fills (None: none), maximising the total score.
+
+    `idle` is what each mention costs when it fills nothing.
+    """
     n = len(scores)
     best: tuple[float, list[int | None]] = (float("-inf"), [None] * n)
 
@@ -737,7 +738,7 @@ def _fill_from_relations(parse: Parse, cap: Capability, template: Template, voca
                 if expected != "source" and mention.unnarrowed:
                     # "put the wrench on the wall": the wall is where it goes, so it does not
                     # say which wrench (the one already there would need nothing done).
-                    wanted = [p for p in params if p.name == name][0].type
+                    wanted = next(p for p in params if p.name == name).type
                     reading.objects[name] = resolve(dataclasses.replace(
                         mention, candidates=mention.unnarrowed, relation=None,
                         unnarrowed=()), wanted)
@@ -778,8 +779,8 @@ def choose_objects(reading: Reading, narrow: Callable[[tuple[str, ...]], tuple[s
         if name in reading.sequence:
             continue
         if len(objects) <= 1 or name in reading.every:
-            mention = reading.mentions.get(name)
-            if mention is not None and mention.both and len(objects) != 2:
+            said = reading.mentions.get(name)
+            if said is not None and said.both and len(objects) != 2:
                 reading.problems.append(f"'both' names {len(objects)} objects: "
                                         f"{', '.join(objects)}")
             continue

@@ -199,8 +199,10 @@ class RulesInterpreter:
         return self._result(turn)
 
     def _is_statement(self, clause: Clause, start: int, end: int, turn: _Turn) -> bool:
-        """True for a clause that tells something ("Gate 12 has finished boarding"): it opens
-        with a noun phrase, then a verb that is no imperative."""
+        """True for a clause that tells something ("Gate 12 has finished boarding").
+
+        It opens with a noun phrase, then a verb that is no imperative.
+        """
         words = clause.words
         if self.vocab.is_verb(words[start]) and not self.index.exact(words[start:start + 1]):
             return False
@@ -209,8 +211,8 @@ class RulesInterpreter:
         if first is None or first.start != start or first.end >= end:
             return False
         nxt = words[first.end]
-        return nxt in _TELLING_VERBS or nxt.endswith(("s", "ed", "ing")) and nxt not in (
-            "is", "as", "its", "this", "us")
+        return nxt in _TELLING_VERBS or (nxt.endswith(("s", "ed", "ing")) and nxt not in (
+            "is", "as", "its", "this", "us"))
 
     def _joined(self, words: list[str], i: int) -> bool:
         """True when the "and" at words[i] is inside an object's name ("lost and found")."""
@@ -251,8 +253,8 @@ class RulesInterpreter:
                 lines.append(f"stage {len(stages)}: {', '.join(map(str, stage.literals))} "
                              f"(from {stage.source!r})")
         explanation = (*explanation, *lines)
-        for stage in stages:
-            for lit in stage:
+        for reached in stages:
+            for lit in reached:
                 for arg in lit.atom.args:
                     if arg in self.types:
                         turn.context.mention(arg)
@@ -264,7 +266,8 @@ class RulesInterpreter:
         parse = self._parse(clause, start, end, turn)
         if any(m.candidates and not m.pronoun for m in parse.mentions):
             return True
-        return bool(turn.stages) and any(m.pronoun in ("it", "them", "person") for m in parse.mentions)
+        return bool(turn.stages) and any(m.pronoun in ("it", "them", "person")
+                                         for m in parse.mentions)
 
     @staticmethod
     def _is_stop(words: list[str], start: int, end: int) -> bool:
@@ -327,8 +330,10 @@ class RulesInterpreter:
                      mentions=tuple(mentions), quantities=tuple(quantities))
 
     def _properties(self, turn: _Turn) -> dict[str, frozenset[str]]:
-        """State words and the objects they describe now: "dirty" the dirty plates, "open"
-        the open doors, "closed" the doors that are not open."""
+        """State words and the objects they describe now.
+
+        "dirty" the dirty plates, "open" the open doors, "closed" the doors that are not open.
+        """
         holds: dict[str, set[str]] = {}
         for fact in turn.facts:
             if len(fact.args) == 1 and fact.args[0] in self.types:
@@ -557,8 +562,7 @@ class RulesInterpreter:
         return objects
 
     def _is_thing_or_place(self, name: str) -> bool:
-        """True for an object "him" or "her" cannot mean: a place the robot goes to, or a
-        thing it takes."""
+        """True for an object "him" or "her" cannot mean: a place, or a thing taken."""
         if self.place_type is not None and self.is_type(name, self.place_type):
             return True
         return any(roles.take is not None and self._param_type(cap, roles.take) is not None
@@ -710,11 +714,11 @@ class RulesInterpreter:
 
     def _infer(self, cap: Capability, binding: dict[str, str], turn: _Turn,
                robot: bool = False) -> None:
-        """Fill planning-only parameters (with `robot`, parameters sent to the robot) that a
-        precondition and the state determine.
+        """Fill planning-only parameters that a precondition and the state determine.
 
-        A fact that names the other arguments decides first ("where the item lies", "the feed
-        in the hopper"); the robot's own place decides a planning-only parameter that only the
+        With `robot`, parameters sent to the robot. A fact that names the other arguments
+        decides first ("where the item lies", "the feed in the hopper"); the robot's own place
+        decides a planning-only parameter that only the
         robot's position constrains.
         """
         for robot_place in ((False,) if robot else (False, True)):
@@ -742,8 +746,10 @@ class RulesInterpreter:
                         break
 
     def _from_attributes(self, cap: Capability, binding: dict[str, str]) -> None:
-        """A parameter that an object's attribute names: "deliver the letter" goes to the
-        letter's recipient (`recipient: lena`), "serve the order" to its guest."""
+        """Fill a parameter that an object's attribute names.
+
+        "deliver the letter" goes to the letter's recipient (`recipient: lena`).
+        """
         for p in cap.parameters:
             if p.name in binding or p.is_value:
                 continue
@@ -758,9 +764,11 @@ class RulesInterpreter:
                     break
 
     def _here(self, cap: Capability, binding: dict[str, str], turn: _Turn) -> dict[str, str]:
-        """A place parameter the words leave open, where an earlier clause took the robot:
+        """Fill a place parameter the words leave open with where a clause took the robot.
+
         "head up to room 305 and take the sign off the door" is room 305's door. Returns the
-        parameters it filled."""
+        parameters it filled.
+        """
         place = turn.named_place
         filled: dict[str, str] = {}
         if place is None:

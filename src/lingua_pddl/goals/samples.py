@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
-"""Sample instructions made from a domain's own phrases, with objects and values of the right
-types: few-shot examples for models, and what `lingua-plan check` reads back to find phrases
-the interpreter cannot reach or that another capability shadows.
+"""Sample instructions made from a domain's phrases, with objects and values of the right types.
+
+Few-shot examples for models, and what `lingua-plan check` reads back to find phrases the
+interpreter cannot reach or that another capability shadows.
 """
 
 from __future__ import annotations
@@ -33,8 +34,7 @@ def spoken_name(name: str) -> str:
 
 
 def sample_value(param: Param) -> str:
-    """A valid value of a value parameter, as words: its default, a choice, or a mid-range
-    number."""
+    """A valid value of a value parameter, as words: its default, a choice, or a middle."""
     if param.default is not None:
         return str(param.default).lower() if param.type == "bool" else str(param.default)
     if param.choices:

@@ -130,10 +130,9 @@ def _phrase_template(cap: Capability, phrase: str) -> Template | None:
     if not tokens or tokens[0].startswith("{"):
         return None
     verb = [tokens[0]]
-    if len(tokens) > 1 and tokens[1] in PARTICLES:
-        verb.append(tokens[1])
-    elif len(tokens) > 1 and not tokens[1].startswith("{") and tokens[1] not in FUNCTION_WORDS \
-            and f"{tokens[0]} {tokens[1]}" in _COMPOUND_VERBS:
+    if len(tokens) > 1 and (tokens[1] in PARTICLES or (
+            not tokens[1].startswith("{") and tokens[1] not in FUNCTION_WORDS
+            and f"{tokens[0]} {tokens[1]}" in _COMPOUND_VERBS)):
         verb.append(tokens[1])
     rest = tokens[len(verb):]
     literals: list[str] = []
@@ -173,7 +172,7 @@ def _name_template(cap: Capability) -> Template | None:
 
 
 def _third_person_base(word: str) -> str:
-    """ "drives" -> "drive", "pushes" -> "push", "carries" -> "carry"; other words as they are."""
+    """The verb of a third-person form ("drives" -> "drive", "pushes" -> "push")."""
     known = [f for f in base_forms(word) if f != word and f in _LEXICON_VERBS]
     if known:
         return max(known, key=len)
@@ -187,8 +186,11 @@ def _third_person_base(word: str) -> str:
 
 
 def _description_templates(cap: Capability) -> list[Template]:
-    """The verbs a capability's description uses: its first word ("Picks the ripe fruit") and
-    verbs after "and" or a comma ("... and switches it off"), with a particle nearby."""
+    """Templates for the verbs of a capability's description.
+
+    Its first word ("Picks the ripe fruit") and verbs after "and" or a comma ("... and switches
+    it off"), with a particle nearby.
+    """
     words = words_of(cap.description)
     out: list[Template] = []
     for i, word in enumerate(words):
@@ -237,136 +239,154 @@ def _roles(cap: Capability, constants: frozenset[str] = frozenset()) -> Roles:
     return roles
 
 
-def build_vocabulary(domain: Domain) -> Vocabulary:
-    """Analyse a domain's capabilities, phrases and predicates once."""
-    vocab = Vocabulary(domain=domain)
-    # base form of a lexicon verb's first word -> (its words, the synset it is in)
-    lexicon: dict[str, list[tuple[tuple[str, ...], str]]] = defaultdict(list)
+def _lexicon_index() -> dict[str, list[tuple[tuple[str, ...], str]]]:
+    """Base form of a lexicon verb's first word -> (the verb's words, the synset it is in)."""
+    index: dict[str, list[tuple[tuple[str, ...], str]]] = defaultdict(list)
     for name, members in SYNSETS.items():
         for member in members:
-            words = tuple(member.split())
-            for form in base_forms(words[0]):
-                lexicon[form].append((words, name))
+            said = tuple(member.split())
+            for form in base_forms(said[0]):
+                index[form].append((said, name))
+    return index
 
-    def add(template: Template, synonyms: bool = True, senses: tuple[str, ...] = ()) -> None:
-        vocab.templates.append(template)
-        seen: set[tuple[str, ...]] = set()
 
-        def entry(words: tuple[str, ...], weight: float, synonym: bool) -> None:
-            if words in seen or not words:
-                return
-            seen.add(words)
-            for form in base_forms(words[0]):
-                vocab.verbs[form].append(VerbEntry(words, template, weight, synonym))
+_LEXICON_INDEX = _lexicon_index()
 
-        entry(template.verb, template.weight, False)
-        if not synonyms:
+
+def _add(vocab: Vocabulary, template: Template, synonyms: bool = True,
+         senses: tuple[str, ...] = ()) -> None:
+    """Record a template and the verb phrases that ask for it (with the lexicon's synonyms;
+    `senses` keeps only those synsets when the verb is in one of them)."""
+    vocab.templates.append(template)
+    seen: set[tuple[str, ...]] = set()
+
+    def entry(said: tuple[str, ...], weight: float, synonym: bool) -> None:
+        if said in seen or not said:
             return
-        key = template.verb
-        synsets = {name for form in base_forms(key[0]) for words, name in lexicon.get(form, ())
-                   if len(words) == len(key) and all(same_word(a, b) for a, b in zip(words, key))}
-        if senses and synsets & set(senses):
-            synsets &= set(senses)  # "take {item} to {place}": take in the sense of bring
-        for name in sorted(synsets):
-            for member in SYNSETS[name]:
-                entry(tuple(member.split()), template.weight - 1, True)
+        seen.add(said)
+        for form in base_forms(said[0]):
+            vocab.verbs[form].append(VerbEntry(said, template, weight, synonym))
 
-    robot_at: dict[str, int] = defaultdict(int)
-    holding: set[str] = set()
-    for cap in domain.capabilities:
-        words: set[str] = set()
-        roles = _roles(cap, frozenset(c.name for c in domain.constants))
-        for phrase in cap.phrases:
-            template = _phrase_template(cap, phrase)
-            if template is not None:
-                directed = any(prep in ("to", "into", "onto", "towards") for _, prep in
-                               template.slots)
-                senses: tuple[str, ...] = ()
-                if directed and roles.put:
-                    senses = ROLE_SYNSETS[PUT]
-                elif directed and roles.move:
-                    senses = ROLE_SYNSETS[MOVE]
-                add(template, senses=senses)
-            for w in words_of(_SLOT.sub(" ", phrase)):
-                words |= base_forms(w)
-        name = _name_template(cap)
-        if name is not None:
-            add(name)
-            for w in words_of(cap.name):
-                words |= base_forms(w)
-        for description in _description_templates(cap):
-            add(description)
-        for param in cap.robot_parameters():
-            # A choice can name the act: "dim the lights" (scene: dim), "a load test".
-            for choice in param.choices or ():
-                said = words_of(str(choice))
-                if param.type == "text" and said and said[0] not in FUNCTION_WORDS:
-                    add(Template(capability=cap.name, source="choice", verb=said,
-                                 weight=SYNONYM, text=f"{param.name}: {choice}"),
-                        synonyms=False)
-        for w in words_of(cap.description):
-            words |= base_forms(w)
-        for p in cap.parameters:
-            for w in words_of(f"{p.name} {p.description}"):
-                words |= base_forms(w)
-            for choice in p.choices or ():
-                words |= base_forms(str(choice).lower())
-        vocab.words[cap.name] = frozenset(w for w in words if w not in FUNCTION_WORDS)
-        vocab.roles[cap.name] = roles
-        for role, param in ((MOVE, roles.move), (TAKE, roles.take),
-                            (PUT, roles.put[0] if roles.put else None)):
-            if param is None:
-                continue
-            slots: tuple[tuple[str, str], ...] = ((param, "to" if role == MOVE else ""),)
-            if role == PUT and roles.put:
-                slots = ((roles.put[0], ""), (roles.put[1], "to"))
-            for synset in ROLE_SYNSETS[role]:
-                template = Template(capability=cap.name, source="role", verb=(synset,),
-                                    slots=slots, weight=ROLE, text=f"{role} ({synset})",
-                                    role=role)
-                vocab.templates.append(template)
-                for member in SYNSETS[synset]:
-                    words_ = tuple(member.split())
-                    for form in base_forms(words_[0]):
-                        vocab.verbs[form].append(VerbEntry(words_, template, ROLE, True))
-        if roles.move:
-            for add_effect in cap.add_effects:
-                if add_effect.args == (roles.move,):
-                    robot_at[add_effect.predicate] += 1
-        if roles.take:
-            for add_effect in cap.add_effects:
-                if add_effect.args == (roles.take,):
-                    holding.add(add_effect.predicate)
-    vocab.robot_at = max(robot_at, key=lambda p: robot_at[p]) if robot_at else None
-    vocab.holding = frozenset(holding)
+    entry(template.verb, template.weight, False)
+    if not synonyms:
+        return
+    key = template.verb
+    synsets = {name for form in base_forms(key[0]) for said, name in _LEXICON_INDEX.get(form, ())
+               if len(said) == len(key) and all(same_word(a, b) for a, b in zip(said, key))}
+    if senses and synsets & set(senses):
+        synsets &= set(senses)  # "take {item} to {place}": take in the sense of bring
+    for name in sorted(synsets):
+        for member in SYNSETS[name]:
+            entry(tuple(member.split()), template.weight - 1, True)
+
+
+def _add_capability(vocab: Vocabulary, cap: Capability, roles: Roles) -> None:
+    """Templates of one capability: phrases, name, description verbs, choices, roles."""
+    for phrase in cap.phrases:
+        template = _phrase_template(cap, phrase)
+        if template is None:
+            continue
+        directed = any(prep in ("to", "into", "onto", "towards") for _, prep in template.slots)
+        senses: tuple[str, ...] = ()
+        if directed and roles.put:
+            senses = ROLE_SYNSETS[PUT]
+        elif directed and roles.move:
+            senses = ROLE_SYNSETS[MOVE]
+        _add(vocab, template, senses=senses)
+    named = _name_template(cap)
+    if named is not None:
+        _add(vocab, named)
+    for description in _description_templates(cap):
+        _add(vocab, description)
+    for param in cap.robot_parameters():
+        # A choice can name the act: "dim the lights" (scene: dim), "a load test".
+        for choice in param.choices or ():
+            said = words_of(str(choice))
+            if param.type == "text" and said and said[0] not in FUNCTION_WORDS:
+                _add(vocab, Template(capability=cap.name, source="choice", verb=said,
+                                     weight=SYNONYM, text=f"{param.name}: {choice}"),
+                     synonyms=False)
+    for role, target in ((MOVE, roles.move), (TAKE, roles.take),
+                         (PUT, roles.put[0] if roles.put else None)):
+        if target is None:
+            continue
+        slots: tuple[tuple[str, str], ...] = ((target, "to" if role == MOVE else ""),)
+        if role == PUT and roles.put:
+            slots = ((roles.put[0], ""), (roles.put[1], "to"))
+        for synset in ROLE_SYNSETS[role]:
+            template = Template(capability=cap.name, source="role", verb=(synset,),
+                                slots=slots, weight=ROLE, text=f"{role} ({synset})", role=role)
+            vocab.templates.append(template)
+            for member in SYNSETS[synset]:
+                said = tuple(member.split())
+                for form in base_forms(said[0]):
+                    vocab.verbs[form].append(VerbEntry(said, template, ROLE, True))
+
+
+def _capability_words(cap: Capability) -> frozenset[str]:
+    """Base forms of every word a capability's phrases, name, description and parameters use."""
+    found: set[str] = set()
+    texts = [*(_SLOT.sub(" ", phrase) for phrase in cap.phrases), cap.name, cap.description]
+    texts += [f"{p.name} {p.description}" for p in cap.parameters]
+    texts += [str(c).lower() for p in cap.parameters for c in p.choices or ()]
+    for text in texts:
+        for w in words_of(text):
+            found |= base_forms(w)
+    return frozenset(w for w in found if w not in FUNCTION_WORDS)
+
+
+def _add_predicates(vocab: Vocabulary, domain: Domain) -> None:
+    """The words of each predicate, and what one-argument predicates say about objects."""
     opposites: dict[str, set[str]] = defaultdict(set)
     for a, b in OPPOSITES:
         opposites[a].add(b)
         opposites[b].add(a)
     for pred in domain.predicates:
-        words = set()
+        pwords: set[str] = set()
         for w in (*words_of(pred.name), *words_of(pred.description)):
             if w not in FUNCTION_WORDS or w in PARTICLES or w in ("at", "open", "full"):
-                words |= base_forms(w)
-        vocab.predicate_words[pred.name] = frozenset(words)
-        if len(pred.args) == 1 and pred.name not in (vocab.robot_at, *vocab.holding):
-            # The words of its name that are not its argument's type: "door_open" -> open.
-            type_words = {f for t in domain.ancestors(pred.args[0]) for w in words_of(t)
-                          for f in base_forms(w)}
-            own = [w for w in words_of(pred.name) if w not in FUNCTION_WORDS or w in (
-                "on", "off", "open", "full", "in", "out", "up", "down")]
-            # "curtains_open": "open" is the state, "curtains" a part every room has;
-            # "dirty", "running": the whole name is the state.
-            last = own[-1:] if own else []
-            state = {f for w in last for f in base_forms(w)} - type_words
-            parts = {f for w in own[:-1] for f in base_forms(w)} - type_words - state
-            if state:
-                vocab.state_words[pred.name] = frozenset(state)
-                vocab.state_opposites[pred.name] = frozenset(
-                    f for w in last for o in opposites.get(w, ()) for f in base_forms(o)) - state
-            if parts:
-                vocab.part_words[pred.name] = frozenset(parts)
-    vocab.part_nouns = frozenset(w for words in vocab.part_words.values() for w in words)
+                pwords |= base_forms(w)
+        vocab.predicate_words[pred.name] = frozenset(pwords)
+        if len(pred.args) != 1 or pred.name in (vocab.robot_at, *vocab.holding):
+            continue
+        # The words of its name that are not its argument's type: "door_open" -> open.
+        type_words = {f for t in domain.ancestors(pred.args[0]) for w in words_of(t)
+                      for f in base_forms(w)}
+        own = [w for w in words_of(pred.name) if w not in FUNCTION_WORDS or w in (
+            "on", "off", "open", "full", "in", "out", "up", "down")]
+        # "curtains_open": "open" is the state, "curtains" a part every room has;
+        # "dirty", "running": the whole name is the state.
+        last = own[-1:]
+        state = {f for w in last for f in base_forms(w)} - type_words
+        parts = {f for w in own[:-1] for f in base_forms(w)} - type_words - state
+        if state:
+            vocab.state_words[pred.name] = frozenset(state)
+            vocab.state_opposites[pred.name] = frozenset(
+                f for w in last for o in opposites.get(w, ()) for f in base_forms(o)) - state
+        if parts:
+            vocab.part_words[pred.name] = frozenset(parts)
+    vocab.part_nouns = frozenset(w for part in vocab.part_words.values() for w in part)
+
+
+def build_vocabulary(domain: Domain) -> Vocabulary:
+    """Analyse a domain's capabilities, phrases and predicates once."""
+    vocab = Vocabulary(domain=domain)
+    robot_at: dict[str, int] = defaultdict(int)
+    holding: set[str] = set()
+    constants = frozenset(c.name for c in domain.constants)
+    for cap in domain.capabilities:
+        roles = _roles(cap, constants)
+        vocab.roles[cap.name] = roles
+        vocab.words[cap.name] = _capability_words(cap)
+        _add_capability(vocab, cap, roles)
+        for effect in cap.add_effects:
+            if roles.move and effect.args == (roles.move,):
+                robot_at[effect.predicate] += 1
+            if roles.take and effect.args == (roles.take,):
+                holding.add(effect.predicate)
+    vocab.robot_at = max(robot_at, key=lambda p: robot_at[p]) if robot_at else None
+    vocab.holding = frozenset(holding)
+    _add_predicates(vocab, domain)
     return vocab
 
 

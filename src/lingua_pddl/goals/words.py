@@ -22,7 +22,9 @@ _ABBREVIATIONS = ("mr", "mrs", "ms", "mx", "dr", "st", "prof", "sr", "jr", "mt",
                   "qt", "tbsp", "tsp", "sq", "cm", "mm", "km", "kg")
 _ABBREVIATION = re.compile(r"\b(" + "|".join(_ABBREVIATIONS) + r")\.(?=\s|$|,)", re.I)
 _INITIALISM = re.compile(r"\b(e)\.(g)\.|\b(i)\.(e)\.", re.I)
-_QUOTE = re.compile(r"\"([^\"]*)\"|“([^”]*)”|(?:(?<=\s)|^)'([^']*)'(?=[\s,.;:!?]|$)|‘([^’]*)’")
+# Quotes: "...", \u201c...\u201d, '...' between spaces, \u2018...\u2019.
+_QUOTE = re.compile("\"([^\"]*)\"|\u201c([^\u201d]*)\u201d|(?:(?<=\\s)|^)'([^']*)'"
+                    "(?=[\\s,.;:!?]|$)|\u2018([^\u2019]*)\u2019")
 _CONTRACTIONS = (
     (r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"\bshan't\b", "shall not"),
     (r"\b(\w+)n't\b", r"\1 not"), (r"\b(i)'m\b", r"\1 am"), (r"\blet's\b", "let us"),
@@ -31,12 +33,13 @@ _CONTRACTIONS = (
                                                        r"\1 would"),
     (r"\b(it|that|there|here|what|where|he|she)'s\b", r"\1 is"),
 )
-_TOKEN = re.compile(r"\x00(\d+)\x00|(?<=\s)'s\b|\d{1,2}:\d{2}|(?:(?<=\s)|^)-\d+(?:\.\d+)?|\d+(?:\.\d+)?|[A-Za-z]+(?:'[A-Za-z]+)?|%|:|,|[.;!?]")
+_TOKEN = re.compile(r"\x00(\d+)\x00|(?<=\s)'s\b|\d{1,2}:\d{2}|(?:(?<=\s)|^)-\d+(?:\.\d+)?"
+                    r"|\d+(?:\.\d+)?|[A-Za-z]+(?:'[A-Za-z]+)?|%|:|,|[.;!?]")
 
 
 @dataclass(frozen=True, slots=True)
 class Token:
-    """One token of a sentence.
+    r"""One token of a sentence.
 
     `word` is the lowercase normal form ("%" reads "percent", quotes are "\"" with the quoted
     text in `text`); `start`/`end` are offsets in the sentence's text, so that messages keep
@@ -56,8 +59,9 @@ class Token:
 
 
 def normalise(text: str) -> tuple[str, list[str]]:
-    """The text with quotes replaced by placeholders, abbreviation periods dropped and
-    contractions expanded; and the quoted texts, in order.
+    """Normalise an instruction; return it with the quoted texts, in order.
+
+    Quotes become placeholders, abbreviation periods are dropped, contractions expanded.
     """
     quotes: list[str] = []
 
@@ -66,7 +70,8 @@ def normalise(text: str) -> tuple[str, list[str]]:
         return f" \x00{len(quotes) - 1}\x00 "
 
     text = _QUOTE.sub(keep, text)
-    text = text.replace("’", "'").replace("‘", "'").replace("–", "-").replace("—", " - ")
+    text = text.replace("\u2019", "'").replace("\u2018", "'").replace("\u2013", "-")
+    text = text.replace("\u2014", " - ")
     text = re.sub(r"\b([ap])\.\s?m\.(?=\s|$|[,?!:;\"'\x00])", r"\1m", text, flags=re.I)
     text = re.sub(r"[µμ]\s?([lL])\b", r"ul", text).replace("°", " ")
     text = _INITIALISM.sub(lambda m: "".join(g for g in m.groups() if g), text)
@@ -103,9 +108,12 @@ def tokenize(text: str, quotes: list[str] | None = None) -> list[Token]:
 
 
 def words_of(text: str) -> tuple[str, ...]:
-    """Lowercase words of a short text (a name, an alias, a phrase), hyphens and _ split,
-    possessives marked as in instructions ("children's ward" -> children 's ward)."""
-    text = re.sub(r"(\w)'s\b", r"\1 's", text.replace("’", "'"))
+    """Lowercase words of a short text (a name, an alias, a phrase).
+
+    Hyphens and _ split, possessives marked as in instructions ("children's ward" ->
+    children 's ward).
+    """
+    text = re.sub(r"(\w)'s\b", r"\1 's", text.replace("\u2019", "'"))
     text = re.sub(r"(\w)s'(?=\s|$)", r"\1s", text)
     return tuple(t.word for t in tokenize(text.replace("_", " ").replace("-", " "))
                  if t.kind in ("word", "number") or t.word == "'s")
