@@ -23,7 +23,8 @@ SYNSETS: dict[str, tuple[str, ...]] = {
     "put": ("put", "place", "set", "set down", "put down", "lay", "lay down", "leave", "drop",
             "drop off", "deposit", "store", "release", "put away", "put back", "set back",
             "return", "stow", "stand", "rest", "unload", "insert", "load", "throw", "toss",
-            "chuck", "dump", "throw away", "dispose", "discard", "bin"),
+            "chuck", "dump", "throw away", "dispose", "discard", "bin", "pop", "slip", "tuck",
+            "shove"),
     "bring": ("bring", "carry", "deliver", "transport", "take", "move", "fetch", "get",
               "ferry", "haul", "shift", "relocate", "transfer", "bring back", "take back",
               "send"),
@@ -100,6 +101,8 @@ SYNSETS: dict[str, tuple[str, ...]] = {
               "let down"),
     "call": ("call", "page", "summon", "notify", "alert", "ring", "phone", "contact",
              "buzz"),
+    "mute": ("mute", "silence", "turn off", "switch off", "turn down", "cut"),
+    "unmute": ("unmute", "turn on", "switch on", "turn up"),
     "answer": ("answer", "respond", "attend", "attend to", "see to", "deal with", "handle",
                "reply"),
     "guide": ("guide", "escort", "lead", "accompany", "show", "take", "walk", "follow", "let",
@@ -201,7 +204,7 @@ QUALITY_NOUNS: dict[str, tuple[str, ...]] = {
 
 # Light verbs with a noun that names the act: "make an announcement" announces.
 LIGHT_VERBS = frozenset({"make", "do", "give", "send", "take", "have", "run", "perform",
-                         "carry", "conduct", "issue", "put", "place"})
+                         "carry", "conduct", "issue", "put", "place", "what", "how"})
 # Suffixes that turn a verb into the noun of its act ("announcement", "inspection").
 NOMINAL_SUFFIXES = ("ment", "tion", "sion", "ation", "ition", "al", "ing", "ance", "ence",
                     "age", "ure", "y", "")
@@ -256,7 +259,8 @@ FUNCTION_WORDS = frozenset({
     # titles before a name ("Mr. Garcia" for an object called garcia)
     "mr", "mrs", "ms", "miss", "mx", "dr", "prof", "sir", "madam", "mister", "missus",
     # words around a number that do not change it
-    "max", "maximum", "min", "minimum", "approximately", "roughly", "exactly", "precisely",
+    "max", "maximum", "min", "minimum", "approximately", "approx", "circa", "ca", "roughly",
+    "exactly", "precisely",
     "least", "most", "limit", "total",
 })
 

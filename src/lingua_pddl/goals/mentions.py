@@ -329,9 +329,14 @@ class _Finder:
                 continue
             w = words[i]
             if (w in PREPOSITIONS_RELATION and w not in ("there", "here")) or w in (
-                    "to", "into", "onto", "for", "towards", "toward"):
-                prep = "next" if w == "next" and i + 1 < len(words) and words[i + 1] == "to" \
-                    else w
+                    "to", "into", "onto", "for", "towards", "toward", "out", "away"):
+                if w == "of" and prep in ("out", "off"):
+                    pass  # "out of the fridge", "off of the shelf": from
+                elif w == "from" and prep in ("away", "out"):
+                    prep = "from"
+                else:
+                    prep = "next" if w == "next" and i + 1 < len(words) and \
+                        words[i + 1] == "to" else w
                 i += 1
                 continue
             if w in PRONOUNS_ONE or w in PRONOUNS_MANY:
@@ -401,9 +406,16 @@ class _Finder:
             # An object named like a determiner: block "a" of "put a on b".
             return Mention(i, i + 1, words[i], best(index.phrases[(words[i],)]),
                            words=(words[i],))
+        count = 0
         while i < len(words) and (words[i] in _DETERMINERS or words[i] in QUANTIFIERS_ALL or (
                 words[i] in _TITLES and i + 1 < len(words) and not index.exact(
-                    words[i:i + 2]) and index.is_descriptor(words[i + 1]))):
+                    words[i:i + 2]) and index.is_descriptor(words[i + 1])) or (
+                i > start and words[i - 1] in ("the", "these", "those", "all", "both") and
+                words[i] in NUMBER_WORDS and words[i] not in ("one", "once", "twice") and
+                i + 1 < len(words) and index.is_descriptor(words[i + 1], self.properties))):
+            if words[i] in NUMBER_WORDS:
+                count = int(NUMBER_WORDS[words[i]])  # "the two green crates"
+                every = True
             if words[i] in QUANTIFIERS_ALL:
                 every = True
                 both = both or words[i] == "both"
@@ -420,14 +432,17 @@ class _Finder:
         run_end = i
         scored: dict[str, int] = {}
         j = i
+        run = list(words)
         while j < len(words) and j - i < _MAX_WORDS and j not in self.taken:
-            candidate = index.describe(words[i:j + 1], self.properties)
-            is_digit = words[j].isdigit() or (words[j] in NUMBER_WORDS and j > i)
-            if candidate and (index.is_descriptor(words[j], self.properties) or is_digit or
-                              bool(index.exact(words[i:j + 1])) or
-                              (words[j] in _INNER and j + 1 < len(words))):
-                if words[j] in _INNER and not index.exact(words[i:j + 2]) and not any(
-                        index.exact(words[i:k])
+            if run[j] == "one" and j > i and index.exact((*run[i:j], "1")):
+                run[j] = "1"  # "shelf one" (not "the red one")
+            candidate = index.describe(run[i:j + 1], self.properties)
+            is_digit = run[j].isdigit() or (run[j] in NUMBER_WORDS and j > i)
+            if candidate and (index.is_descriptor(run[j], self.properties) or is_digit or
+                              bool(index.exact(run[i:j + 1])) or
+                              (run[j] in _INNER and j + 1 < len(words))):
+                if run[j] in _INNER and not index.exact(run[i:j + 2]) and not any(
+                        index.exact(run[i:k])
                         for k in range(j + 2, min(len(words), i + 6) + 1)):
                     break
                 scored, run_end = candidate, j + 1
@@ -445,7 +460,7 @@ class _Finder:
                 if len(named) == 1:
                     return Mention(i, i + 1, words[i], (named[0],), words=(words[i],))
             return None
-        phrase = tuple(words[i:run_end])
+        phrase = tuple(run[i:run_end])
         if all(w.isdigit() for w in phrase) and not index.exact(phrase):
             return None  # "print 12 copies": a number, not the object with 12 in its name
         if not any(index.objects_of_word(w) or w.isdigit() or base_forms(w) & self.nouns
@@ -480,9 +495,11 @@ class _Finder:
         # of the patient" is one patient.
         plural = is_plural(phrase[-1]) and phrase not in index.phrases and bool(
             index.objects_of_word(phrase[-1]))
+        if count and count != len(candidates):
+            every = False  # "the two green crates" when three fit: which two?
         return Mention(start, run_end, " ".join(words[start:run_end]), candidates,
-                       every=every or (plural and len(candidates) > 1), both=both,
-                       words=phrase, possessor=possessor)
+                       every=every or (plural and len(candidates) > 1 and not count),
+                       both=both, words=tuple(run[i:run_end]), possessor=possessor)
 
     def coordination(self, mention: Mention) -> Mention:
         """One mention for "the book and the bottle", its members in the order said."""

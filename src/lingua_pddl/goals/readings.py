@@ -437,12 +437,18 @@ def _fill_number(parse: Parse, param: Param, reading: Reading, used: set[int]) -
             reading.explained.update((i, i + 1))
             reading.score += FILLED
             return True
-    for q in parse.quantities:
+    # "scene twelve, take three": a number right after the parameter's own name is its.
+    named = [q for q in parse.quantities if q.start > 0 and q.start not in used and
+             q.start not in reading.explained and same_word(words[q.start - 1], param.name)]
+    ordered = named + [q for q in parse.quantities if q not in named]
+    for q in ordered:
         if q.dimension == "clock" and q.start in used and clock_part(q, param) is not None:
             pass  # one time of day gives both the hour and the minute
         elif q.start in used or q.start in reading.explained:
             continue
         counted = q.end < len(words) and bool(base_forms(words[q.end]) & own)
+        if q in named:
+            reading.explained.add(q.start - 1)
         if parse.words[q.start] == "one" and q.unit is None and not counted:
             continue  # "the red one" (but "one sugar")
         value: float | None

@@ -80,7 +80,7 @@ class _Stage:
 
     literals: tuple[Literal, ...]
     source: str
-    taken: str | None = None
+    taken: tuple[str, ...] = ()
 
 
 @dataclass(slots=True)
@@ -652,6 +652,7 @@ class RulesInterpreter:
         known = set(binding)
         self._infer(cap, binding, turn, robot=True)
         self._from_attributes(cap, binding)
+        self._same_as_before(cap, binding, turn)
         # Parameters sent to the robot that the state or an earlier clause decides count as
         # named: "feed Rosie" (the feed in the hopper), "take the sign off the door" (of the
         # room the robot went to).
@@ -745,6 +746,22 @@ class RulesInterpreter:
                         binding[p.name] = found.pop()
                         break
 
+    def _same_as_before(self, cap: Capability, binding: dict[str, str], turn: _Turn) -> None:
+        """An object the effects need that the words leave out, when the previous clause of
+        this instruction named one of that type: "switch on camera 1 and start recording"."""
+        previous = turn.previous
+        if previous is None:
+            return
+        named = [o for objects in previous.objects.values() for o in objects]
+        for p in cap.parameters:
+            if p.name in binding or p.is_value or p.planning_only:
+                continue
+            if not any(p.name in a.args for a in (*cap.add_effects, *cap.delete_effects)):
+                continue
+            fitting = [o for o in named if self.is_type(o, p.type)]
+            if len(fitting) == 1:
+                binding[p.name] = fitting[0]
+
     def _from_attributes(self, cap: Capability, binding: dict[str, str]) -> None:
         """Fill a parameter that an object's attribute names.
 
@@ -793,12 +810,14 @@ class RulesInterpreter:
             turn.values.setdefault(cap.name, {}).update(fixed)
         roles = self.vocab.roles.get(cap.name)
         if roles is not None and roles.put and roles.put[0] in reading.objects and \
-                turn.stages and turn.stages[-1].taken in reading.objects[roles.put[0]]:
+                turn.stages and turn.stages[-1].taken and set(turn.stages[-1].taken) <= set(
+                    reading.objects[roles.put[0]]):
             turn.stages.pop()
         for stage in stages:
-            taken = reading.objects.get(roles.take) if roles is not None and roles.take else None
+            taken = reading.objects.get(roles.take, ()) if roles is not None and roles.take \
+                else ()
             turn.stages.append(_Stage(stage, parse.clause.source(parse.start, parse.end),
-                                      taken[0] if taken and len(taken) == 1 else None))
+                                      tuple(taken)))
             for lit in stage:
                 if lit.positive:
                     turn.facts.add(lit.atom)
