@@ -11,6 +11,7 @@ clause, "pick up the cup and put it down" two). "X before Y" and "before Y, X" k
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -41,6 +42,8 @@ class Clause:
     # The sentence's tokens and where this clause lies in them (None after reordering).
     sentence: tuple[Token, ...] = ()
     span: tuple[int, int] | None = None
+    # "once the tank is filled, spray row 3": a state to reach first, said as a fact
+    subordinate: bool = False
 
     @property
     def words(self) -> list[str]:
@@ -120,7 +123,8 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
     lead = _starts(words, 0, _SUBORDINATE) if not _starts(words, 0, _SEQUENCE) else 0
     if lead and "," in words[lead:]:
         comma = words.index(",", lead)
-        sub = _split_sentence(tokens[lead:comma], text, is_verb, joined)
+        sub = [dataclasses.replace(c, subordinate=True)
+               for c in _split_sentence(tokens[lead:comma], text, is_verb, joined)]
         main = _split_sentence(tokens[comma + 1:], text, is_verb, joined)
         if words[0] == "before":
             return [*main, *sub]

@@ -60,8 +60,11 @@ class Condition:
     explained: set[int] = field(default_factory=set)
 
 
-def find_condition(parse: Parse) -> Condition | None:
-    """The condition a clause states, or None when it is not one."""
+def find_condition(parse: Parse, stated: bool = False) -> Condition | None:
+    """The condition a clause states, or None when it is not one.
+
+    With `stated`, a plain statement counts too ("once the tank is filled, ...").
+    """
     words, p = parse.words, parse.start
     n = 0
     for opener in OPENERS:
@@ -75,7 +78,8 @@ def find_condition(parse: Parse) -> Condition | None:
         return None
     modal = any(words[i] in _MODALS for i in range(body, copula + 1))
     # Without "make sure", only "X should/must be ..." is a condition.
-    if n == 0 and not modal and not (copula > body and words[copula - 1] in _MODALS) and \
+    if n == 0 and not modal and not stated and not (
+            copula > body and words[copula - 1] in _MODALS) and \
             not any(w in ("should", "must") for w in words[body:parse.end]):
         return None
     if n and words[p] == "leave" and not any(w in ("nothing", "no") for w in words[body:]):

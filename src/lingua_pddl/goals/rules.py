@@ -369,7 +369,7 @@ class RulesInterpreter:
             return self._resolve(mention, type_name, turn)
 
         readings: list[Reading] = []
-        condition = find_condition(parse)
+        condition = find_condition(parse, stated=clause.subordinate)
         if condition is not None and self._condition(parse, condition, text, turn, resolve):
             return
         best_by_template: dict[Template, Reading] = {}
