@@ -747,8 +747,10 @@ class RulesInterpreter:
                         break
 
     def _same_as_before(self, cap: Capability, binding: dict[str, str], turn: _Turn) -> None:
-        """An object the effects need that the words leave out, when the previous clause of
-        this instruction named one of that type: "switch on camera 1 and start recording"."""
+        """Fill an object the effects need with the one of that type the previous clause named.
+
+        "switch on camera 1 and start recording" records with camera 1.
+        """
         previous = turn.previous
         if previous is None:
             return

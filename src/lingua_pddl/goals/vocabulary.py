@@ -255,8 +255,10 @@ _LEXICON_INDEX = _lexicon_index()
 
 def _add(vocab: Vocabulary, template: Template, synonyms: bool = True,
          senses: tuple[str, ...] = ()) -> None:
-    """Record a template and the verb phrases that ask for it (with the lexicon's synonyms;
-    `senses` keeps only those synsets when the verb is in one of them)."""
+    """Record a template and the verb phrases that ask for it, with the lexicon's synonyms.
+
+    `senses` keeps only those synsets when the verb is in one of them.
+    """
     vocab.templates.append(template)
     seen: set[tuple[str, ...]] = set()
 
