@@ -9,7 +9,6 @@ interpreter gives for it, so a new domain brings its own examples.
 from __future__ import annotations
 
 import json
-import re
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -46,38 +45,22 @@ def render(template: str, **values: Any) -> str:
 
 
 def few_shot_examples(domain: Domain, world: World) -> list[tuple[str, str]]:
-    """(instruction, reply JSON) pairs made from the domain's phrases."""
-    from lingua_pddl.goals.context import DialogueContext
+    """(instruction, reply JSON) pairs made from the first phrase of each capability."""
     from lingua_pddl.goals.rules import RulesInterpreter
+    from lingua_pddl.goals.samples import phrase_samples
     from lingua_pddl.goals.schema import spec_to_json
     from lingua_pddl.goals.spec import GoalStatus
 
-    objects = world_objects(domain, world)
     interpreter = RulesInterpreter(domain, world)
-    samples = {"text": "hello", "float": "5", "int": "2", "bool": "true"}
     out: list[tuple[str, str]] = []
-    for cap in domain.capabilities:
-        for phrase in cap.phrases[:1]:
-            text = phrase
-            for name in re.findall(r"\{(\w+)\}", phrase):
-                param = cap.param(name)
-                if param is None:
-                    break
-                if param.is_value:
-                    value = str(param.default if param.default is not None
-                                else samples.get(param.type, "1"))
-                else:
-                    pool = sorted(o for o, t in objects.items()
-                                  if domain.is_subtype(t, param.type))
-                    if not pool:
-                        break
-                    value = pool[0].replace("_", " ")
-                text = text.replace("{" + name + "}", value)
-            if "{" in text:
-                continue
-            spec = interpreter.interpret(text, DialogueContext(world=world))
-            if spec.status is GoalStatus.PLANNED:
-                out.append((text, json.dumps(spec_to_json(spec), separators=(",", ":"))))
+    seen: set[str] = set()
+    for sample in phrase_samples(domain, world):
+        if sample.capability in seen or sample.referent:
+            continue  # a phrase saying "it" needs a context the example does not show
+        seen.add(sample.capability)
+        spec = interpreter.interpret(sample.text, DialogueContext(world=world))
+        if spec.status is GoalStatus.PLANNED:
+            out.append((sample.text, json.dumps(spec_to_json(spec), separators=(",", ":"))))
     return out[:MAX_EXAMPLES]
 
 
