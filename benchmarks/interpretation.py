@@ -160,17 +160,16 @@ def interpreter_ms(cases: list[dict], data: Path) -> dict[str, float]:
     return out
 
 
-def new_domain_accuracy(data: Path) -> tuple[float, list[str]]:
-    """The new-domain set's own judge, run the way its README says, with the backend options
+def new_domain_accuracy(judge: Path) -> tuple[float, list[str]]:
+    """A new-domain set's own judge, run the way its README says, with the backend options
     of this run; (accuracy, the per-domain lines and the failures)."""
-    judge = data / "newdomains" / "judge_dev.py"
     env = dict(os.environ, LINGUA_PLAN=" ".join(["lingua-plan", "plan", *BACKEND_ARGS]))
     proc = subprocess.run([sys.executable, str(judge), "--jobs", "2"], capture_output=True,
                           text=True, timeout=3600, env=env)
     lines = proc.stdout.splitlines()
     accuracy = next((float(line.split()[-1]) for line in reversed(lines)
                      if line.startswith("accuracy:")), 0.0)
-    kept = [line for line in lines if line.startswith(("FAIL", "greenhouse:", "store:"))]
+    kept = [line for line in lines if line.startswith("FAIL") or re.match(r"\w+: \d+/\d+", line)]
     return accuracy, kept
 
 
@@ -239,10 +238,12 @@ def main() -> int:
             misses.append(f"{case['id']} {case['turns']!r}: {why}")
     for miss in misses:
         print("miss:", miss)
-    accuracy, judged = new_domain_accuracy(data)
+    accuracy, judged = new_domain_accuracy(data / "newdomains" / "judge_dev.py")
+    more, more_judged = new_domain_accuracy(data / "moredomains" / "judge_more.py")
     timing = interpreter_ms(cases, data) if args.backend == "rules" else {}
     summary = (f"instructions {ok}/{len(cases)} = {ok / len(cases):.0%}; dialogues "
-               f"{dok}/{len(dialogues)}; new domains {accuracy:.4f}")
+               f"{dok}/{len(dialogues)}; new domains {accuracy:.4f}; more domains (used in "
+               f"development) {more:.4f}")
     speed = ("rules interpreter, median ms per instruction: " + ", ".join(
         f"{name} {ms:.2f}" for name, ms in timing.items())) if timing else ""
     tokens = prompt_tokens()
@@ -257,7 +258,8 @@ def main() -> int:
         "\n\n" + f"Machine: {machine()}.\n\n- {summary}\n"
         + (f"- {speed}\n" if speed else "") + f"- {tokens}\n"
         + "".join(f"- miss: {m}\n" for m in misses)
-        + "".join(f"- new domains: {line}\n" for line in judged))
+        + "".join(f"- new domains: {line}\n" for line in judged)
+        + "".join(f"- more domains: {line}\n" for line in more_judged))
     fast = all(ms <= 5.0 for ms in timing.values())
     return 0 if ok / len(cases) >= 0.95 and dok == len(dialogues) and accuracy >= 0.9 \
         and fast else 1

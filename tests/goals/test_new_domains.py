@@ -62,3 +62,34 @@ def test_new_domain_case(case):
     final = report.states[-1]
     for lit in stages[-1]:
         assert (lit.atom in final) == lit.positive, f"{lit} does not hold at the end"
+
+
+MORE = ROOT / "benchmarks" / "data" / "moredomains"
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in MORE.glob("*.yaml")))
+def test_more_domains_stay_understood(name):
+    """The 13 domains written by other sessions and used in development: a floor on each
+    one's accuracy, so that a change that helps one robot cannot quietly break another."""
+    b = load_domain(MORE / f"{name}.yaml")
+    cases = [json.loads(line) for line in (MORE / f"{name}_cases.jsonl").read_text()
+             .splitlines() if line.strip()]
+    good = 0
+    for case in cases:
+        outcome = plan_from_text(case["text"], b.domain, b.world, timeout=60)
+        if outcome.status != case["status"]:
+            continue
+        if case["status"] == "planned":
+            stages = tuple(tuple(text_args(b.domain, parse_literal(f)) for f in stage)
+                           for stage in case["stages"])
+            steps = [Step(capability=s.capability, args={
+                k: norm(v) if b.domain.capability(s.capability).param(k).type == "text"
+                and not b.domain.capability(s.capability).param(k).choices else v
+                for k, v in s.args.items()}) for s in outcome.plan.steps]
+            report = validate_plan(b.domain, world_objects(b.domain, b.world), b.world.facts,
+                                   steps, stages)
+            if not report.valid or any((lit.atom in report.states[-1]) != lit.positive
+                                       for lit in stages[-1]):
+                continue
+        good += 1
+    assert good / len(cases) >= 0.8, f"{name}: {good}/{len(cases)}"
