@@ -30,6 +30,9 @@ from lingua_pddl.ros.protocol import (
     encode,
 )
 
+SAFE_TO_RESEND = frozenset({GET_WORLD, CANCEL})
+RESEND_S = 2.0  # seconds before an unanswered query is sent again
+
 
 class PlannerClient:
     """A small node that talks to one namespace's planning and executor nodes."""
@@ -69,6 +72,11 @@ class PlannerClient:
     def call(self, service: str, message: Message | None, timeout: float) -> Reply:
         """Call one service and return its reply.
 
+        A query that changes nothing (`GET_WORLD`, `CANCEL`) is sent again when its reply does
+        not come within `RESEND_S`: a request that reached a node just before it went away, or
+        whose reply was lost while a restarted node was being discovered, is never answered.
+        A plan request is sent once.
+
         Raises:
             BackendUnavailableError: when no node offers the service within `timeout`.
             CapabilityError: when the reply is not a protocol reply.
@@ -78,19 +86,26 @@ class PlannerClient:
         client = self.clients[service]
         name = self.node.resolve_service_name(service)
         deadline = time.monotonic() + timeout
-        while not client.service_is_ready():
-            if time.monotonic() > deadline:
-                raise BackendUnavailableError(f"no node offers {name} (is `lingua-plan ros "
-                                              "demo` running, with the same ROS_DOMAIN_ID and "
-                                              "--namespace?)", install="lingua-plan ros demo")
-            time.sleep(0.05)
         text = encode(message) if message is not None else f'{{"schema": "{SCHEMA}"}}'
-        future = client.call_async(BasicTypes.Request(string_value=text))
-        while not future.done():
-            if time.monotonic() > deadline:
+        resend = RESEND_S if service in SAFE_TO_RESEND else None
+        future = None
+        sent = 0.0
+        while future is None or not future.done():
+            now = time.monotonic()
+            if now > deadline:
+                if future is None:
+                    raise BackendUnavailableError(
+                        f"no node offers {name} (is `lingua-plan ros demo` running, with the "
+                        "same ROS_DOMAIN_ID and --namespace?)", install="lingua-plan ros demo")
                 client.remove_pending_request(future)
                 raise BackendUnavailableError(f"{name} did not answer in {timeout:g} s",
                                               install="check the planning node's log")
+            if future is not None and resend is not None and now - sent > resend:
+                client.remove_pending_request(future)
+                future = None
+            if future is None and client.service_is_ready():
+                future = client.call_async(BasicTypes.Request(string_value=text))
+                sent = now
             time.sleep(0.01)
         reply: Reply = decode(future.result().string_value, Reply, name)
         return reply

@@ -12,6 +12,7 @@ blocks inside a callback. `destroy_node` destroys the timer, the clients and the
 from __future__ import annotations
 
 import logging
+import time
 from collections.abc import Callable, Iterable, Sequence
 from typing import Any
 
@@ -32,6 +33,8 @@ from lingua_pddl.ros.protocol import (
 )
 
 logger = logging.getLogger(__name__)
+
+REGISTER_RETRY_S = 5.0  # a registration unanswered this long is sent again
 
 
 def absolute_targets(node: Any, capabilities: Iterable[Capability]) -> list[Capability]:
@@ -73,7 +76,8 @@ class CapabilityMixin:
         self._lingua_owns = list(owns)
         self._lingua_facts = facts
         self._lingua_session: str | None = None  # the planner session we are registered with
-        self._lingua_pending = False
+        self._lingua_pending: Any = None  # the registration call awaiting its reply
+        self._lingua_sent_at = 0.0
         self._lingua_error = ""
         self._lingua_register = node.create_client(BasicTypes, REGISTER)
         self._lingua_set_facts = node.create_client(BasicTypes, SET_FACTS)
@@ -107,8 +111,15 @@ class CapabilityMixin:
             self._lingua_session = None  # a new planning node (or one that forgot us)
 
     def _lingua_tick(self) -> None:
-        if self._lingua_session is not None or self._lingua_pending:
+        if self._lingua_session is not None:
             return
+        if self._lingua_pending is not None:
+            if time.monotonic() - self._lingua_sent_at < REGISTER_RETRY_S:
+                return
+            # A request sent to a planning node that went away, or whose reply was lost while
+            # the new one was still being discovered, is never answered: send it again.
+            self._lingua_register.remove_pending_request(self._lingua_pending)
+            self._lingua_pending = None
         if not self._lingua_register.service_is_ready():
             return
         from test_msgs.srv import BasicTypes
@@ -117,12 +128,15 @@ class CapabilityMixin:
                                   capabilities=[c.model_dump(mode="json")
                                                 for c in self._lingua_caps],
                                   owns=self._lingua_owns, facts=list(self._lingua_facts()))
-        self._lingua_pending = True
         future = self._lingua_register.call_async(BasicTypes.Request(string_value=encode(request)))
+        self._lingua_pending = future
+        self._lingua_sent_at = time.monotonic()
         future.add_done_callback(self._lingua_registered)
 
     def _lingua_registered(self, future: Any) -> None:
-        self._lingua_pending = False
+        if future is not self._lingua_pending:
+            return  # the answer to a request already given up on
+        self._lingua_pending = None
         try:
             reply = decode(future.result().string_value, Reply, REGISTER)
         except Exception as e:  # a planner that went away mid-call, or a bad reply
