@@ -26,14 +26,14 @@ table move by up to 2x on this shared machine, between runs and even between nei
   loading and checking run beside it; what is left is the driver starting about 0.1 s later than
   a direct call and the validation at the end. The ratio falls towards 1 as the driver's own
   time grows: 1.02x at 12 s (logistics98/prob25), 1.1-1.25x between 0.8 and 4 s.
-- pyperplan: its command line also starts first and races our search on our own grounding; the
-  first plan wins and is validated. On tasks where its search is short the fixed cost is the
-  difference (1.15-1.3x from 0.7 to 3 s); on tasks where our search finishes first
-  (blocks-10, miconic s15 and s20 in the full run) we are faster than pyperplan alone. When both searches are
-  long they compete for the two cores' memory bandwidth and the command line slows down (the
-  1.84x of logistics00-15 in this run; 0.73x and 0.90x in two earlier runs).
+- pyperplan: its command line also starts first, on the files as given, and its plan is the
+  answer (validated by ours). Until the stop of 2026-12-16 it raced our search on our own
+  grounding and the first plan won: faster on some tasks (blocks-10, miconic s15 and s20), but
+  the same files could give different plans, so the race is gone and `solve` now costs about
+  what pyperplan's command line costs plus loading and validation. The ratios below are from
+  the last full run, before that change; rerun `planning.py` to refresh them.
 - What would close the gap: a start path that does not load pydantic before the planner is done
-  (the domain model is pydantic throughout), and for pyperplan a way to know when not to race.
+  (the domain model is pydantic throughout).
   Compile + write (1.7 ms at 201 objects), cold start (see above) and the rules interpreter
   (about 1 ms per instruction) are within their targets when the machine is not loaded; the cold
   start target is missed in runs where this machine is slow (the same command took 0.30 s this

@@ -67,7 +67,28 @@ def test_text_plan_shows_prerequisites(capsys):
     (["plan", "--domain", "humanoid", "--goal", "holding(banana)"], ["unknown object 'banana'"]),
     (["plan", "--domain", "humanoid"], ["no goal given"]),
     (["plan", "--domain", "humanoid", "--goal", "x", "--tags", "flying"], ["unknown tag"]),
-    (["plan", "--domain", "humanoid", "--timeout", "soon"], ["invalid float value"]),
+    (["plan", "--domain", "humanoid", "--timeout", "soon"], ["--timeout", "is not a number"]),
+    # Ranges are checked before any work, with the option named.
+    (["plan", "--domain", "humanoid", "--goal", "waved", "--timeout", "-1"],
+     ["--timeout", "not a positive number"]),
+    (["plan", "--domain", "humanoid", "--goal", "waved", "--timeout", "nan"],
+     ["--timeout", "not a finite number"]),
+    (["plan", "--domain", "humanoid", "--goal", "waved", "--llm-timeout", "0"],
+     ["--llm-timeout"]),
+    (["plan", "--domain", "humanoid", "--goal", "waved", "--execute", "sim", "--retries", "-1"],
+     ["--retries", "negative"]),
+    (["plan", "--domain", "humanoid", "--goal", "waved", "--execute", "sim", "--replans", "-5"],
+     ["--replans", "negative"]),
+    (["plan", "--domain", "humanoid", "--goal", "waved", "--execute", "sim",
+      "--step-duration", "-1"], ["--step-duration", "negative"]),
+    (["plan", "--domain", "humanoid", "--goal", "waved", "--execute", "sim",
+      "--step-timeout", "inf"], ["--step-timeout", "not a finite number"]),
+    (["plan", "--domain", "humanoid", "--goal", "waved", "--repairs", "-2"], ["--repairs"]),
+    (["plan", "--domain", "humanoid", "--goal", "waved", "--execute", "sim",
+      "--fail", "wave_hand:0"], ["--fail wave_hand:0", "1 or more"]),
+    (["plan", "--domain", "humanoid", "--goal", "waved", "--planner", "pyperplam"],
+     ["no planner named 'pyperplam'", "did you mean 'pyperplan'", "fast-downward"]),
+    (["solve", "a.pddl", "b.pddl", "--timeout", "0"], ["--timeout"]),
     (["plan", "go to the table", "--domain", "humanoid", "--goal", "waved"], ["not both"]),
     (["validate", "--domain", "humanoid", "--goal", "waved", "/nonexistent/plan.txt"],
      ["cannot read plan"]),
@@ -89,6 +110,14 @@ def test_bad_domain_file_never_shows_a_traceback(tmp_path):
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr and proc.stderr.count("\n") == 1
     assert f"{file}: capability 'a' field 'effects': undeclared predicate 'q'" in proc.stderr
+
+
+@pytest.mark.parametrize("option", [["--fail", "teleport:1"], ["--fallback", "teleport"]])
+def test_an_unknown_capability_in_an_option_is_refused_before_planning(capsys, option):
+    code, out, err = run(capsys, "go to the table", "--domain", "humanoid", "--execute", "sim",
+                         *option)
+    assert code == 2 and out == ""  # no plan printed first
+    assert "no capability 'teleport'" in err and "navigate_to_location" in err
 
 
 def test_missing_engine_exits_3_with_the_install_command(capsys):
@@ -563,3 +592,149 @@ def test_readme_explain_example_is_what_the_cli_prints(capsys):
     code, out, _ = run(capsys, "plan", "bring the cup to the shelf", "--domain", "humanoid",
                        "--explain")
     assert code == 0 and out.startswith(shown)
+
+
+# Every reader turns malformed bytes into one line naming the file and the item.
+@pytest.mark.parametrize(("command", "name", "content", "words"), [
+    ("check", "b.yaml", b"\xff\xfe", ["b.yaml", "line 1", "not UTF-8"]),
+    ("check", "b.json", b'{"name": "\xe9"}', ["b.json", "not UTF-8"]),
+    ("check", "n.yaml", b"name: n\npredicates:\n  p: {args: [[object]]}\n",
+     ["predicate 'p' argument 1", "got a list"]),
+    ("check", "z.yaml", b"name: n\x00\n", ["binary"]),
+    ("world", "w.yaml", b"facts: 5\n", ["w.yaml", "facts must be a list"]),
+    ("world", "w2.yaml", b"\xff", ["w2.yaml", "not UTF-8"]),
+    ("validate", "p.json", b'{"steps": 5}', ["p.json", "'steps' is int"]),
+    ("validate", "p2.json", b"\xff\x00\x01", ["p2.json", "not UTF-8"]),
+    ("validate", "p3.txt", b"(wave_hand\n", ["p3.txt", "line 1"]),
+    ("solve", "d.pddl", b"(define (domain \xff", ["d.pddl", "not UTF-8"]),
+])
+def test_malformed_files_are_one_line_errors(capsys, tmp_path, command, name, content, words):
+    path = tmp_path / name
+    path.write_bytes(content)
+    argv = {"check": ["check", "--domain", str(path)],
+            "world": ["plan", "--domain", "humanoid", "--problem", str(path), "--goal", "waved"],
+            "validate": ["validate", "--domain", "humanoid", "--goal", "waved", str(path)],
+            "solve": ["solve", str(path), str(path)]}[command]
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == ""
+    assert err.count("\n") == 1 and err.startswith("error: ")
+    for word in words:
+        assert word in err
+
+
+def test_an_internal_error_is_one_line_with_exit_1(capsys, monkeypatch):
+    import lingua_pddl.cli as cli
+
+    def broken(args):
+        raise ZeroDivisionError("boom")
+
+    monkeypatch.setitem(cli._COMMANDS, "domains", broken)
+    code, out, err = run(capsys, "domains")
+    assert code == 1 and out == ""
+    assert err == ("error: internal error: ZeroDivisionError: boom (a bug in lingua-plan: please "
+                   "report it with the command; -vv prints the traceback)\n")
+
+
+def test_an_unknown_pddl_requirement_is_refused(capsys, tmp_path):
+    domain = tmp_path / "d.pddl"
+    domain.write_text("(define (domain d) (:requirements :strips :typng)\n (:predicates (p))\n"
+                      " (:action a :parameters () :precondition () :effect (p)))")
+    problem = tmp_path / "p.pddl"
+    problem.write_text("(define (problem q) (:domain d) (:init) (:goal (p)))")
+    code, out, err = run(capsys, "solve", str(domain), str(problem))
+    assert code == 2 and out == ""
+    assert "d.pddl: line 1: unknown requirement :typng" in err and "did you mean :typing" in err
+
+
+def test_export_never_overwrites_other_files_without_force(capsys, tmp_path):
+    out = tmp_path / "e"
+    first = ["export", "--domain", "humanoid", "--goal", "robot_at(door)", "--out", str(out)]
+    assert run(capsys, *first)[0] == 0
+    before = {p.name: p.read_text() for p in out.iterdir()}
+    assert run(capsys, *first)[0] == 0  # the same files again: nothing to refuse
+    second = ["export", "--domain", "humanoid", "--goal", "robot_at(table)", "--out", str(out)]
+    code, out_text, err = run(capsys, *second)
+    assert code == 2 and out_text == "" and "--force" in err and "problem.pddl" in err
+    assert {p.name: p.read_text() for p in out.iterdir()} == before
+    assert run(capsys, *second, "--force")[0] == 0
+    assert "table" in (out / "problem.pddl").read_text()
+    assert sorted(p.name for p in out.iterdir()) == ["domain.pddl", "names.json", "problem.pddl"]
+
+
+def test_an_export_that_fails_midway_leaves_the_old_files(capsys, tmp_path, monkeypatch):
+    from pathlib import Path
+
+    out = tmp_path / "e"
+    assert run(capsys, "export", "--domain", "humanoid", "--goal", "robot_at(door)", "--goal",
+               "said(hello)", "--out", str(out))[0] == 0
+    before = {p.name: p.read_text() for p in out.iterdir()}
+    real = Path.write_text
+
+    def full_disk(self, *args, **kwargs):
+        if self.name == "names.json":
+            raise OSError(28, "No space left on device")
+        return real(self, *args, **kwargs)
+
+    monkeypatch.setattr(Path, "write_text", full_disk)
+    code, _, err = run(capsys, "export", "--domain", "humanoid", "--goal", "robot_at(table)",
+                       "--out", str(out), "--force")
+    assert code == 2 and "No space left on device" in err and err.count("\n") == 1
+    assert {p.name: p.read_text() for p in out.iterdir()} == before  # no temp files, no mix
+
+
+def test_solve_gives_the_same_plan_whatever_the_hash_seed():
+    import os
+
+    outputs = set()
+    for seed in ("1", "2", "3"):
+        proc = subprocess.run([sys.executable, "-m", "lingua_pddl.cli", "solve",
+                               str(IPC / "blocks" / "domain.pddl"),
+                               str(IPC / "blocks" / "probBLOCKS-8-0.pddl")],
+                              capture_output=True, text=True, timeout=120,
+                              env={**os.environ, "PYTHONHASHSEED": seed})
+        assert proc.returncode == 0, proc.stderr
+        outputs.add(proc.stdout)
+    assert len(outputs) == 1
+
+
+@pytest.mark.parametrize("strips", [[], ["--strips"]])
+def test_solve_and_validate_read_our_own_export_with_goal_stages(capsys, tmp_path, strips):
+    out = tmp_path / "e"
+    assert run(capsys, "export", "--domain", "humanoid", "--goal", "robot_at(door)", "--goal",
+               "said(hello)", "--out", str(out), *strips)[0] == 0
+    code, plan, err = run(capsys, "solve", str(out / "domain.pddl"), str(out / "problem.pddl"))
+    assert code == 0, err
+    assert "(lingua-stage-1)" in plan
+    (tmp_path / "plan.txt").write_text(plan)
+    code, text, err = run(capsys, "validate", "--domain", str(out / "domain.pddl"), "--problem",
+                          str(out / "problem.pddl"), str(tmp_path / "plan.txt"))
+    assert code == 0 and text.startswith("valid: "), err
+
+
+def test_chat_answers_every_line_after_a_value_out_of_range(capsys, monkeypatch):
+    import io
+
+    monkeypatch.setattr("sys.stdin", io.StringIO("wait 0 seconds\nwait 5 seconds\n"))
+    cli.main(["chat", "--domain", "household", "--json"])
+    lines = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    assert [obj["status"] for obj in lines] == ["not_understood", "planned"]
+    assert "must be in" in lines[0]["reason"]
+    assert lines[1]["steps"][0]["args"]["duration"] == 5
+
+
+@pytest.mark.parametrize(("domain", "text", "goals"), [
+    ("humanoid", "go to the table\npick up the bottle", [["robot_at(table)"], ["holding(bottle)"]]),
+    ("humanoid", "go to the table pick up the bottle", [["robot_at(table)"], ["holding(bottle)"]]),
+    ("household", "go to the kitchen pick up the red cup",
+     [["robot_at(kitchen)"], ["holding(red_cup)"]]),
+])
+def test_a_line_break_or_a_second_imperative_starts_a_new_request(capsys, domain, text, goals):
+    code, out, _ = run(capsys, "plan", text, "--domain", domain, "--json")
+    assert code == 0
+    assert json.loads(out)["goals"] == goals
+
+
+def test_a_negative_number_keeps_its_sign(capsys):
+    code, out, _ = run(capsys, "plan", "wait -5 seconds", "--domain", "household", "--json")
+    obj = json.loads(out)
+    assert code == 10 and obj["status"] == "not_understood" and "-5" in obj["reason"]

@@ -186,3 +186,15 @@ def test_capability_from_python():
     cap = Capability(name="wave", preconditions=["robot_is_balanced"], effects=["waved"])
     domain = Domain(name="d", predicates=["robot_is_balanced", "waved"], capabilities=[cap])
     assert domain.capability("wave").add_effects[0].predicate == "waved"
+
+
+def test_lookups_by_name_follow_copies(humanoid):
+    domain = humanoid.domain
+    assert domain.capability("say") is domain.capabilities[-1]  # builds the index
+    assert domain.predicate("holding") is not None and domain.predicate("nothing") is None
+    social = domain.restricted(["social"])  # a model_copy: the instance dict comes along
+    assert social.capability("stabilize_robot") is None
+    assert social.capability("say") is not None
+    assert domain.capability("stabilize_robot") is not None
+    assert domain.is_subtype("location", "object") and not domain.is_subtype("item", "location")
+    assert domain.is_subtype("undeclared", "object") and domain.is_subtype("text", "text")

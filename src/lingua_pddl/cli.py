@@ -23,6 +23,7 @@ import contextlib
 import itertools
 import json
 import logging
+import os
 import sys
 import threading
 import time
@@ -30,8 +31,11 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
+from lingua_pddl import options
 from lingua_pddl.errors import BackendUnavailableError, CapabilityError, LinguaPddlError
 from lingua_pddl.exit_codes import ExitCode
+from lingua_pddl.files import read_text, write_files
+from lingua_pddl.planners.base import check_planner_name
 
 logger = logging.getLogger("lingua_pddl")
 
@@ -71,8 +75,9 @@ def _build_parser() -> argparse.ArgumentParser:
         p.add_argument("--planner", default="auto", help="auto (pyperplan), pyperplan, "
                        "fast-downward, or any installed unified-planning engine name")
         p.add_argument("--optimal", action="store_true", help="return a cheapest plan")
-        p.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT,
-                       help=f"seconds for the planner (default {DEFAULT_TIMEOUT:g})")
+        p.add_argument("--timeout", type=options.seconds, default=DEFAULT_TIMEOUT,
+                       help="seconds for the whole answer: the model's reply (if any) and the "
+                       f"planner (default {DEFAULT_TIMEOUT:g})")
 
     def backend_args(p: argparse.ArgumentParser) -> None:
         p.add_argument("--backend", default="rules",
@@ -82,9 +87,9 @@ def _build_parser() -> argparse.ArgumentParser:
         p.add_argument("--base-url", help="OpenAI-compatible or Anthropic server URL")
         p.add_argument("--host", help="Ollama server (default $OLLAMA_HOST)")
         p.add_argument("--replies", help="scripted backend: a JSON list of recorded replies")
-        p.add_argument("--repairs", type=int, default=2,
+        p.add_argument("--repairs", type=options.count, default=2,
                        help="repair turns for an invalid model reply (default 2)")
-        p.add_argument("--llm-timeout", type=float, default=30.0,
+        p.add_argument("--llm-timeout", type=options.seconds, default=30.0,
                        help="seconds per model call (default 30)")
 
     plan = sub.add_parser("plan", help="plan for an instruction or for goal facts")
@@ -101,12 +106,14 @@ def _build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--fail", action="append", default=[], metavar="CAPABILITY[:N]",
                       help="with --execute sim: the first N attempts (default 1) of this "
                       "capability fail; repeatable")
-    plan.add_argument("--retries", type=int, default=1, help="retries per failed step (1)")
-    plan.add_argument("--replans", type=int, default=3, help="replan budget of the run (3)")
+    plan.add_argument("--retries", type=options.count, default=1,
+                      help="retries per failed step (1)")
+    plan.add_argument("--replans", type=options.count, default=3,
+                      help="replan budget of the run (3)")
     plan.add_argument("--fallback", help="a capability to run when replanning cannot help")
-    plan.add_argument("--step-timeout", type=float, default=30.0,
+    plan.add_argument("--step-timeout", type=options.seconds, default=30.0,
                       help="seconds per step (30)")
-    plan.add_argument("--step-duration", type=float, default=0.0,
+    plan.add_argument("--step-duration", type=options.seconds_or_zero, default=0.0,
                       help="with --execute sim: seconds each simulated step takes (0)")
     plan.add_argument("--events", choices=["jsonl"],
                       help="stream one JSON event per line on stdout as they happen")
@@ -114,6 +121,8 @@ def _build_parser() -> argparse.ArgumentParser:
     export = sub.add_parser("export", help="write domain.pddl, problem.pddl and names.json")
     task_args(export)
     export.add_argument("--out", required=True, help="output folder")
+    export.add_argument("--force", action="store_true",
+                        help="replace existing files with other contents")
     export.add_argument("--strips", action="store_true",
                         help="compile away negative preconditions, equality and action costs "
                         "(for planners such as pyperplan's own command line)")
@@ -175,6 +184,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return ExitCode.BAD_INPUT
     try:
+        if getattr(args, "planner", None) is not None:
+            check_planner_name(args.planner)
         return int(_COMMANDS[args.command](args))
     except CapabilityError as e:
         print(f"error: {e}", file=sys.stderr)
@@ -188,6 +199,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # `lingua-plan ... | head`: the reader left; say nothing more
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 141
+    except Exception as e:  # a bug: one line, the traceback only when asked for
+        logging.getLogger(__name__).debug("internal error", exc_info=True)
+        print(f"error: internal error: {type(e).__name__}: {e} (a bug in lingua-plan: please "
+              "report it with the command; -vv prints the traceback)", file=sys.stderr)
+        return ExitCode.INTERNAL_ERROR
 
 
 def _configure_logging(verbosity: int) -> None:
@@ -227,11 +247,14 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     if (args.fail or args.events) and not args.execute:
         raise CapabilityError("--fail and --events need --execute sim", fix="add --execute sim")
     if args.text:
-        outcome = _plan_text(args, args.text, None)
+        loaded = _load_world_for(args)
+        _check_execution_options(args, loaded[0])
+        outcome = _plan_text(args, args.text, None, loaded)
     else:
         from lingua_pddl.goals.spec import GoalSpec, GoalStatus
 
         task = _load_task(args)
+        _check_execution_options(args, task.full_domain or task.domain)
         result = find_plan(task, planner=args.planner, optimal=args.optimal,
                            timeout=args.timeout, optimal_first=OPTIMAL_FIRST)
         outcome = InstructionResult(spec=GoalSpec(status=GoalStatus.PLANNED, stages=task.stages),
@@ -272,7 +295,21 @@ def capability_counts(items: list[str], domain: Any, option: str = "--fail") -> 
         except ValueError:
             raise CapabilityError(f"{option} {item}: {count!r} is not a count",
                                   fix="write CAPABILITY:N") from None
+        if out[name] < 1:
+            raise CapabilityError(f"{option} {item}: the count must be 1 or more",
+                                  fix="write CAPABILITY:N with N >= 1, or leave the option out")
     return out
+
+
+def _check_execution_options(args: argparse.Namespace, domain: Any) -> None:
+    """Refuse bad --fail and --fallback values before any planning is done."""
+    if not args.execute:
+        return
+    capability_counts(args.fail, domain)
+    if args.fallback and domain.capability(args.fallback) is None:
+        names = ", ".join(c.name for c in domain.capabilities)
+        raise CapabilityError(f"--fallback: no capability {args.fallback!r}",
+                              fix=f"use one of: {names}")
 
 
 def _execute(args: argparse.Namespace, outcome: Any) -> Any:
@@ -286,10 +323,8 @@ def _execute(args: argparse.Namespace, outcome: Any) -> Any:
 
     task = outcome.task
     domain = task.full_domain or task.domain
+    _check_execution_options(args, domain)
     fails = capability_counts(args.fail, domain)
-    if args.fallback and domain.capability(args.fallback) is None:
-        raise CapabilityError(f"--fallback: no capability {args.fallback!r}",
-                              fix="name a capability of the domain")
     policy = RecoveryPolicy(default=StepPolicy(timeout=args.step_timeout, retries=args.retries),
                             replan_budget=args.replans, fallback=args.fallback)
     subscribers = []
@@ -489,6 +524,7 @@ def _print_outcome(outcome: Any) -> None:
 
 
 def _print_plan(task: Any, result: Any) -> None:
+    from lingua_pddl.plan import format_step
     from lingua_pddl.planners.base import PlanStatus
 
     goals = " then ".join(", ".join(str(lit) for lit in stage) for stage in task.stages)
@@ -503,9 +539,7 @@ def _print_plan(task: Any, result: Any) -> None:
     print(f"plan: {n} step{'s' if n != 1 else ''}, cost {_number(result.cost)}, "
           f"{result.planner}{' (optimal)' if result.optimal else ''}")
     for i, step in enumerate(result.steps, start=1):
-        mark = "  ← prerequisite" if step.prerequisite else ""
-        args = ", ".join(f"{k}={v}" for k, v in step.args.items())
-        print(f"  {i}. {step.capability}{'(' + args + ')' if args else ''}{mark}")
+        print(f"  {i}. {format_step(step.capability, step.args, prerequisite=step.prerequisite)}")
 
 
 def _cmd_export(args: argparse.Namespace) -> int:
@@ -522,28 +556,18 @@ def _cmd_export(args: argparse.Namespace) -> int:
 
         encoded = compile_to_strips(encoded)
     out = Path(args.out)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        files = {
-            "domain.pddl": write_domain_pddl(encoded),
-            "problem.pddl": write_problem_pddl(encoded),
-            "names.json": json.dumps(name_map_json(encoded), indent=2) + "\n",
-        }
-        for name, text in files.items():
-            _write_atomically(out / name, text)
-    except OSError as e:
-        raise CapabilityError(f"cannot write: {e.strerror}", source=str(out),
-                              fix="choose a writable folder") from None
+    files = {
+        "domain.pddl": write_domain_pddl(encoded),
+        "problem.pddl": write_problem_pddl(encoded),
+        "names.json": json.dumps(name_map_json(encoded), indent=2) + "\n",
+    }
+    if out.exists() and not out.is_dir():
+        raise CapabilityError("is a file, not a folder", source=str(out),
+                              fix="give --out a folder")
+    write_files(out, files, force=args.force)
     for name in files:
         print(out / name)
     return ExitCode.OK
-
-
-def _write_atomically(path: Path, text: str) -> None:
-    """Write through a temporary file, so that a failure never leaves half a file behind."""
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    tmp.replace(path)
 
 
 def name_map_json(encoded: Any) -> dict[str, Any]:
@@ -586,11 +610,8 @@ def _cmd_solve(args: argparse.Namespace) -> int:
         text = "\n".join(lines) + "\n"
         sys.stdout.write(text)
         if args.plan_file:
-            try:
-                _write_atomically(Path(args.plan_file), text)
-            except OSError as e:
-                raise CapabilityError(f"cannot write: {e.strerror}", source=args.plan_file,
-                                      fix="choose a writable path") from None
+            plan_file = Path(args.plan_file)
+            write_files(plan_file.parent, {plan_file.name: text}, force=True)
         return ExitCode.OK
     print(f"{result.status.value}: {result.reason}", file=sys.stderr)
     return {
@@ -606,9 +627,10 @@ Early = tuple[str, Any, Path, float]  # (planner, process, scratch folder, start
 def _start_early(args: argparse.Namespace) -> Early | None:
     """Start the planner's own program on the files as given, before our reader loads.
 
-    Fast Downward's driver runs alone (we then wait for it); pyperplan's command line races our
-    in-process search. Reading, checking and validating run beside it, so `solve` costs little
-    more than the planner itself. None when the files cannot be handed over as they are.
+    Fast Downward's driver or pyperplan's command line runs alone (we then wait for it), so the
+    same files always give the same plan. Reading, checking and validating run beside it, so
+    `solve` costs little more than the planner itself. None when the files cannot be handed
+    over as they are.
     """
     import tempfile
 
@@ -661,7 +683,7 @@ def _finish_early(early: Early, task: Any, args: argparse.Namespace) -> Any:
 
             found = finish_driver(proc, folder, left, args.optimal, start)
         else:
-            found = _race_pyperplan(proc, folder, encoded, left, args.optimal, start)
+            found = _wait_pyperplan(proc, folder, left, args.optimal, start)
     finally:
         _stop_early(early)
     if found is None or found.status in (PlanStatus.UNSOLVABLE, PlanStatus.UNSOLVED,
@@ -680,32 +702,25 @@ def _finish_early(early: Early, task: Any, args: argparse.Namespace) -> Any:
     return checked_plan(task, steps, found, start, keep_states=False)  # the verdict suffices
 
 
-def _race_pyperplan(proc: Any, folder: Path, encoded: Any, timeout: float | None,
-                    optimal: bool, start: float) -> Any:
-    """Pyperplan's command line against our search on our grounding: the first plan wins."""
-    from lingua_pddl.planners.pyperplan import PyperplanPlanner
+def _wait_pyperplan(proc: Any, folder: Path, timeout: float | None, optimal: bool,
+                    start: float) -> Any:
+    """Pyperplan's command line on the files as given: its plan is the answer.
+
+    One search decides, so the same files always give the same plan (a race against our
+    in-process search gave whichever finished first). None when it found no plan or failed:
+    our own search then runs and explains the outcome in domain terms.
+    """
+    import subprocess
+
+    from lingua_pddl.planners.base import PlanStatus, SearchResult
     from lingua_pddl.planners.pyperplan_cli import cli_result
 
-    cancel = threading.Event()
-    box: dict[str, Any] = {}
-
-    def ours() -> None:
-        box["result"] = PyperplanPlanner().solve(encoded, optimal=optimal, timeout=timeout,
-                                                 cancel=cancel)
-
-    thread = threading.Thread(target=ours, daemon=True)
-    thread.start()
-    cli_done = False
-    while thread.is_alive():
-        if not cli_done and proc.poll() is not None:
-            cli_done = True
-            found = cli_result(proc, folder, optimal, start)
-            if found is not None:
-                cancel.set()
-                thread.join()
-                return found
-        thread.join(0.005)
-    return box.get("result")
+    try:
+        proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return SearchResult(status=PlanStatus.TIMEOUT, planner="pyperplan",
+                            reason=f"no plan within {timeout:g} s")
+    return cli_result(proc, folder, optimal, start)
 
 
 def ipc_step(domain: Any, step: Any) -> str:
@@ -745,11 +760,7 @@ def load_plan_steps(path: Path, task: Any) -> list[Any]:
     from lingua_pddl.planners.base import PlanStatus, SearchResult
     from lingua_pddl.task import encode_task
 
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise CapabilityError(f"cannot read plan: {e.strerror}", source=str(path),
-                              fix="check the path") from None
+    text = read_text(path, "plan")
     stripped = text.lstrip()
     if stripped.startswith(("{", "[")):
         try:
@@ -757,7 +768,13 @@ def load_plan_steps(path: Path, task: Any) -> list[Any]:
         except json.JSONDecodeError as e:
             raise CapabilityError(f"line {e.lineno}: invalid JSON: {e.msg}", source=str(path),
                                   fix="fix the JSON syntax") from None
+        except RecursionError:
+            raise CapabilityError("JSON nested too deeply", source=str(path),
+                                  fix="write steps as in plan --json") from None
         items = data.get("steps", []) if isinstance(data, dict) else data
+        if not isinstance(items, list):
+            raise CapabilityError(f"'steps' is {type(items).__name__}, not a list of steps",
+                                  source=str(path), fix="write steps as in plan --json")
         steps = []
         for i, item in enumerate(items, start=1):
             if not isinstance(item, dict) or not isinstance(item.get("capability"), str) or \

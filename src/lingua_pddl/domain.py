@@ -11,7 +11,8 @@ domain is built, so that a bad file fails with the capability, the field and the
 from __future__ import annotations
 
 import difflib
-from collections.abc import Iterable, Mapping
+import functools
+from collections.abc import Callable, Iterable, Mapping
 from functools import cached_property
 from typing import Annotated, Any
 
@@ -33,7 +34,22 @@ ArgValue = str | int | float | bool
 
 def canonical_value_type(name: str) -> str:
     """Return the canonical spelling of a value type ("string" -> "text"), or `name` unchanged."""
-    return _VALUE_ALIASES.get(name, name)
+    return _VALUE_ALIASES.get(name, name) if isinstance(name, str) else name
+
+
+def shape_checked(read: Callable[[Any, Any], Any]) -> Callable[[Any, Any], Any]:
+    """Make a wrong-shaped value in a `mode="before"` reader a ValueError, not a TypeError.
+
+    A list where a name belongs or a number where a list belongs then gets pydantic's report
+    with its location.
+    """
+    @functools.wraps(read)
+    def checked(cls: Any, data: Any) -> Any:
+        try:
+            return read(cls, data)
+        except (TypeError, AttributeError, KeyError) as e:
+            raise ValueError(f"a value has the wrong shape ({e})") from None
+    return checked
 
 
 def value_label(value: ArgValue, value_type: str) -> str:
@@ -51,7 +67,9 @@ def _as_tuple(value: Any) -> Any:
         return ()
     if isinstance(value, str):
         return (value,)
-    return tuple(value)
+    if isinstance(value, list | tuple | set | frozenset):
+        return tuple(value)
+    return value  # pydantic reports it: "Input should be a valid tuple"
 
 
 Strings = Annotated[tuple[str, ...], BeforeValidator(_as_tuple)]
@@ -87,6 +105,7 @@ class Predicate(_Frozen):
 
     @model_validator(mode="before")
     @classmethod
+    @shape_checked
     def _shorthand(cls, data: Any) -> Any:
         if isinstance(data, dict) and "args" in data:
             args = data["args"]
@@ -113,6 +132,7 @@ class Param(_Frozen):
 
     @model_validator(mode="before")
     @classmethod
+    @shape_checked
     def _normalise(cls, data: Any) -> Any:
         if isinstance(data, dict):
             data = dict(data)
@@ -255,6 +275,7 @@ class Invocation(_Frozen):
 
     @model_validator(mode="before")
     @classmethod
+    @shape_checked
     def _aliases(cls, data: Any) -> Any:
         if isinstance(data, dict):  # services speak of requests and responses
             data = dict(data)
@@ -323,6 +344,7 @@ class Capability(_Frozen):
 
     @model_validator(mode="before")
     @classmethod
+    @shape_checked
     def _from_file(cls, data: Any) -> Any:
         if not isinstance(data, dict):
             return data
@@ -413,6 +435,7 @@ class Domain(_Frozen):
 
     @model_validator(mode="before")
     @classmethod
+    @shape_checked
     def _from_file(cls, data: Any) -> Any:
         if not isinstance(data, dict):
             return data
@@ -445,11 +468,11 @@ class Domain(_Frozen):
 
     def predicate(self, name: str) -> Predicate | None:
         """Return the predicate called `name`, or None."""
-        return next((p for p in self.predicates if p.name == name), None)
+        return _by_name(self, "predicates").get(name)
 
     def capability(self, name: str) -> Capability | None:
         """Return the capability called `name`, or None."""
-        return next((c for c in self.capabilities if c.name == name), None)
+        return _by_name(self, "capabilities").get(name)
 
     def parent_of(self) -> dict[str, str]:
         """Map each declared type to its parent."""
@@ -478,7 +501,10 @@ class Domain(_Frozen):
 
     def is_subtype(self, sub: str, sup: str) -> bool:
         """True when `sub` is `sup` or one of its descendants."""
-        return sup in self.ancestors(sub)
+        known = self._ancestry.get(sub)
+        if known is not None:
+            return sup in known
+        return sup in (sub, ROOT_TYPE)
 
     def restricted(self, tags: Iterable[str], match_all: bool = False) -> Domain:
         """Return this domain with only the capabilities carrying any (or all) of `tags`."""
@@ -496,6 +522,24 @@ class Domain(_Frozen):
         return build_domain(name=self.name, description=self.description, types=self.types,
                             predicates=self.predicates, constants=self.constants,
                             capabilities=tuple(capabilities), from_pddl=self.from_pddl)
+
+
+def _by_name(domain: Domain, field: str) -> dict[str, Any]:
+    """Name -> item of a domain's `predicates` or `capabilities` (the first of a name).
+
+    Built on first use and kept in the instance, beside the tuple it indexes: `model_copy`
+    copies the instance's dict, so an index whose tuple is no longer the field's is rebuilt.
+    """
+    items = getattr(domain, field)
+    key = f"_index_{field}"
+    cached = domain.__dict__.get(key)
+    if cached is None or cached[0] is not items:
+        index: dict[str, Any] = {}
+        for item in items:
+            index.setdefault(item.name, item)
+        cached = (items, index)
+        domain.__dict__[key] = cached
+    return cached[1]
 
 
 def build_domain(**data: Any) -> Domain:
@@ -530,10 +574,10 @@ def check_domain(domain: Domain) -> None:
     Raises:
         CapabilityError: naming the first bad item, its field and the fix.
     """
-    check_name(domain.name, "domain")
+    check_name(domain.name, "domain", reserved_ok=domain.from_pddl)
     parents: dict[str, str] = {}
     for t in domain.types:
-        check_name(t.name, "type")
+        check_name(t.name, "type", reserved_ok=domain.from_pddl)
         if t.name == ROOT_TYPE:
             raise CapabilityError("type 'object' is the root type and needs no declaration",
                                   fix="remove it from types")
@@ -567,7 +611,7 @@ def check_domain(domain: Domain) -> None:
 
     predicates: dict[str, Predicate] = {}
     for p in domain.predicates:
-        check_name(p.name, "predicate")
+        check_name(p.name, "predicate", reserved_ok=domain.from_pddl)
         if p.name in predicates:
             raise CapabilityError(f"predicate {p.name!r} is declared twice",
                                   fix="keep one declaration")
@@ -576,7 +620,7 @@ def check_domain(domain: Domain) -> None:
         predicates[p.name] = p
     constants: dict[str, str] = {}
     for c in domain.constants:
-        check_name(c.name, "constant")
+        check_name(c.name, "constant", reserved_ok=domain.from_pddl)
         check_type(c.type, f"constant {c.name!r}")
         if c.name in constants:
             raise CapabilityError(f"constant {c.name!r} is declared twice",
@@ -584,7 +628,7 @@ def check_domain(domain: Domain) -> None:
         constants[c.name] = c.type
     seen_caps: set[str] = set()
     for cap in domain.capabilities:
-        check_name(cap.name, "capability")
+        check_name(cap.name, "capability", reserved_ok=domain.from_pddl)
         if cap.name in seen_caps:
             raise CapabilityError(f"capability {cap.name!r} is declared twice",
                                   fix="rename one, or use update to replace it")
@@ -597,7 +641,7 @@ def _check_capability(domain: Domain, cap: Capability, predicates: Mapping[str, 
     where = f"capability {cap.name!r}"
     params: dict[str, Param] = {}
     for p in cap.parameters:
-        check_name(p.name, f"{where} parameter")
+        check_name(p.name, f"{where} parameter", reserved_ok=domain.from_pddl)
         if p.name in params:
             raise CapabilityError(f"{where} field 'parameters': duplicate parameter {p.name!r}",
                                   fix="give each parameter its own name")
@@ -648,6 +692,8 @@ def _check_capability(domain: Domain, cap: Capability, predicates: Mapping[str, 
                                       f"{_suggest(arg, list(params) + list(constants))}",
                                       fix="declare the parameter, or the constant in constants")
             related = (domain.is_subtype(got, want) or domain.is_subtype(want, got))
+            # In PDDL every type is an object, values too (our STRIPS export's `lingua-same`).
+            related = related or (domain.from_pddl and want == ROOT_TYPE)
             if not related:
                 raise CapabilityError(f"{where} field {field!r}: argument {arg!r} of {atom} is a "
                                       f"{got}, predicate {pred.name!r} wants a {want}",
@@ -789,11 +835,13 @@ def describe_error(error: dict[str, Any], data: Any) -> str:
             node = node.get(key) if isinstance(node, Mapping) else None
         i += 1
     where = " ".join(parts)
-    message = str(error.get("msg", "invalid"))
+    message = str(error.get("msg", "invalid")).removeprefix("Value error, ")
     given = error.get("input")
     fix = ""
     if error.get("type") == "string_type" and isinstance(given, (bool, int, float)):
         fix = f" (got {given!r}; quote it: \"{str(given).lower()}\")"
+    elif error.get("type") == "string_type":
+        fix = f" (got {_shape(given)}; write a name)"
     return f"{where + ': ' if where else ''}{message}{fix}"
 
 
@@ -813,5 +861,14 @@ def first_error_message(error: ValueError, data: Any = None) -> str:
         if data is not None:
             return describe_error(first, data)
         loc = ".".join(str(x) for x in first.get("loc", ()))
-        return f"{loc + ': ' if loc else ''}{first.get('msg', error)}"
+        message = str(first.get("msg", error)).removeprefix("Value error, ")
+        return f"{loc + ': ' if loc else ''}{message}"
     return str(error)
+
+
+def _shape(value: Any) -> str:
+    if isinstance(value, Mapping):
+        return "a mapping"
+    if isinstance(value, list | tuple):
+        return "a list"
+    return "nothing" if value is None else type(value).__name__

@@ -10,6 +10,7 @@ class ExitCode(enum.IntEnum):
     """Exit codes; `solve` uses Fast Downward's classes for its search outcomes."""
 
     OK = 0
+    INTERNAL_ERROR = 1  # a bug in lingua-plan: one line on stderr, the traceback with -vv
     NOT_PLANNED = 10  # ambiguous, not understood, unsolvable, stop, timeout; invalid plan
     EXECUTION_FAILED = 11
     BAD_INPUT = 2  # unreadable or invalid domain, problem, plan or arguments

@@ -10,12 +10,19 @@ shadows, two capabilities with the same trigger, objects that share an alias and
 from __future__ import annotations
 
 import dataclasses
+import logging
+import time
+from collections import defaultdict
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 
-from lingua_pddl.domain import VALUE_TYPES, Domain
-from lingua_pddl.grounding import ground_task
-from lingua_pddl.task import encode_task, make_task
+from lingua_pddl.domain import VALUE_TYPES, Capability, Domain
+from lingua_pddl.facts import Atom
+from lingua_pddl.grounding import all_objects, objects_by_type
+from lingua_pddl.task import EncodedTask, encode_task, make_task
 from lingua_pddl.world import World
+
+logger = logging.getLogger(__name__)
 
 # Stands for "some value" of each value type, so that capabilities taking a message or a
 # duration are judged on their other preconditions.
@@ -28,7 +35,8 @@ class Finding:
 
     Errors ("unproduced-predicate", "never-applies", "unused-type") make `check` exit 10;
     warnings about the vocabulary ("unreachable-capability", "shadowed-phrase",
-    "same-trigger", "indistinct-objects") do not.
+    "same-trigger", "indistinct-objects", and "incomplete" when a time limit stopped the
+    reading of phrases) do not.
     """
 
     kind: str
@@ -42,8 +50,15 @@ class Finding:
                 "severity": self.severity}
 
 
-def lint_domain(domain: Domain, world: World | None = None) -> list[Finding]:
+def lint_domain(domain: Domain, world: World | None = None, *,
+                deadline: float | None = None) -> list[Finding]:
     """Return the lint findings for a domain (and its world, when given).
+
+    Args:
+        domain: the domain.
+        world: its world; without one, nothing is said about what applies or is read.
+        deadline: a `time.monotonic()` value after which the phrases are no longer read back;
+            an "incomplete" warning then says how many were. The errors are always complete.
 
     Raises:
         CapabilityError: when the world does not fit the domain.
@@ -73,14 +88,23 @@ def lint_domain(domain: Domain, world: World | None = None) -> list[Finding]:
             findings.append(Finding("unused-type", t.name,
                                     f"type {t.name} is declared but nothing uses it"))
     if world is not None:
-        findings += _never_applies(domain, world)
+        start = time.perf_counter()
+        never = _never_applies(domain, world)
+        logger.info("%d of %d capabilities never apply (%.2f s)", len(never),
+                    len(domain.capabilities), time.perf_counter() - start)
+        findings += never
         if not domain.from_pddl:
-            findings += vocabulary_findings(domain, world)
+            findings += vocabulary_findings(domain, world, deadline=deadline)
     return list(dict.fromkeys(findings))
 
 
-def vocabulary_findings(domain: Domain, world: World) -> list[Finding]:
-    """Warnings about the words of a domain, found by reading its own phrases back."""
+def vocabulary_findings(domain: Domain, world: World, *,
+                        deadline: float | None = None) -> list[Finding]:
+    """Warnings about the words of a domain, found by reading its own phrases back.
+
+    Past `deadline` (a `time.monotonic()` value) no more phrases are read: the shadowed-phrase
+    warnings so far come with an "incomplete" warning.
+    """
     from lingua_pddl.goals.context import DialogueContext
     from lingua_pddl.goals.lexicon import SYNSETS
     from lingua_pddl.goals.rules import RulesInterpreter
@@ -88,9 +112,21 @@ def vocabulary_findings(domain: Domain, world: World) -> list[Finding]:
     from lingua_pddl.goals.words import base_forms
 
     out: list[Finding] = []
+    start = time.perf_counter()
     reader = RulesInterpreter(domain, world)
+    samples = phrase_samples(domain, world)
+    logger.info("vocabulary and %d phrase samples (%.2f s)", len(samples),
+                time.perf_counter() - start)
+    start = time.perf_counter()
     reached: set[str] = set()
-    for sample in phrase_samples(domain, world):
+    for read_count, sample in enumerate(samples):
+        if deadline is not None and time.monotonic() > deadline:
+            out.append(Finding(
+                "incomplete", "shadowed-phrase",
+                f"the time limit stopped reading the phrases back after {read_count} of "
+                f"{len(samples)}: shadowed-phrase warnings may be missing (check again with "
+                "more time)", "warning"))
+            break
         context = DialogueContext(world=world)
         if sample.referent:
             context.mention(sample.referent)
@@ -102,12 +138,17 @@ def vocabulary_findings(domain: Domain, world: World) -> list[Finding]:
                 "shadowed-phrase", sample.capability,
                 f"{sample.capability}'s phrase {sample.phrase!r} ({sample.text!r}) reads as "
                 f"{read}: reword it, or make {read}'s phrases more specific", "warning"))
+    logger.info("read phrase samples back (%.2f s)", time.perf_counter() - start)
     verbs = {m.split()[0] for members in SYNSETS.values() for m in members}
+    # capability -> the first verb words of its name and description templates, in order
+    spoken: dict[str, list[str]] = {}
+    for t in reader.vocab.templates:
+        if t.source in ("name", "description"):
+            spoken.setdefault(t.capability, []).append(t.verb[0])
     for cap in domain.capabilities:
         if cap.name in reached or cap.phrases:
             continue
-        said = [t.verb[0] for t in reader.vocab.templates if t.capability == cap.name
-                and t.source in ("name", "description")]
+        said = spoken.get(cap.name, [])
         roles = reader.vocab.roles.get(cap.name)
         known = any(base_forms(w) & verbs for w in said) or (
             roles is not None and bool(roles.move or roles.take or roles.put))
@@ -190,8 +231,7 @@ def _never_applies(domain: Domain, world: World) -> list[Finding]:
                           if p.type in VALUE_TYPES})
     encoded = dataclasses.replace(encoded, objects=(
         *encoded.objects, *((f"{_ANY_VALUE}-{t}", t) for t in value_types)))
-    ground = ground_task(encoded, prune=False)
-    applies = {a.capability for a in ground.actions}
+    applies = applying_capabilities(encoded)
     out = []
     for cap in domain.capabilities:
         if cap.name not in applies:
@@ -199,3 +239,256 @@ def _never_applies(domain: Domain, world: World) -> list[Finding]:
                                f"{cap.name} can never apply in this world, even ignoring what "
                                "steps undo: check its preconditions and parameter types"))
     return out
+
+
+def applying_capabilities(task: EncodedTask) -> set[str]:
+    """Names of the capabilities that have a ground action in the relaxed reachable state.
+
+    The capabilities of `ground_task(task, prune=False).actions`: starting from the initial
+    facts, a capability applies when its positive preconditions hold in what is reachable (delete
+    effects ignored), its parameters have their types, its inequalities hold and no static fact
+    it negates is true; what it adds becomes reachable. The ground actions are never built: for
+    each add effect, only the distinct values of the effect's own parameters are searched for,
+    each with one binding of the others that completes it, so a capability moving between n
+    places costs n, not n^2. A capability whose precondition predicates gained nothing new in a
+    round is not searched again.
+    """
+    domain = task.domain
+    typed_lists = objects_by_type(domain, all_objects(task))
+    typed = {t: frozenset(v) for t, v in typed_lists.items()}
+    types_of: dict[str, list[str]] = defaultdict(list)  # object -> its type and ancestors
+    for type_name, names in typed_lists.items():
+        for name in names:
+            types_of[name].append(type_name)
+    changing = frozenset(a.predicate for c in domain.capabilities
+                         for a in (*c.add_effects, *c.delete_effects))
+    static = frozenset(p.name for p in domain.predicates if p.name not in changing)
+    init = frozenset(task.init)
+    reachable = set(init)
+    searches = [_Search(cap, typed, typed_lists, static, init) for cap in domain.capabilities]
+    applies: set[str] = set()
+    changed: set[str] | None = None  # predicates that gained facts last round (None: all)
+    while True:
+        index = _FactIndex(reachable, types_of)
+        new_atoms: set[Atom] = set()
+        for search in searches:
+            if changed is not None and not search.predicates & changed:
+                continue
+            if search.run(index, new_atoms):
+                applies.add(search.cap.name)
+        new_atoms -= reachable
+        if not new_atoms:
+            return applies
+        reachable |= new_atoms
+        changed = {a.predicate for a in new_atoms}
+
+
+class _FactIndex:
+    """Reachable facts by predicate, by the values at some positions, by the types at one."""
+
+    def __init__(self, atoms: set[Atom], types_of: Mapping[str, Sequence[str]]) -> None:
+        self.by_pred: dict[str, list[tuple[str, ...]]] = defaultdict(list)
+        for atom in atoms:
+            self.by_pred[atom.predicate].append(atom.args)
+        self._types_of = types_of
+        # (predicate, bound positions) -> their values -> the argument tuples that have them
+        self._keyed: dict[tuple[str, tuple[int, ...]],
+                          dict[tuple[str, ...], list[tuple[str, ...]]]] = {}
+        # (predicate, position) -> type -> the argument tuples with an object of it there
+        self._typed: dict[tuple[str, int], dict[str, list[tuple[str, ...]]]] = {}
+
+    def matching(self, pred: str, positions: tuple[int, ...],
+                 key: tuple[str, ...]) -> list[tuple[str, ...]]:
+        if not positions:
+            return self.by_pred.get(pred, [])
+        table = self._keyed.get((pred, positions))
+        if table is None:
+            table = defaultdict(list)
+            for args in self.by_pred.get(pred, []):
+                table[tuple(args[i] for i in positions)].append(args)
+            self._keyed[(pred, positions)] = table
+        return table.get(key, [])
+
+    def typed(self, pred: str, position: int, type_name: str) -> list[tuple[str, ...]]:
+        table = self._typed.get((pred, position))
+        if table is None:
+            table = defaultdict(list)
+            for args in self.by_pred.get(pred, []):
+                for t in self._types_of.get(args[position], ()):
+                    table[t].append(args)
+            self._typed[(pred, position)] = table
+        return table.get(type_name, [])
+
+
+class _Search:
+    """The bindings of one capability that relaxed reachability allows (see above)."""
+
+    def __init__(self, cap: Capability, typed: Mapping[str, frozenset[str]],
+                 typed_lists: Mapping[str, list[str]], static: frozenset[str],
+                 init: frozenset[Atom]) -> None:
+        self.cap = cap
+        self.params = {p.name: p.type for p in cap.pddl_parameters()}
+        self.typed = typed
+        self.typed_lists = typed_lists
+        self.init = init
+        self.pres = tuple(cap.preconditions)
+        self.predicates = frozenset(a.predicate for a in self.pres)
+        self.static_negatives = tuple(a for a in cap.negative_preconditions
+                                      if a.predicate in static)
+        self.applies = False
+        # parameters of an add effect (in order) -> the effects over them
+        self.targets: dict[tuple[str, ...], list[Atom]] = defaultdict(list)
+        for atom in cap.add_effects:
+            own = tuple(dict.fromkeys(a for a in atom.args if a in self.params))
+            self.targets[own].append(atom)
+        # parameters of an add effect -> their values found so far
+        self.found: dict[tuple[str, ...], set[tuple[str, ...]]] = defaultdict(set)
+
+    def run(self, index: _FactIndex, new_atoms: set[Atom]) -> bool:
+        """Add what the capability makes reachable to `new_atoms`; True when it applies."""
+        goals = list(self.targets)
+        if not self.applies and () not in self.targets:
+            goals.append(())
+        for target in goals:
+            found = self.found[target]
+            for values in self._values(index, target, found):
+                self.applies = True
+                found.add(values)
+                binding = dict(zip(target, values))
+                for atom in self.targets.get(target, ()):
+                    new_atoms.add(Atom(atom.predicate,
+                                       tuple(binding.get(a, a) for a in atom.args)))
+        return self.applies
+
+    def _values(self, index: _FactIndex, target: tuple[str, ...],
+                found: set[tuple[str, ...]]) -> list[tuple[str, ...]]:
+        """New values of `target` that some complete binding has."""
+        out: dict[tuple[str, ...], None] = {}
+        free = tuple(p for p in self.params if not any(p in a.args for a in self.pres))
+
+        def bind(binding: dict[str, str], atoms: tuple[Atom, ...], loose: tuple[str, ...]
+                 ) -> None:
+            open_targets = frozenset(v for v in target if v not in binding)
+            if not open_targets:
+                values = tuple(binding[v] for v in target)
+                if values not in found and values not in out and \
+                        self._complete(index, binding, atoms, loose):
+                    out[values] = None
+                return
+            for extended, rest, rest_loose in self._extensions(index, binding, atoms, loose,
+                                                               open_targets):
+                bind(extended, rest, rest_loose)
+
+        if self._consistent({}):  # inequalities of constants, negated static facts of them
+            bind({}, self.pres, free)
+        return list(out)
+
+    def _complete(self, index: _FactIndex, binding: dict[str, str], atoms: tuple[Atom, ...],
+                  loose: tuple[str, ...]) -> bool:
+        """True when `binding` extends to a binding of every parameter."""
+        if not atoms and not loose:
+            return True
+        return any(self._complete(index, extended, rest, rest_loose)
+                   for extended, rest, rest_loose in self._extensions(index, binding, atoms,
+                                                                      loose, None))
+
+    def _extensions(self, index: _FactIndex, binding: dict[str, str], atoms: tuple[Atom, ...],
+                    loose: tuple[str, ...], wanted: frozenset[str] | None
+                    ) -> Iterator[tuple[dict[str, str], tuple[Atom, ...], tuple[str, ...]]]:
+        """The consistent extensions of `binding` by its most selective next step, lazily.
+
+        A step matches a precondition against the reachable facts (those with the bound
+        values, or those with an object of a parameter's type at its position, whichever
+        are fewer), or gives a parameter no precondition names each object of its type. With
+        `wanted`, only steps that bind one of those parameters are taken; a precondition no
+        fact can match ends the branch in any case.
+        """
+        size = -1  # candidates of the chosen step
+        chosen_atom = -1
+        chosen: list[tuple[str, ...]] | list[str] = []
+        for i, atom in enumerate(atoms):
+            positions = []
+            unbound = []
+            for j, a in enumerate(atom.args):
+                if a in binding or a not in self.params:
+                    positions.append(j)
+                elif a not in unbound:
+                    unbound.append(a)
+            key = tuple(binding.get(atom.args[j], atom.args[j]) for j in positions)
+            options = [index.matching(atom.predicate, tuple(positions), key)]
+            for j, a in enumerate(atom.args):
+                if a in unbound:
+                    options.append(index.typed(atom.predicate, j, self.params[a]))
+            matches = min(options, key=len)
+            if not matches:
+                return
+            if wanted is not None and not wanted.intersection(unbound):
+                continue
+            if size < 0 or len(matches) < size:
+                size, chosen_atom, chosen = len(matches), i, matches
+        chosen_var = ""
+        for var in loose:
+            if wanted is not None and var not in wanted:
+                continue
+            pool = self.typed_lists.get(self.params[var], [])
+            if size < 0 or len(pool) < size:
+                size, chosen_atom, chosen, chosen_var = len(pool), -1, pool, var
+        if size < 0:
+            return
+        if chosen_var:
+            rest_loose = tuple(v for v in loose if v != chosen_var)
+            for value in self.typed_lists.get(self.params[chosen_var], []):
+                extended = {**binding, chosen_var: value}
+                if self._consistent(extended):
+                    yield extended, atoms, rest_loose
+            return
+        atom = atoms[chosen_atom]
+        rest = atoms[:chosen_atom] + atoms[chosen_atom + 1:]
+        for args in chosen:
+            assert isinstance(args, tuple)
+            extended = dict(binding)
+            ok = True
+            for var, value in zip(atom.args, args):
+                if var not in self.params:
+                    ok = value == var  # a constant (the typed facts need not have it)
+                    if not ok:
+                        break
+                    continue
+                bound = extended.get(var)
+                if bound is None:
+                    if value not in self.typed.get(self.params[var], ()):
+                        ok = False
+                        break
+                    extended[var] = value
+                elif bound != value:
+                    ok = False
+                    break
+            if ok and self._consistent(extended):
+                yield extended, rest, loose
+
+    def _consistent(self, binding: Mapping[str, str]) -> bool:
+        """False when an inequality or a negated static fact already fails."""
+        for eq in self.cap.equalities:
+            left = binding.get(eq.left, None if eq.left in self.params else eq.left)
+            right = binding.get(eq.right, None if eq.right in self.params else eq.right)
+            if left is not None and right is not None and (left == right) != eq.equal:
+                return False
+        for atom in self.static_negatives:
+            args = _bound_args(atom.args, binding, self.params)
+            if args is not None and Atom(atom.predicate, args) in self.init:
+                return False
+        return True
+
+
+def _bound_args(args: Sequence[str], binding: Mapping[str, str],
+                params: Mapping[str, str]) -> tuple[str, ...] | None:
+    out = []
+    for a in args:
+        if a in params:
+            value = binding.get(a)
+            if value is None:
+                return None
+            out.append(value)
+        else:
+            out.append(a)
+    return tuple(out)

@@ -11,6 +11,7 @@ from typing import Any
 
 from lingua_pddl.domain import Domain, build_domain, first_error_message
 from lingua_pddl.errors import CapabilityError
+from lingua_pddl.files import read_text
 from lingua_pddl.pddl_text import load_pddl_domain, load_pddl_problem
 from lingua_pddl.world import World, check_world
 
@@ -77,11 +78,7 @@ def _yaml_loader() -> Any:
 
 
 def _read_mapping(path: Path) -> dict[str, Any]:
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise CapabilityError(f"cannot read file: {e.strerror}", source=str(path),
-                              fix="check the path") from None
+    text = read_text(path)
     try:
         if path.suffix.lower() == ".json":
             data = json.loads(text)
@@ -92,6 +89,9 @@ def _read_mapping(path: Path) -> dict[str, Any]:
     except json.JSONDecodeError as e:
         raise CapabilityError(f"line {e.lineno}: invalid JSON: {e.msg}", source=str(path),
                               fix="fix the JSON syntax") from None
+    except RecursionError:
+        raise CapabilityError("nested too deeply", source=str(path),
+                              fix="write the file as the README shows") from None
     except Exception as e:  # yaml.YAMLError; yaml is imported lazily
         mark = getattr(e, "problem_mark", None)
         where = f"line {mark.line + 1}: " if mark is not None else ""
@@ -101,7 +101,17 @@ def _read_mapping(path: Path) -> dict[str, Any]:
     if not isinstance(data, dict):
         raise CapabilityError("expected a mapping at the top level", source=str(path),
                               fix="start the file with name:, types:, predicates: ...")
+    _check_keys(data, str(path))
     return data
+
+
+def _check_keys(data: dict[Any, Any], source: str) -> None:
+    """Top-level keys are field names: `0:` or `true:` is a typo, not a field."""
+    for key in data:
+        if not isinstance(key, str):
+            raise CapabilityError(f"top-level key {key!r} is not a field name", source=source,
+                                  fix="use field names such as name:, types:, predicates:, "
+                                  "capabilities:, objects:, facts:")
 
 
 def parse_domain_data(data: dict[str, Any], source: str) -> DomainBundle:
@@ -128,6 +138,7 @@ def parse_world_data(data: Any, domain: Domain, source: str) -> World:
     """
     if not isinstance(data, dict):
         raise CapabilityError("world must be a mapping with objects: and facts:", source=source)
+    _check_keys(data, source)
     try:
         world = World(**data)
         check_world(domain, world)

@@ -33,12 +33,14 @@ def is_pddl_name(name: str) -> bool:
             and not name.startswith(RESERVED_PREFIX))
 
 
-def check_name(name: object, what: str) -> str:
+def check_name(name: object, what: str, *, reserved_ok: bool = False) -> str:
     """Return `name` when it is a legal PDDL identifier.
 
     Args:
         name: the declared name.
         what: what it names, for the message ("capability", "object 'x' type").
+        reserved_ok: accept the reserved prefix (PDDL files, such as our own exports, may use
+            it; encoding a task then refuses a name it would add itself).
 
     Raises:
         CapabilityError: naming the item and the fix when the name is not legal.
@@ -49,7 +51,7 @@ def check_name(name: object, what: str) -> str:
     if name in PDDL_KEYWORDS:
         raise CapabilityError(f"{what} name {name!r} is a PDDL keyword",
                               fix=f"rename it, e.g. {name}_1")
-    if name.startswith(RESERVED_PREFIX):
+    if name.startswith(RESERVED_PREFIX) and not reserved_ok:
         raise CapabilityError(f"{what} name {name!r} starts with the reserved prefix "
                               f"{RESERVED_PREFIX!r}", fix="choose another name")
     if not NAME_PATTERN.fullmatch(name):

@@ -10,6 +10,7 @@ line and the construct.
 
 from __future__ import annotations
 
+import difflib
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -175,6 +176,19 @@ def write_problem_pddl(task: EncodedTask, name: str | None = None) -> str:
 # ---------------------------------------------------------------------------------------------
 # reading
 
+# Every requirement of PDDL 1.2 to 3.1 (and PPDDL's), known whether or not it is read.
+_REQUIREMENT_NAMES = (
+    ":strips :typing :negative-preconditions :disjunctive-preconditions :equality "
+    ":existential-preconditions :universal-preconditions :quantified-preconditions "
+    ":conditional-effects :fluents :numeric-fluents :object-fluents :adl :durative-actions "
+    ":duration-inequalities :continuous-effects :derived-predicates :timed-initial-literals "
+    ":preferences :constraints :action-costs :goal-utilities :time :domain-axioms "
+    ":expression-evaluation :open-world :true-negation :ucpop :safety-constraints "
+    ":action-expansions :foreach-expansions :dag-expansions :subgoals-through-axioms "
+    ":probabilistic-effects :rewards :non-deterministic :mdp :multi-agent "
+    ":unfactored-privacy :factored-privacy")
+_REQUIREMENTS = frozenset(_REQUIREMENT_NAMES.split())
+
 _SUPPORTED = ("STRIPS with :typing, :negative-preconditions, :equality and constant "
               ":action-costs")
 
@@ -243,6 +257,17 @@ class _Reader:
 
     def fail(self, node: _Node, message: str, fix: str | None = None) -> PddlSyntaxError:
         return PddlSyntaxError(message, source=self.source, line=node.line, fix=fix)
+
+    def requirements(self, node: _Node) -> None:
+        """Refuse a requirement no PDDL version defines (a typo is not silently ignored)."""
+        for item in node.items[1:]:
+            text = "a list" if item.is_list else (item.text or "")
+            if text.lower() not in _REQUIREMENTS:
+                close = difflib.get_close_matches(text.lower(), sorted(_REQUIREMENTS), n=1)
+                hint = f"did you mean {close[0]}? " if close else ""
+                raise self.fail(item, f"unknown requirement {text}",
+                                fix=f"{hint}PDDL requirements are keywords such as :strips, "
+                                ":typing, :negative-preconditions, :equality, :action-costs")
 
     def name(self, node: _Node, what: str) -> str:
         if node.is_list or not node.text:
@@ -350,6 +375,7 @@ def read_domain_pddl(text: str, source: str = "<domain>") -> Domain:
     for part in tree.items[2:]:
         head = part.head()
         if head == ":requirements":
+            r.requirements(part)
             continue
         if head == ":types":
             for tname, parent in r.typed_list(part.items[1:], "type"):
@@ -478,10 +504,14 @@ def read_problem_pddl(text: str, domain: Domain, source: str = "<problem>") -> W
                 if fact.head() == "=":
                     continue  # (= (total-cost) 0)
                 lits, _ = r.literals(fact, frozenset(), "init", allow_equality=False)
+                if len(lits) != 1 or fact.head() == "and":
+                    raise r.fail(fact, "each :init entry is one fact, such as (at robot room1)")
                 if not lits[0].positive:
                     continue  # closed world: negative init facts say nothing new
                 facts.append(lits[0].atom)
         elif head == ":goal":
+            if len(part.items) != 2:
+                raise r.fail(part, "(:goal ...) takes one formula, such as (and (p a) (q b))")
             lits, _ = r.literals(part.items[1], frozenset(), "goal", allow_equality=False)
             goal += lits
         elif head in (":metric", ":requirements"):
@@ -523,11 +553,6 @@ def load_pddl_problem(path: Path, domain: Domain) -> World:
 
 
 def _read_text(path: Path) -> str:
-    try:
-        return path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise CapabilityError(f"cannot read file: {e.strerror}", source=str(path),
-                              fix="check the path") from None
-    except UnicodeDecodeError:
-        raise CapabilityError("file is not UTF-8 text", source=str(path),
-                              fix="save it as UTF-8") from None
+    from lingua_pddl.files import read_text
+
+    return read_text(path, "PDDL file")

@@ -286,12 +286,14 @@ def apply_values(domain: Domain, steps: tuple[Step, ...],
 def interpret_text(text: str, domain: Domain, world: World, *,
                    context: DialogueContext | None = None, backend: str = "rules",
                    backend_options: Mapping[str, object] | None = None,
-                   repairs: int = 2) -> tuple[GoalSpec, str]:
+                   repairs: int = 2, deadline: float | None = None) -> tuple[GoalSpec, str]:
     """Interpret an instruction with the named backend; return the spec and who read it.
 
     `backend` is `rules`, `auto` (Ollama when a server answers with the model, else rules), a
     model backend (`ollama`, `openai`, `anthropic`, `llamacpp`, `scripted`), or `rules+NAME`
-    (the rules first; the model only when they do not understand).
+    (the rules first; the model only when they do not understand). A model is not asked
+    after `deadline` (a `time.monotonic()` value), and no model call is given longer than what
+    is left of it.
 
     Raises:
         BackendUnavailableError: for a backend that is missing, unreachable or lacks the model.
@@ -318,8 +320,12 @@ def interpret_text(text: str, domain: Domain, world: World, *,
         if not then or spec.status is not GoalStatus.NOT_UNDERSTOOD:
             return spec, "rules"
         backend = then
+    if deadline is not None and "timeout" in options:
+        left = max(0.1, deadline - time.monotonic())
+        options["timeout"] = min(float(options["timeout"] or left), left)  # type: ignore[arg-type]
     engine = get_backend(backend, **options)
-    spec = interpret_with_model(engine, text, domain, world, repairs=repairs, context=context)
+    spec = interpret_with_model(engine, text, domain, world, repairs=repairs, context=context,
+                                deadline=deadline)
     if spec.status is GoalStatus.PLANNED:
         # What the model's goal names is what "it" and "there" mean next, as with the rules.
         objects = world_objects(domain, world)
@@ -348,7 +354,7 @@ def plan_from_text(text: str, domain: Domain, world: World, *,
         match_all: require every tag rather than any.
         planner: a planner name.
         optimal: return a cheapest plan.
-        timeout: seconds for the planner.
+        timeout: seconds for the whole instruction: the model's answer and the planner.
         optimal_first: see find_plan.
         backend: see interpret_text.
         backend_options: model, base_url, host, timeout, replies (scripted).
@@ -364,13 +370,16 @@ def plan_from_text(text: str, domain: Domain, world: World, *,
     from lingua_pddl.goals.spec import GoalStatus
     from lingua_pddl.task import make_task
 
+    deadline = None if timeout is None else time.monotonic() + timeout
     allowed = domain.restricted(tags, match_all) if tags else domain
     spec, used = interpret_text(text, allowed, world, context=context, backend=backend,
-                                backend_options=backend_options, repairs=repairs)
+                                backend_options=backend_options, repairs=repairs,
+                                deadline=deadline)
     if spec.status is not GoalStatus.PLANNED:
         return InstructionResult(spec=spec, backend=used)
     task = make_task(domain, world, spec.stages, tags=tags, match_all=match_all)
-    result = find_plan(task, planner=planner, optimal=optimal, timeout=timeout,
+    left = None if deadline is None else max(0.1, deadline - time.monotonic())
+    result = find_plan(task, planner=planner, optimal=optimal, timeout=left,
                        optimal_first=optimal_first)
     if result.planned:
         result = dataclasses.replace(result, steps=apply_values(domain, result.steps, spec.values))

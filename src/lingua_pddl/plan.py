@@ -31,3 +31,16 @@ class Step:
         """The step as in the JSON contract: capability, args, prerequisite."""
         return {"capability": self.capability, "args": dict(self.args),
                 "prerequisite": self.prerequisite}
+
+
+def format_step(capability: str, args: Mapping[str, object], *,
+                prerequisite: bool = False) -> str:
+    """A step as the command line prints it.
+
+    `name(k=v, ...)`, or the bare name for a step without arguments (`stabilize_robot`), with
+    `  ← prerequisite` after a step that only makes later steps applicable. `lingua-plan plan`
+    and `lingua-plan ros send` print steps with this, so both read the same.
+    """
+    inner = ", ".join(f"{k}={v}" for k, v in args.items())
+    mark = "  ← prerequisite" if prerequisite else ""
+    return f"{capability}({inner}){mark}" if inner else f"{capability}{mark}"

@@ -36,6 +36,12 @@ class CapabilityRegistry:
     def _checked(self, capabilities: Iterable[Capability]) -> Domain:
         return self._base.with_capabilities(capabilities)
 
+    def _check(self, capability: Capability) -> None:
+        # Whether a capability fits depends on the domain's types, predicates and constants,
+        # not on the other capabilities (names are checked here): checking it alone keeps
+        # registering n capabilities linear.
+        self._checked([capability])
+
     def register(self, capability: Capability) -> None:
         """Add a capability.
 
@@ -45,7 +51,7 @@ class CapabilityRegistry:
         if capability.name in self._capabilities:
             raise CapabilityError(f"capability {capability.name!r} is already registered",
                                   item=capability.name, fix="use update() to replace it")
-        self._checked([*self._capabilities.values(), capability])
+        self._check(capability)
         self._capabilities[capability.name] = capability
 
     def update(self, capability: Capability) -> None:
@@ -57,10 +63,8 @@ class CapabilityRegistry:
         if capability.name not in self._capabilities:
             raise CapabilityError(f"capability {capability.name!r} is not registered",
                                   item=capability.name, fix="use register() to add it")
-        caps = dict(self._capabilities)
-        caps[capability.name] = capability
-        self._checked(caps.values())
-        self._capabilities = caps
+        self._check(capability)
+        self._capabilities[capability.name] = capability
 
     def unregister(self, name: str) -> bool:
         """Remove a capability; return False when it was not registered."""

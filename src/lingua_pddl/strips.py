@@ -20,7 +20,7 @@ from itertools import product
 from lingua_pddl.domain import ROOT_TYPE, Capability, Domain, Predicate
 from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.grounding import all_objects, objects_by_type
-from lingua_pddl.task import EncodedTask
+from lingua_pddl.task import EncodedTask, check_added_names
 
 DISTINCT = "lingua-distinct"
 SAME = "lingua-same"
@@ -56,6 +56,7 @@ def compile_to_strips(task: EncodedTask) -> EncodedTask:
         for combo in product(*(typed.get(t, []) for t in pred_args[pred])):
             if Atom(pred, combo) not in task.init:
                 init.add(Atom(NOT.format(pred), combo))
+    check_added_names(domain, [p.name for p in predicates[len(domain.predicates):]], ())
     goal = tuple(g if g.positive else Literal(Atom(NOT.format(g.atom.predicate), g.atom.args))
                  for g in task.goal)
     new_domain = Domain.model_construct(

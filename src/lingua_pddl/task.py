@@ -16,7 +16,7 @@ goal over legal symbols:
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 
 from lingua_pddl.domain import (
@@ -110,6 +110,23 @@ def _value_positions(domain: Domain) -> dict[str, tuple[int, ...]]:
             for p in domain.predicates}
 
 
+def check_added_names(domain: Domain, predicates: Iterable[str],
+                      capabilities: Iterable[str]) -> None:
+    """Refuse a name the encoding adds that the domain already uses.
+
+    A PDDL file may use the reserved prefix, as our own exports do.
+
+    Raises:
+        CapabilityError: naming the clash and the fix.
+    """
+    taken = {p.name for p in domain.predicates} | {c.name for c in domain.capabilities}
+    for name in [*predicates, *capabilities]:
+        if name in taken:
+            raise CapabilityError(f"the domain already uses {name!r}, a name lingua-plan adds "
+                                  "to encode this task", item=name,
+                                  fix="rename it in the file, or plan for one goal stage")
+
+
 def encode_task(task: PlanningTask) -> EncodedTask:
     """Encode a task into symbols, stages into checkpoints, a chain into its target action.
 
@@ -120,7 +137,11 @@ def encode_task(task: PlanningTask) -> EncodedTask:
     domain = task.domain
     world = task.world
     objects = world_objects(domain, world)
-    names = NameMap(taken=set(objects))
+    # A constant of a value type (read from PDDL, such as our own export) is that value.
+    value_constants = [c.name for c in domain.constants if c.type in VALUE_TYPES]
+    names = NameMap(taken=set(objects) - set(value_constants))
+    for name in value_constants:
+        names.symbol(name)
     positions = _value_positions(domain)
     pred_types = {p.name: p.args for p in domain.predicates}
     value_objects: dict[str, str] = {}
@@ -203,6 +224,7 @@ def encode_task(task: PlanningTask) -> EncodedTask:
             requires_confirmation=False))
     checkpoint_names = [c.name for c in extra_caps if c.name != CHAIN_ACTION]
     extra_caps.extend(variants.values())
+    check_added_names(domain, [p.name for p in extra_preds], [c.name for c in extra_caps])
 
     all_objects = {**objects, **value_objects}
     for name in list(constants):

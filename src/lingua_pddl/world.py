@@ -9,7 +9,14 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from lingua_pddl.domain import VALUE_TYPES, ArgValue, Domain, named_entries, value_label
+from lingua_pddl.domain import (
+    VALUE_TYPES,
+    ArgValue,
+    Domain,
+    named_entries,
+    shape_checked,
+    value_label,
+)
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Literal, parse_atom, parse_literal
 from lingua_pddl.names import check_name
@@ -38,6 +45,7 @@ class World(BaseModel):
 
     @model_validator(mode="before")
     @classmethod
+    @shape_checked
     def _from_file(cls, data: Any) -> Any:
         if not isinstance(data, dict):
             return data
@@ -45,8 +53,10 @@ class World(BaseModel):
         objects = data.get("objects")
         if isinstance(objects, Mapping):  # {table: location, red_cup: {type: item, ...}}
             data["objects"] = named_entries(objects, "type")
-        data["facts"] = tuple(parse_atom(f) if isinstance(f, str) else f
-                              for f in data.get("facts") or ())
+        facts = data.get("facts") or ()
+        if not isinstance(facts, list | tuple):
+            raise ValueError("facts must be a list of facts, e.g. [\"robot_at(door)\"]")
+        data["facts"] = tuple(parse_atom(f) if isinstance(f, str) else f for f in facts)
         goal = data.pop("goal", None)
         if goal is not None:
             stages = goal if isinstance(goal, list) and goal and isinstance(goal[0], list) \
@@ -144,7 +154,8 @@ def resolve_atom(domain: Domain, world: World, atom: Atom, where: str = "fact",
             hint = f" (did you mean {close[0]!r}?)" if close else ""
             raise CapabilityError(f"{where} {atom}: unknown object {arg!r}{hint}",
                                   fix=f"objects of type {want}: {', '.join(of_type) or 'none'}")
-        if not domain.is_subtype(got, want):
+        # In PDDL every type is an object, values too (our STRIPS export's `lingua-same`).
+        if not domain.is_subtype(got, want) and not (domain.from_pddl and want == "object"):
             raise CapabilityError(f"{where} {atom}: {name!r} is a {got}, "
                                   f"{pred.name!r} wants a {want}", fix="use another object")
         args.append(name)

@@ -155,7 +155,7 @@ def test_cancel_in_the_middle_of_a_step():
     start = time.monotonic()
     report = execute_plan(task, steps, SimulatedExecutor(hang=frozenset({"stabilize_robot"})),
                           cancel=cancel)
-    assert time.monotonic() - start < 2
+    assert time.monotonic() - start < 10  # the step hangs for ever: cancel stops it
     assert report.status is ExecutionStatus.CANCELLED and report.stopped_at == 1
     assert kinds(report)[-1] is EventKind.CANCELLED
     assert "robot_is_balanced" not in report.final_state

@@ -19,6 +19,7 @@ class Reply:
     delay: float = 0.0
     error: str = "scripted failure"
     as_text_block: bool = False  # Anthropic: answer in prose instead of a tool call
+    raw: str | None = None  # the HTTP body as it is (200), instead of a protocol reply
 
 
 @dataclass
@@ -90,10 +91,13 @@ class FakeServer:
                 reply = script.replies.pop(0)
                 if reply.delay:
                     time.sleep(reply.delay)
+                if reply.raw is not None:
+                    self._send(200, reply.raw)
+                    return
                 self._send(*render(reply))
 
-            def _send(self, status: int, payload: dict) -> None:
-                data = json.dumps(payload).encode()
+            def _send(self, status: int, payload: dict | str) -> None:
+                data = (payload if isinstance(payload, str) else json.dumps(payload)).encode()
                 try:
                     self.send_response(status)
                     self.send_header("Content-Type", "application/json")

@@ -226,3 +226,33 @@ def test_the_model_gets_the_dialogue_context(name, humanoid_bundle, monkeypatch)
     assert '"it" is cup' in text and '"there" is shelf' in text and '"back" is table' in text
     assert outcome.status == "planned"
     assert context.mentioned[-1] in ("cup", "shelf")  # the model's goal updates the context
+
+
+# A 200 whose body is not the protocol's reply is the server's fault: a BackendError with the
+# body's start (retried like any transient failure), never a Python exception from our code.
+@pytest.mark.parametrize("name", BACKENDS)
+@pytest.mark.parametrize("body", ["this is not json", '{"choices": []}', "[]", '{"content": 5}',
+                                  '{"message": null}', "null"])
+def test_a_reply_that_is_not_the_protocol_is_a_backend_error(name, body, humanoid_bundle):
+    with pytest.raises((BackendError, BackendUnavailableError)):
+        run(name, [Reply(raw=body)] * 3, humanoid_bundle)
+
+
+@pytest.mark.parametrize("name", BACKENDS)
+def test_the_timeout_bounds_every_model_call_and_retry(name, humanoid_bundle, monkeypatch):
+    import time
+
+    from lingua_pddl.pipeline import plan_from_text
+
+    monkeypatch.setenv("OPENAI_API_KEY", "test")
+    monkeypatch.setenv("ANTHROPIC_API_KEY", "test")
+    with FakeServer(name, [Reply(GOOD, delay=20.0)] * 3) as server:
+        options = {"model": "m", "timeout": 30.0}
+        options["host" if name == "ollama" else "base_url"] = server.url + (
+            "/v1" if name == "openai" else "")
+        started = time.monotonic()
+        with pytest.raises(BackendTimeoutError):
+            plan_from_text("go to the table", humanoid_bundle.domain, humanoid_bundle.world,
+                           backend=name, backend_options=options, timeout=2.0)
+        elapsed = time.monotonic() - started
+    assert elapsed < 10  # not 3 attempts x 30 s: one call cut at 2 s, and no retry after it

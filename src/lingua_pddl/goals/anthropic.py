@@ -7,7 +7,8 @@ import json
 import os
 from typing import Any
 
-from lingua_pddl.goals.backend import Message, import_client, sdk_error
+from lingua_pddl.errors import BackendError
+from lingua_pddl.goals.backend import NOT_THE_PROTOCOL, Message, import_client, sdk_error
 
 DEFAULT_MODEL = "claude-3-5-haiku-latest"
 TOOL = "set_goal"
@@ -40,10 +41,13 @@ class AnthropicGoalBackend:
                 tools=[{"name": TOOL, "description": "Record the goal of the instruction.",
                         "input_schema": schema}],
                 tool_choice={"type": "tool", "name": TOOL})
+            for block in response.content:
+                if block.type == "tool_use":
+                    return json.dumps(block.input)
+            return "".join(str(getattr(b, "text", "")) for b in response.content)
         except anthropic.APIError as e:
             raise sdk_error(anthropic, e, where, model=self.model, key_env="ANTHROPIC_API_KEY",
                             unreachable_fix="check the network or --base-url") from None
-        for block in response.content:
-            if block.type == "tool_use":
-                return json.dumps(block.input)
-        return "".join(getattr(b, "text", "") for b in response.content)
+        except NOT_THE_PROTOCOL as e:  # a 200 whose body is no message
+            raise BackendError(f"{where} answered with something that is not a message "
+                               f"({type(e).__name__}: {str(e)[:100]})") from None

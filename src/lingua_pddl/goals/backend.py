@@ -50,6 +50,11 @@ class GoalBackend(Protocol):
         ...
 
 
+# What a client library raises on a body that is not its protocol's reply (not JSON, a list, a
+# field missing or of the wrong type): the server's fault, reported as a BackendError.
+NOT_THE_PROTOCOL = (ValueError, TypeError, KeyError, IndexError, AttributeError)
+
+
 @dataclass(frozen=True, slots=True, kw_only=True)
 class RetryPolicy:
     """Exponential backoff with jitter for transient backend failures."""
@@ -64,15 +69,20 @@ class RetryPolicy:
 
 
 def with_retries(call: Callable[[], T], policy: RetryPolicy,
-                 sleep: Callable[[float], None] = time.sleep) -> T:
-    """Run `call`, retrying timeouts, rate limits and server errors; a missing model is not."""
+                 sleep: Callable[[float], None] = time.sleep,
+                 deadline: float | None = None) -> T:
+    """Run `call`, retrying timeouts, rate limits and server errors; a missing model is not.
+
+    No retry starts after `deadline` (a `time.monotonic()` value), and no wait runs past it.
+    """
     for attempt in range(1, policy.attempts + 1):
         try:
             return call()
         except (BackendTimeoutError, RateLimitError, BackendError) as e:
-            if attempt == policy.attempts:
+            left = None if deadline is None else deadline - time.monotonic()
+            if attempt == policy.attempts or (left is not None and left <= 0):
                 raise
-            wait = policy.delay(attempt)
+            wait = policy.delay(attempt) if left is None else min(policy.delay(attempt), left)
             logger.warning("backend failed (%s); retry %d in %.2f s", e, attempt, wait)
             sleep(wait)
     raise AssertionError("unreachable")
@@ -80,17 +90,20 @@ def with_retries(call: Callable[[], T], policy: RetryPolicy,
 
 def interpret_with_model(backend: GoalBackend, text: str, domain: Domain, world: World, *,
                          repairs: int = 2, policy: RetryPolicy | None = None,
-                         context: DialogueContext | None = None) -> GoalSpec:
+                         context: DialogueContext | None = None,
+                         deadline: float | None = None) -> GoalSpec:
     """Ask a model for the GoalSpec of `text`, repairing invalid replies up to `repairs` times.
 
     Every problem of a reply (unknown predicate or object, arity, type, range, contradiction)
     goes back to the model in one repair turn. With a dialogue `context`, the instruction
     carries what "it", "them", "there", "here" and "back" refer to. When the replies stay
-    invalid, the result is `not_understood` listing every problem.
+    invalid, the result is `not_understood` listing every problem. No call, retry or repair
+    turn starts after `deadline` (a `time.monotonic()` value).
 
     Raises:
         BackendUnavailableError, ModelNotFoundError: not retried.
         BackendError: when transient failures outlast the retries.
+        BackendTimeoutError: when the deadline passes before a usable reply.
     """
     from lingua_pddl.goals.prompts import context_lines, repair_prompt, system_prompt, user_prompt
     from lingua_pddl.goals.schema import goal_schema, parse_goal_json
@@ -102,7 +115,11 @@ def interpret_with_model(backend: GoalBackend, text: str, domain: Domain, world:
                                 "content": user_prompt(text, context_lines(domain, context))}]
     issues: tuple[str, ...] = ()
     for turn in range(repairs + 1):
-        reply = with_retries(functools.partial(backend.complete, list(messages), schema), policy)
+        if deadline is not None and time.monotonic() >= deadline:
+            raise BackendTimeoutError(f"the {backend.name} backend gave no usable reply within "
+                                      "the time allowed (--timeout)")
+        reply = with_retries(functools.partial(backend.complete, list(messages), schema), policy,
+                             deadline=deadline)
         try:
             return parse_goal_json(reply, domain, world)
         except InterpretationError as e:

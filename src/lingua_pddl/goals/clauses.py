@@ -185,6 +185,16 @@ def merge(first: Clause, second: Clause) -> Clause | None:
     return Clause(first.sentence[a:b], first.text, first.sequenced, first.sentence, (a, b))
 
 
+def split_at(clause: Clause, i: int) -> tuple[Clause, Clause]:
+    """The clause cut before token `i`: "go to the table pick up the bottle" is two requests."""
+    span = clause.span
+    first_span = (span[0], span[0] + i) if span is not None else None
+    second_span = (span[0] + i, span[1]) if span is not None else None
+    return (dataclasses.replace(clause, tokens=clause.tokens[:i], span=first_span),
+            dataclasses.replace(clause, tokens=clause.tokens[i:], span=second_span,
+                                sequenced=True))
+
+
 def _in_list(words: list[str], i: int) -> bool:
     """True at the "and" of "1 and 2" (a list of numbers belongs to one noun)."""
     return i + 1 < len(words) and words[i + 1][:1].isdigit() and words[i - 1][:1].isdigit()

@@ -16,7 +16,7 @@ from lingua_pddl.errors import (
     ModelNotFoundError,
     RateLimitError,
 )
-from lingua_pddl.goals.backend import Message, import_client
+from lingua_pddl.goals.backend import NOT_THE_PROTOCOL, Message, import_client
 
 DEFAULT_MODEL = "llama3.1"
 DEFAULT_HOST = "http://127.0.0.1:11434"
@@ -56,6 +56,7 @@ class OllamaGoalBackend:
         try:
             response = self.client.chat(model=self.model, messages=messages, format=schema,
                                         options={"temperature": 0})
+            return str(response.message.content or "")
         except self.ollama.ResponseError as e:
             if e.status_code == 404:
                 raise ModelNotFoundError(f"Ollama at {self.host} has no model {self.model!r}",
@@ -73,4 +74,6 @@ class OllamaGoalBackend:
             raise BackendUnavailableError(f"cannot reach Ollama at {self.host}",
                                           install="start it with `ollama serve` or set "
                                           "OLLAMA_HOST") from None
-        return str(response.message.content or "")
+        except NOT_THE_PROTOCOL as e:  # a 200 whose body is no chat reply
+            raise BackendError(f"Ollama at {self.host} answered with something that is not a "
+                               f"chat reply ({type(e).__name__}: {str(e)[:100]})") from None

@@ -10,7 +10,8 @@ from __future__ import annotations
 import os
 from typing import Any
 
-from lingua_pddl.goals.backend import Message, import_client, sdk_error
+from lingua_pddl.errors import BackendError
+from lingua_pddl.goals.backend import NOT_THE_PROTOCOL, Message, import_client, sdk_error
 
 DEFAULT_MODEL = "gpt-4o-mini"
 
@@ -39,7 +40,10 @@ class OpenAIGoalBackend:
                 model=self.model, messages=messages, temperature=0,
                 response_format={"type": "json_schema",
                                  "json_schema": {"name": "goal_spec", "schema": schema}})
+            return str(response.choices[0].message.content or "")
         except openai.APIError as e:
             raise sdk_error(openai, e, where, model=self.model, key_env="OPENAI_API_KEY",
                             unreachable_fix="start the server or check --base-url") from None
-        return response.choices[0].message.content or ""
+        except NOT_THE_PROTOCOL as e:  # a 200 whose body is no chat completion
+            raise BackendError(f"{where} answered with something that is not a chat "
+                               f"completion ({type(e).__name__}: {str(e)[:100]})") from None

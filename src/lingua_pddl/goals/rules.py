@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 from lingua_pddl.domain import VALUE_TYPES, ArgValue, Capability, Domain, value_label
 from lingua_pddl.facts import Atom, Literal
-from lingua_pddl.goals.clauses import Clause, merge, split_instruction, strip_edges
+from lingua_pddl.goals.clauses import Clause, merge, split_at, split_instruction, strip_edges
 from lingua_pddl.goals.conditions import (
     condition_literals,
     find_condition,
@@ -50,6 +50,8 @@ from lingua_pddl.world import World, WorldObject
 
 _USER_NAMES = ("user", "me", "person", "operator", "you")
 _MAX_ASKED = 8  # a question lists at most this many candidates
+# A verb right after one of these is not a new request ("to wait", "the pick", "not stop").
+_NO_CUT_AFTER = FUNCTION_WORDS | PREPOSITIONS_GOAL | {"not", "please", "then", "and"}
 # Verbs after a subject that make a clause a statement, not a request.
 _TELLING_VERBS = frozenset({"is", "are", "was", "were", "has", "have", "had", "keeps", "keep",
                             "seems", "looks", "would", "will", "can", "could", "wants",
@@ -185,6 +187,8 @@ class RulesInterpreter:
                 else:
                     k += 1
                     continue
+            if _failed(before, turn) and self._split_in_two(clause, start, end, turn, before):
+                continue
             if k < len(clauses) and _failed(before, turn) and self._is_statement(
                     clause, start, end, turn):
                 # "The projector in room 2 is still running, switch it off": what the user
@@ -197,6 +201,29 @@ class RulesInterpreter:
                 turn.explanation.append(f"{clause.source(start, end)!r}: a statement (context "
                                         "for what follows, no goal)")
         return self._result(turn)
+
+    def _split_in_two(self, clause: Clause, start: int, end: int, turn: _Turn,
+                      before: dict[str, object]) -> bool:
+        """Read a failed clause as two requests said without "and", cut before a verb.
+
+        "go to the table pick up the bottle" is two requests. The cut is kept only when both
+        halves read without leftover words or questions; otherwise the turn is as the whole
+        clause left it.
+        """
+        words = clause.words
+        after = _snapshot(turn)
+        for i in range(start + 2, end - 1):
+            if not self.vocab.is_verb(words[i]) or words[i - 1] in _NO_CUT_AFTER:
+                continue
+            _restore(turn, before)
+            first, second = split_at(clause, i)
+            self._clause(first, start, i, turn)
+            if not _failed(before, turn):
+                self._clause(second, 0, end - i, turn)
+                if not _failed(before, turn):
+                    return True
+        _restore(turn, after)
+        return False
 
     def _is_statement(self, clause: Clause, start: int, end: int, turn: _Turn) -> bool:
         """True for a clause that tells something ("Gate 12 has finished boarding").

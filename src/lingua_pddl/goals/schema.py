@@ -169,6 +169,9 @@ def parse_goal_json(text: str, domain: Domain, world: World) -> GoalSpec:
     except json.JSONDecodeError as e:
         raise InterpretationError(f"the reply is not JSON: {e.msg} at character {e.pos}",
                                   response=text, issues=(f"not JSON: {e.msg}",)) from None
+    except RecursionError:
+        raise InterpretationError("the reply is JSON nested too deeply", response=text,
+                                  issues=("JSON nested too deeply",)) from None
     try:
         reply = GoalSpecJson.model_validate(data)
     except ValidationError as e:
@@ -221,6 +224,8 @@ def parse_goal_json(text: str, domain: Domain, world: World) -> GoalSpec:
         issues.append("status is planned but there are no goal stages")
     if status is GoalStatus.AMBIGUOUS and not ambiguous:
         issues.append("status is ambiguous but no ambiguous mention is listed")
+    issues += [f"ambiguous mention {a.mention!r} lists no candidates" for a in ambiguous
+               if not a.candidates]
     if issues:
         raise HallucinationError("the reply does not fit the domain: " + "; ".join(issues),
                                  response=text, issues=tuple(issues))

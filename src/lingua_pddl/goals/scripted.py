@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from lingua_pddl.errors import BackendUnavailableError, CapabilityError
+from lingua_pddl.files import read_text
 
 
 class ScriptedGoalBackend:
@@ -26,11 +27,15 @@ class ScriptedGoalBackend:
         Raises:
             CapabilityError: when the file cannot be read or is not a list.
         """
+        text = read_text(Path(path), "scripted replies")
         try:
-            data = json.loads(Path(path).read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError) as e:
-            raise CapabilityError(f"cannot read scripted replies: {e}", source=str(path),
+            data = json.loads(text)
+        except RecursionError:
+            raise CapabilityError("scripted replies nested too deeply", source=str(path),
                                   fix="give a JSON list of replies") from None
+        except json.JSONDecodeError as e:
+            raise CapabilityError(f"line {e.lineno}: invalid JSON in scripted replies: {e.msg}",
+                                  source=str(path), fix="give a JSON list of replies") from None
         if not isinstance(data, list):
             raise CapabilityError("scripted replies must be a JSON list", source=str(path),
                                   fix="write [{...}, ...]")

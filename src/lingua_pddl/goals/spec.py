@@ -31,6 +31,8 @@ class Ambiguity:
         """The question to ask back: "Which cup: red_cup or white_cup?"."""
         noun = self.mention.split()[-1] if self.mention.split() else self.mention
         names = self.candidates
+        if not names:
+            return f"Which {noun}?"
         listed = ", ".join(names[:-1]) + f" or {names[-1]}" if len(names) > 1 else names[0]
         return f"Which {noun}: {listed}?"
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 import re
 from collections import defaultdict
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from lingua_pddl.domain import Capability, Domain
 from lingua_pddl.facts import Atom
@@ -253,6 +254,33 @@ def _lexicon_index() -> dict[str, list[tuple[tuple[str, ...], str]]]:
 _LEXICON_INDEX = _lexicon_index()
 
 
+# Synonym members of each synset: (the member's words, the base forms of its first word).
+_MEMBERS = {name: tuple((tuple(m.split()), base_forms(m.split()[0])) for m in members)
+            for name, members in SYNSETS.items()}
+
+
+@lru_cache(maxsize=4096)
+def _synonyms(key: tuple[str, ...], senses: tuple[str, ...]
+              ) -> tuple[tuple[tuple[str, ...], frozenset[str]], ...]:
+    """The lexicon's synonyms of a verb (its words, first-word forms), in order, each once.
+
+    `senses` keeps only those synsets when the verb is in one of them. Verbs repeat across a
+    large domain's capabilities, so this is worked out once per verb.
+    """
+    synsets = {name for form in base_forms(key[0]) for said, name in _LEXICON_INDEX.get(form, ())
+               if len(said) == len(key) and all(same_word(a, b) for a, b in zip(said, key))}
+    if senses and synsets & set(senses):
+        synsets &= set(senses)  # "take {item} to {place}": take in the sense of bring
+    seen = {key}
+    out = []
+    for name in sorted(synsets):
+        for said, forms in _MEMBERS[name]:
+            if said not in seen:
+                seen.add(said)
+                out.append((said, forms))
+    return tuple(out)
+
+
 def _add(vocab: Vocabulary, template: Template, synonyms: bool = True,
          senses: tuple[str, ...] = ()) -> None:
     """Record a template and the verb phrases that ask for it, with the lexicon's synonyms.
@@ -260,26 +288,17 @@ def _add(vocab: Vocabulary, template: Template, synonyms: bool = True,
     `senses` keeps only those synsets when the verb is in one of them.
     """
     vocab.templates.append(template)
-    seen: set[tuple[str, ...]] = set()
-
-    def entry(said: tuple[str, ...], weight: float, synonym: bool) -> None:
-        if said in seen or not said:
-            return
-        seen.add(said)
-        for form in base_forms(said[0]):
-            vocab.verbs[form].append(VerbEntry(said, template, weight, synonym))
-
-    entry(template.verb, template.weight, False)
+    key = template.verb
+    if not key:
+        return
+    for form in base_forms(key[0]):
+        vocab.verbs[form].append(VerbEntry(key, template, template.weight, False))
     if not synonyms:
         return
-    key = template.verb
-    synsets = {name for form in base_forms(key[0]) for said, name in _LEXICON_INDEX.get(form, ())
-               if len(said) == len(key) and all(same_word(a, b) for a, b in zip(said, key))}
-    if senses and synsets & set(senses):
-        synsets &= set(senses)  # "take {item} to {place}": take in the sense of bring
-    for name in sorted(synsets):
-        for member in SYNSETS[name]:
-            entry(tuple(member.split()), template.weight - 1, True)
+    weight = template.weight - 1
+    for said, forms in _synonyms(key, senses):
+        for form in forms:
+            vocab.verbs[form].append(VerbEntry(said, template, weight, True))
 
 
 def _add_capability(vocab: Vocabulary, cap: Capability, roles: Roles) -> None:
@@ -319,9 +338,8 @@ def _add_capability(vocab: Vocabulary, cap: Capability, roles: Roles) -> None:
             template = Template(capability=cap.name, source="role", verb=(synset,),
                                 slots=slots, weight=ROLE, text=f"{role} ({synset})", role=role)
             vocab.templates.append(template)
-            for member in SYNSETS[synset]:
-                said = tuple(member.split())
-                for form in base_forms(said[0]):
+            for said, forms in _MEMBERS[synset]:
+                for form in forms:
                     vocab.verbs[form].append(VerbEntry(said, template, ROLE, True))
 
 

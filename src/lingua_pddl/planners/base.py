@@ -3,13 +3,14 @@
 
 from __future__ import annotations
 
+import difflib
 import enum
 import importlib.util
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Protocol
 
-from lingua_pddl.errors import BackendUnavailableError
+from lingua_pddl.errors import BackendUnavailableError, CapabilityError
 
 if TYPE_CHECKING:  # annotations only: importing this module stays cheap
     from lingua_pddl.task import EncodedTask
@@ -82,10 +83,36 @@ PLANNERS: dict[str, Callable[[], Planner]] = {
 }
 
 
+def check_planner_name(name: str) -> None:
+    """Refuse a planner name that is neither ours nor an installed unified-planning engine.
+
+    `up:NAME` asks for a unified-planning engine on purpose: whether it is installed is found
+    out when it is made (an environment error with the install command).
+
+    Raises:
+        CapabilityError: for an unknown name, with the valid choices.
+    """
+    if name in ("auto", "") or name in PLANNERS or name.startswith("up:"):
+        return
+    from lingua_pddl.compiler import up_environment
+
+    factory = up_environment().factory
+    if name in factory.engines:
+        return
+    engines = sorted(e for e in factory.engines if factory.engine(e).is_oneshot_planner())
+    close = difflib.get_close_matches(name, [*PLANNERS, *engines], n=1)
+    hint = f"did you mean {close[0]!r}? " if close else ""
+    raise CapabilityError(f"--planner: no planner named {name!r}",
+                          fix=f"{hint}use auto, {', '.join(PLANNERS)}, an installed "
+                          f"unified-planning engine ({', '.join(engines)}), or up:NAME for "
+                          "another one")
+
+
 def get_planner(name: str = "auto") -> Planner:
     """Return the planner called `name` ("auto" is pyperplan; an unknown name is a UP engine).
 
     Raises:
+        CapabilityError: for a name that is no planner (see `check_planner_name`).
         BackendUnavailableError: when the planner or engine is not installed.
     """
     if name in ("auto", ""):
@@ -93,6 +120,7 @@ def get_planner(name: str = "auto") -> Planner:
     factory = PLANNERS.get(name)
     if factory is not None:
         return factory()
+    check_planner_name(name)
     from lingua_pddl.planners.unified import UPPlanner
 
     return UPPlanner(name)

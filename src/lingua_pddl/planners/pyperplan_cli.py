@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: MIT
 """pyperplan's own command line as a subprocess, for `lingua-plan solve` on PDDL files.
 
-`solve` races it against our in-process search on our own grounding (two cores, two
-searches): pyperplan's command line starts before our reader and domain model have loaded, and
-whichever plan comes first is decoded and validated by our validator. It reads plain STRIPS
+`solve` starts it before our reader and domain model have loaded; its plan is the answer (one
+search decides, so the same files give the same plan), decoded and validated by our validator.
+When it finds none, our in-process search runs and explains why. It reads plain STRIPS
 with typing only, so files that need more (negative preconditions, equality, action costs)
 never start it. This module imports nothing heavy.
 """
@@ -45,7 +45,9 @@ def start_cli(folder: Path, domain: Path, problem: Path, optimal: bool) -> subpr
     shutil.copyfile(problem, copy)
     search = ["-s", "astar", "-H", "lmcut"] if optimal else ["-s", "gbf", "-H", "hff"]
     cmd = [sys.executable, "-m", "pyperplan", *search, str(domain), str(copy)]
-    return subprocess.Popen(cmd, cwd=folder, stdout=subprocess.DEVNULL,
+    # pyperplan iterates over sets of strings: a fixed hash seed gives the same plan every time.
+    env = {**os.environ, "PYTHONHASHSEED": "0"}
+    return subprocess.Popen(cmd, cwd=folder, stdout=subprocess.DEVNULL, env=env,
                             stderr=subprocess.DEVNULL, text=True, preexec_fn=planner_process_setup)
 
 

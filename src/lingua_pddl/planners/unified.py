@@ -31,7 +31,8 @@ class UPPlanner:
         self.name = f"up:{self.engine}"
         env = up_environment()
         if self.engine not in env.factory.engines:
-            known = ", ".join(sorted(env.factory.engines))
+            known = ", ".join(sorted(e for e in env.factory.engines
+                                     if env.factory.engine(e).is_oneshot_planner()))
             raise BackendUnavailableError(
                 f"no planner or unified-planning engine named {self.engine!r} (installed UP "
                 f"engines: {known})", install=f"pip install up-{self.engine}")

@@ -69,6 +69,20 @@ class PlannerClient:
         with contextlib.suppress(CapabilityError):
             self.statuses.put(decode(msg.data, StatusMessage, STATUS_TOPIC))
 
+    def wait_for_service(self, service: str, timeout: float) -> bool:
+        """Wait until a node offering `service` is discovered; False when none is in `timeout`.
+
+        This only waits for discovery (DDS finds a running node on the same host in well under
+        a second); it sends nothing.
+        """
+        client = self.clients[service]
+        deadline = time.monotonic() + timeout
+        while not client.service_is_ready():
+            if time.monotonic() >= deadline:
+                return False
+            time.sleep(0.01)
+        return True
+
     def call(self, service: str, message: Message | None, timeout: float) -> Reply:
         """Call one service and return its reply.
 

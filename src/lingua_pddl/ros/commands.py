@@ -22,8 +22,15 @@ import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from lingua_pddl.errors import CapabilityError
+from lingua_pddl import options
+from lingua_pddl.errors import BackendUnavailableError, CapabilityError
 from lingua_pddl.exit_codes import ExitCode
+
+# Seconds `send` waits to discover the planning node. Discovery of a running node takes well
+# under a second on one host and a few at most across a network; a node that is still starting
+# (`ros demo` takes about 3 s to bring it up) is covered too. The plan and its execution have
+# their own `--timeout`.
+DISCOVERY_S = 5.0
 
 
 def add_arguments(ros: argparse.ArgumentParser, parser_class: type[argparse.ArgumentParser],
@@ -40,13 +47,17 @@ def add_arguments(ros: argparse.ArgumentParser, parser_class: type[argparse.Argu
                        "or a file (default humanoid); capabilities come from the robots")
         p.add_argument("--problem", help="a world file (default: the domain's own)")
         p.add_argument("--planner", default="auto", help="planner for plans and replans")
-        p.add_argument("--timeout", type=float, default=60.0, help="planner seconds (60)")
+        p.add_argument("--timeout", type=options.seconds, default=60.0,
+                       help="planner seconds (60)")
 
     def executor(p: argparse.ArgumentParser) -> None:
-        p.add_argument("--retries", type=int, default=1, help="retries per failed step (1)")
-        p.add_argument("--replans", type=int, default=3, help="replan budget per plan (3)")
-        p.add_argument("--step-timeout", type=float, default=30.0, help="seconds per step (30)")
-        p.add_argument("--connect-timeout", type=float, default=2.0,
+        p.add_argument("--retries", type=options.count, default=1,
+                       help="retries per failed step (1)")
+        p.add_argument("--replans", type=options.count, default=3,
+                       help="replan budget per plan (3)")
+        p.add_argument("--step-timeout", type=options.seconds, default=30.0,
+                       help="seconds per step (30)")
+        p.add_argument("--connect-timeout", type=options.seconds, default=2.0,
                        help="seconds to wait for an action or service server (2)")
 
     def robot(p: argparse.ArgumentParser) -> None:
@@ -54,7 +65,7 @@ def add_arguments(ros: argparse.ArgumentParser, parser_class: type[argparse.Argu
                        help="the first N goals (default 1) of this capability fail")
         p.add_argument("--down", action="append", default=[], metavar="CAPABILITY",
                        help="declare this capability but serve no action for it")
-        p.add_argument("--step-duration", type=float, default=0.5,
+        p.add_argument("--step-duration", type=options.seconds_or_zero, default=0.5,
                        help="seconds each mock action takes (0.5)")
 
     p = sub.add_parser("demo", help="planning node, executor and mock humanoid robot, as three "
@@ -74,8 +85,10 @@ def add_arguments(ros: argparse.ArgumentParser, parser_class: type[argparse.Argu
     p.add_argument("--json", action="store_true", help="print the plan and execution as JSON")
     p.add_argument("--no-execute", action="store_true", help="plan only")
     p.add_argument("--tags", help="only capabilities with any of these tags (comma list)")
-    p.add_argument("--timeout", type=float, default=120.0,
-                   help="seconds to wait for the planning node and the execution (120)")
+    p.add_argument("--timeout", type=options.seconds, default=120.0,
+                   help="seconds for the plan and its execution (120)")
+    p.add_argument("--connect-timeout", type=options.seconds, default=DISCOVERY_S,
+                   help=f"seconds to wait for the planning node to be found ({DISCOVERY_S:g})")
 
     p = sub.add_parser("planner", help="run the planning node")
     common(p)
@@ -258,13 +271,15 @@ def _demo(args: argparse.Namespace) -> int:
 
 
 def _print_event(event: dict[str, Any]) -> None:
+    from lingua_pddl.plan import format_step
+
     kind = str(event.get("event", "?"))
     if kind in ("plan_started", "step_progress"):  # progress stays in the events (--json)
         return
     what = kind.replace("_", " ")
     if event.get("capability"):
-        args = ", ".join(f"{k}={v}" for k, v in dict(event.get("args") or {}).items())
-        what = f"{event.get('step', '')}. {event['capability']}({args}): {what}"
+        step = format_step(str(event["capability"]), dict(event.get("args") or {}))
+        what = f"{event.get('step', '')}. {step}: {what}"
     if event.get("error"):
         what += f" ({event['error']})"
     print(f"  {what}", flush=True)
@@ -285,6 +300,8 @@ def _send(args: argparse.Namespace) -> int:
                           tags=tags)
     client = PlannerClient(args.namespace)
     try:
+        if not client.wait_for_service(GET_WORLD, args.connect_timeout):
+            raise _no_planning_node(client, GET_WORLD, args.connect_timeout)
         deadline = time.monotonic() + args.timeout
         world = client.call(GET_WORLD, None, args.timeout)
         while world.ok and not world.data.get("capabilities") and time.monotonic() < deadline:
@@ -325,6 +342,18 @@ def _send(args: argparse.Namespace) -> int:
         client.close()
 
 
+def _no_planning_node(client: Any, service: str, waited: float) -> BackendUnavailableError:
+    """The one-line error of a send that finds no planning node: where, and what to start."""
+    namespace = client.node.get_namespace()
+    option = f" --namespace {namespace.strip('/')}" if namespace.strip("/") else ""
+    name = client.node.resolve_service_name(service)
+    domain_id = os.environ.get("ROS_DOMAIN_ID", "0")
+    return BackendUnavailableError(
+        f"no planning node answers in namespace {namespace}: no node offers {name} within "
+        f"{waited:g} s", install=f"start one with `lingua-plan ros demo{option}` or "
+        f"`lingua-plan ros planner{option}`, with the same ROS_DOMAIN_ID ({domain_id})")
+
+
 def _follow(client: Any, plan_id: str, show: Callable[[dict[str, Any]], None] | None,
             timeout: float) -> Any:
     """Follow a plan to its end; Ctrl-C cancels it and waits for the cancelled end."""
@@ -341,6 +370,8 @@ def _follow(client: Any, plan_id: str, show: Callable[[dict[str, Any]], None] | 
 
 
 def _print_plan(obj: dict[str, Any]) -> None:
+    from lingua_pddl.plan import format_step
+
     if obj["status"] != "planned":
         print(f"{obj['status']}: {obj.get('reason')}")
         return
@@ -348,7 +379,7 @@ def _print_plan(obj: dict[str, Any]) -> None:
     print(f"goal: {goals}")
     print(f"plan {obj.get('plan_id') or ''}: {len(obj['steps'])} steps, cost {obj['cost']}")
     for i, step in enumerate(obj["steps"], 1):
-        args = ", ".join(f"{k}={v}" for k, v in step["args"].items())
-        mark = "  ← prerequisite" if step.get("prerequisite") else ""
-        print(f"  {i}. {step['capability']}({args}){mark}")
+        line = format_step(step["capability"], step["args"],
+                           prerequisite=bool(step.get("prerequisite")))
+        print(f"  {i}. {line}")
     print("running:", flush=True)

@@ -64,7 +64,12 @@ def check_plan(domain: Domain | None,
         args = raw.get("args") or {}
         if not isinstance(args, dict):
             raise CapabilityError(f"{where} step {i}: args must be an object", fix="send {}")
-        step = Step(capability=cap.name, args=args)
+        prerequisite = raw.get("prerequisite", False)
+        if not isinstance(prerequisite, bool):
+            raise CapabilityError(f"{where} step {i}: prerequisite must be true or false",
+                                  fix="send the step as the planning node does")
+        # The flag is kept so that the run's events show the plan as it was planned.
+        step = Step(capability=cap.name, args=args, prerequisite=prerequisite)
         check_arguments(cap, step)
         steps.append(step)
     try:
@@ -186,26 +191,25 @@ def make_executor_node(*, namespace: str = "", node_name: str = "lingua_executor
                 self.current = (message.plan_id, cancel)
                 self.executor_.domain = task.full_domain or task.domain
 
+                # Events go out exactly as the simulated run reports them (`--events jsonl`);
+                # their `plan_id` is the revision within the run (p1, then p2 after a replan).
                 def publish(event: ExecutionEvent, plan_id: str = message.plan_id) -> None:
-                    data = event.to_json()
-                    data["revision"] = data.pop("plan_id")
                     if event.kind not in (EventKind.COMPLETED, EventKind.FAILED,
                                           EventKind.CANCELLED):
-                        self._publish(plan_id, data)
+                        self._publish(plan_id, event.to_json())
 
                 try:
                     report = execute_plan(task, steps, self.executor_, policy=policy,
                                           subscribers=[publish], cancel=cancel, planner=planner,
                                           planner_timeout=planner_timeout)
-                    last = report.events[-1].to_json()
-                    last["revision"] = last.pop("plan_id")
-                    self._publish(message.plan_id, last, final=True, report=report.to_json(),
-                                  observed=True)
+                    self._publish(message.plan_id, report.events[-1].to_json(), final=True,
+                                  report=report.to_json(), observed=True)
                 except Exception as e:  # a bug must still end the plan on the topic
                     logger.exception("plan %s crashed", message.plan_id)
-                    event = {"event": "failed", "error": f"executor error: {e}"}
+                    event = ExecutionEvent(kind=EventKind.FAILED, plan_id="p1",
+                                           error=f"executor error: {e}").to_json()
                     self._publish(message.plan_id, event, final=True,
-                                  report={"status": "failed", "reason": str(e), "events": [],
+                                  report={"status": "failed", "reason": str(e), "events": [event],
                                           "replans": 0, "final_state": []})
                 finally:
                     self.current = None

@@ -1,0 +1,1 @@
+"""Fuzz corpus: every input gets one of the documented answers, never a traceback or a hang."""
