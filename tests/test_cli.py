@@ -738,3 +738,17 @@ def test_a_negative_number_keeps_its_sign(capsys):
     code, out, _ = run(capsys, "plan", "wait -5 seconds", "--domain", "household", "--json")
     obj = json.loads(out)
     assert code == 10 and obj["status"] == "not_understood" and "-5" in obj["reason"]
+
+
+def test_check_says_a_domain_without_capabilities_can_plan_nothing(capsys, tmp_path):
+    path = tmp_path / "only.yaml"
+    path.write_text("name: only\n")
+    code, out, _ = run(capsys, "check", "--domain", str(path))
+    assert code == 10
+    assert "no-capabilities" in out and "nothing can be planned" in out
+
+
+def test_check_stops_reading_phrases_at_its_timeout(capsys):
+    code, out, _ = run(capsys, "check", "--domain", "humanoid", "--timeout", "0.000001")
+    assert code == 0  # what was left out is a warning; every error is still checked
+    assert "warning: incomplete" in out

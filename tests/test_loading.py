@@ -162,3 +162,24 @@ def test_validation_errors_name_the_item_and_the_fix(tmp_path, edit, words):
     assert str(path) in message and "\n" not in message
     for word in words:
         assert word in message
+
+
+def test_the_fast_yaml_parser_reads_what_the_python_one_reads():
+    import yaml
+
+    from lingua_pddl import loading
+
+    fast = loading._yaml_loader()
+
+    class Plain(yaml.SafeLoader):
+        pass
+
+    Plain.yaml_implicit_resolvers = fast.yaml_implicit_resolvers
+    files = sorted(loading.domains_dir().glob("*.yaml"))
+    assert files
+    for path in files:
+        text = path.read_text(encoding="utf-8")
+        assert yaml.load(text, Loader=fast) == yaml.load(text, Loader=Plain), path.name
+    text = "predicates:\n  - name: on\n  - {name: yes, args: [off, 1.5, '2']}\n"
+    assert yaml.load(text, Loader=fast) == yaml.load(text, Loader=Plain)
+    assert yaml.load(text, Loader=fast)["predicates"][0]["name"] == "on"

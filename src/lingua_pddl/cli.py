@@ -144,6 +144,10 @@ def _build_parser() -> argparse.ArgumentParser:
     check.add_argument("--domain", required=True)
     check.add_argument("--problem")
     check.add_argument("--json", action="store_true")
+    check.add_argument("--timeout", type=options.seconds, default=DEFAULT_TIMEOUT,
+                       help="seconds for reading the phrases back; past it the rest is left "
+                       f"out with a warning (errors are always complete; default "
+                       f"{DEFAULT_TIMEOUT:g})")
 
     chat = sub.add_parser("chat", help="one instruction per line; the world carries over")
     chat.add_argument("--domain", required=True)
@@ -246,17 +250,18 @@ def _cmd_plan(args: argparse.Namespace) -> int:
                               fix="drop one of them")
     if (args.fail or args.events) and not args.execute:
         raise CapabilityError("--fail and --events need --execute sim", fix="add --execute sim")
+    started = time.monotonic()  # --timeout counts loading and interpreting too
     if args.text:
         loaded = _load_world_for(args)
         _check_execution_options(args, loaded[0])
-        outcome = _plan_text(args, args.text, None, loaded)
+        outcome = _plan_text(args, args.text, None, loaded, started)
     else:
         from lingua_pddl.goals.spec import GoalSpec, GoalStatus
 
         task = _load_task(args)
         _check_execution_options(args, task.full_domain or task.domain)
         result = find_plan(task, planner=args.planner, optimal=args.optimal,
-                           timeout=args.timeout, optimal_first=OPTIMAL_FIRST)
+                           timeout=_left(args.timeout, started), optimal_first=OPTIMAL_FIRST)
         outcome = InstructionResult(spec=GoalSpec(status=GoalStatus.PLANNED, stages=task.stages),
                                     task=task, plan=result)
     report = None
@@ -433,8 +438,13 @@ def _tags(args: argparse.Namespace, domain: Any) -> tuple[str, ...]:
     return tags
 
 
+def _left(timeout: float, started: float) -> float:
+    """What is left of `timeout` seconds counted from `started` (at least 0.1 s)."""
+    return max(0.1, timeout - (time.monotonic() - started))
+
+
 def _plan_text(args: argparse.Namespace, text: str, context: Any,
-               loaded: tuple[Any, Any] | None = None) -> Any:
+               loaded: tuple[Any, Any] | None = None, started: float | None = None) -> Any:
     from lingua_pddl.pipeline import plan_from_text
 
     domain, world = loaded or _load_world_for(args)
@@ -456,7 +466,8 @@ def _plan_text(args: argparse.Namespace, text: str, context: Any,
     with _spinner(args.backend not in ("rules",) and not args.json):
         return plan_from_text(text, domain, world, context=context, tags=_tags(args, domain),
                               match_all=args.all_tags, planner=args.planner,
-                              optimal=args.optimal, timeout=args.timeout,
+                              optimal=args.optimal,
+                              timeout=_left(args.timeout, started or time.monotonic()),
                               optimal_first=OPTIMAL_FIRST, backend=args.backend,
                               backend_options=options, repairs=args.repairs)
 
@@ -810,11 +821,13 @@ def load_plan_steps(path: Path, task: Any) -> list[Any]:
 
 def _cmd_check(args: argparse.Namespace) -> int:
     from lingua_pddl.lint import lint_domain
-    from lingua_pddl.loading import load_domain, load_world
+    from lingua_pddl.loading import load_domain, load_world, no_cyclic_gc
 
+    deadline = time.monotonic() + args.timeout
     bundle = load_domain(args.domain)
     world = load_world(args.problem, bundle.domain) if args.problem else bundle.world
-    findings = lint_domain(bundle.domain, world)
+    with no_cyclic_gc():  # a large domain's vocabulary is millions of small objects
+        findings = lint_domain(bundle.domain, world, deadline=deadline)
     if args.json:
         print(json.dumps({"domain": bundle.domain.name,
                           "findings": [f.to_json() for f in findings]}))

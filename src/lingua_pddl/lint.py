@@ -33,7 +33,8 @@ _ANY_VALUE = "lint-any-value"
 class Finding:
     """One lint finding: its kind, the item it is about, and what to do.
 
-    Errors ("unproduced-predicate", "never-applies", "unused-type") make `check` exit 10;
+    Errors ("no-capabilities", "unproduced-predicate", "never-applies", "unused-type") make
+    `check` exit 10;
     warnings about the vocabulary ("unreachable-capability", "shadowed-phrase",
     "same-trigger", "indistinct-objects", and "incomplete" when a time limit stopped the
     reading of phrases) do not.
@@ -64,6 +65,11 @@ def lint_domain(domain: Domain, world: World | None = None, *,
         CapabilityError: when the world does not fit the domain.
     """
     findings: list[Finding] = []
+    if not domain.capabilities:
+        findings.append(Finding("no-capabilities", domain.name,
+                                "the domain declares no capabilities, so nothing can be "
+                                "planned (add capabilities: with parameters, preconditions and "
+                                "effects, as the README's 'Writing a domain' shows)"))
     produced = {a.predicate for c in domain.capabilities for a in c.add_effects}
     in_world = {a.predicate for a in world.facts} if world else set()
     for cap in domain.capabilities:

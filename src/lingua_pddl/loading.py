@@ -3,7 +3,10 @@
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import json
+from collections.abc import Iterator
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -63,7 +66,10 @@ def _yaml_loader() -> Any:
 
         import yaml
 
-        class Loader(yaml.SafeLoader):  # type: ignore[misc]
+        # libyaml's parser when PyYAML was built with it: the same data, several times faster.
+        base = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+        class Loader(base):  # type: ignore[misc,valid-type]
             pass
 
         resolvers = {key: [(tag, regexp) for tag, regexp in value
@@ -173,7 +179,24 @@ def load_domain(spec: str | Path) -> DomainBundle:
         if bundled is not None and problem.is_file():
             world = load_pddl_problem(problem, domain)
         return DomainBundle(domain=domain, world=world, source=str(path))
-    return parse_domain_data(_read_mapping(path), str(path))
+    with no_cyclic_gc():
+        return parse_domain_data(_read_mapping(path), str(path))
+
+
+@contextlib.contextmanager
+def no_cyclic_gc() -> Iterator[None]:
+    """Pause the cyclic garbage collector while a file becomes objects.
+
+    Reading builds millions of small objects and no cycles to collect; the collector's passes
+    over them took a third of the time of a 20,000-capability domain.
+    """
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def load_world(path: str | Path, domain: Domain) -> World:

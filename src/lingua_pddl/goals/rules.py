@@ -128,6 +128,10 @@ class RulesInterpreter:
         # The type of the places the robot stands at (None when the domain does not say).
         at = domain.predicate(self.vocab.robot_at) if self.vocab.robot_at else None
         self.place_type = at.args[0] if at is not None and at.args else None
+        # The types of what capabilities take (worked out once: "him" never means one).
+        taken = (self._param_type(cap, roles.take) for cap, roles in self.vocab.roles.items()
+                 if roles.take is not None)
+        self.taken_types = frozenset(t for t in taken if t is not None)
 
     @staticmethod
     def _user(objects: Iterable[WorldObject]) -> str | None:
@@ -592,9 +596,7 @@ class RulesInterpreter:
         """True for an object "him" or "her" cannot mean: a place, or a thing taken."""
         if self.place_type is not None and self.is_type(name, self.place_type):
             return True
-        return any(roles.take is not None and self._param_type(cap, roles.take) is not None
-                   and self.is_type(name, self._param_type(cap, roles.take) or "")
-                   for cap, roles in self.vocab.roles.items())
+        return any(self.is_type(name, t) for t in self.taken_types)
 
     def _param_type(self, capability: str, param: str) -> str | None:
         cap = self.domain.capability(capability)

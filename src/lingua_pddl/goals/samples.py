@@ -77,12 +77,14 @@ def phrase_samples(domain: Domain, world: World) -> list[Sample]:
     A phrase that says "it" gets, as its referent, an object of the type of a parameter that
     no slot fills.
     """
-    objects = world_objects(domain, world)
+    from lingua_pddl.grounding import objects_by_type
+
+    pools = objects_by_type(domain, world_objects(domain, world))  # sorted, once
     out: list[Sample] = []
     for cap in domain.capabilities:
         for phrase in cap.phrases:
             def choose(param: Param, _: Sequence[str]) -> str:
-                pool = sorted(o for o, t in objects.items() if domain.is_subtype(t, param.type))
+                pool = pools.get(param.type, [])
                 return spoken_name(pool[0]) if pool else ""
 
             sample = fill_phrase(domain, cap, phrase, choose)
@@ -94,7 +96,7 @@ def phrase_samples(domain: Domain, world: World) -> list[Sample]:
                 for p in cap.parameters:
                     if p.is_value or p.name in slotted:
                         continue
-                    pool = sorted(o for o, t in objects.items() if domain.is_subtype(t, p.type))
+                    pool = pools.get(p.type, [])
                     if pool:
                         referent = pool[0]
                         break
