@@ -820,14 +820,19 @@ def load_plan_steps(path: Path, task: Any) -> list[Any]:
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
+    import gc
+
     from lingua_pddl.lint import lint_domain
-    from lingua_pddl.loading import load_domain, load_world, no_cyclic_gc
+    from lingua_pddl.loading import load_domain, load_world
 
     deadline = time.monotonic() + args.timeout
     bundle = load_domain(args.domain)
     world = load_world(args.problem, bundle.domain) if args.problem else bundle.world
-    with no_cyclic_gc():  # a large domain's vocabulary is millions of small objects
-        findings = lint_domain(bundle.domain, world, deadline=deadline)
+    # The loaded domain lives to the end: the collector need not walk it again and again while
+    # the vocabulary of a large domain is built (a collector paused for the whole run would let
+    # the garbage of reading thousands of phrases back pile up).
+    gc.freeze()
+    findings = lint_domain(bundle.domain, world, deadline=deadline)
     if args.json:
         print(json.dumps({"domain": bundle.domain.name,
                           "findings": [f.to_json() for f in findings]}))

@@ -120,6 +120,7 @@ class RulesInterpreter:
         objects = [*world.objects, *(WorldObject(name=c.name, type=c.type)
                                      for c in domain.constants if c.name not in listed)]
         self.types = {o.name: o.type for o in objects}
+        self._is_type: dict[tuple[str, str], bool] = {}  # objects never change type
         ancestors = {t: domain.ancestors(t) for t in set(self.types.values())}
         self.index = ObjectIndex(objects, ancestors)
         self.user = self._user(objects)
@@ -147,8 +148,13 @@ class RulesInterpreter:
 
     def is_type(self, name: str, type_name: str) -> bool:
         """True when object `name` is of type `type_name` (or a subtype)."""
-        got = self.types.get(name)
-        return got is not None and self.domain.is_subtype(got, type_name)
+        key = (name, type_name)
+        known = self._is_type.get(key)
+        if known is None:
+            got = self.types.get(name)
+            known = self._is_type[key] = got is not None and self.domain.is_subtype(got,
+                                                                                 type_name)
+        return known
 
     # -- interpretation ---------------------------------------------------------------------
 
@@ -396,8 +402,17 @@ class RulesInterpreter:
         parse = self._parse(clause, start, end, turn)
         text = clause.source(start, end)
 
+        # Scoring the readings of one clause changes nothing in the turn, so what a mention
+        # resolves to for a type is worked out once per clause (hundreds of readings on a
+        # large domain ask the same).
+        resolved: dict[tuple[Mention, str], tuple[str, ...]] = {}
+
         def resolve(mention: Mention, type_name: str) -> tuple[str, ...]:
-            return self._resolve(mention, type_name, turn)
+            key = (mention, type_name)  # a frozen value: equal mentions resolve alike
+            found = resolved.get(key)
+            if found is None:
+                found = resolved[key] = self._resolve(mention, type_name, turn)
+            return found
 
         readings: list[Reading] = []
         condition = find_condition(parse, stated=clause.subordinate)

@@ -107,6 +107,7 @@ def tokenize(text: str, quotes: list[str] | None = None) -> list[Token]:
     return out
 
 
+@lru_cache(maxsize=1 << 16)
 def words_of(text: str) -> tuple[str, ...]:
     """Lowercase words of a short text (a name, an alias, a phrase).
 
