@@ -14,6 +14,7 @@ from __future__ import annotations
 import itertools
 import logging
 import threading
+import time
 from collections.abc import Callable, Mapping
 from typing import Any
 
@@ -45,6 +46,9 @@ from lingua_pddl.ros.state import PlannerState
 from lingua_pddl.world import World
 
 logger = logging.getLogger(__name__)
+
+# Seconds a plan waits for the executor node to be discovered before it is refused.
+EXECUTOR_DISCOVERY_S = 3.0
 
 
 def plan_request(state: PlannerState, request: PlanRequest, *, backend: str, planner: str,
@@ -204,6 +208,11 @@ def make_planning_node(domain: Domain, world: World, *, namespace: str = "",
                                     "session": self.state.session}
             if obj["status"] != "planned" or not request.execute:
                 return data
+            # An executor that has just started may not be discovered yet: give it a moment
+            # (discovery runs on DDS's own threads; this callback has its own group).
+            deadline = time.monotonic() + EXECUTOR_DISCOVERY_S
+            while self.plan_pub.get_subscription_count() == 0 and time.monotonic() < deadline:
+                time.sleep(0.05)
             if self.plan_pub.get_subscription_count() == 0:
                 raise BackendUnavailableError(f"no executor listens on "
                                               f"{self.resolve_topic_name(PLAN_TOPIC)}",
