@@ -328,8 +328,7 @@ def _execute(args: argparse.Namespace, outcome: Any) -> Any:
 
     task = outcome.task
     domain = task.full_domain or task.domain
-    _check_execution_options(args, domain)
-    fails = capability_counts(args.fail, domain)
+    fails = capability_counts(args.fail, domain)  # checked before planning
     policy = RecoveryPolicy(default=StepPolicy(timeout=args.step_timeout, retries=args.retries),
                             replan_budget=args.replans, fallback=args.fallback)
     subscribers = []

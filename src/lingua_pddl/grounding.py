@@ -79,7 +79,7 @@ def all_objects(task: EncodedTask) -> dict[str, str]:
     return objs
 
 
-class _Index:
+class FactIndex:
     """Reachable facts, indexed by predicate and by the values at some argument positions."""
 
     def __init__(self, atoms: set[Atom]) -> None:
@@ -92,6 +92,7 @@ class _Index:
 
     def matching(self, pred: str, positions: tuple[int, ...],
                  key: tuple[str, ...]) -> list[tuple[str, ...]]:
+        """The argument tuples of `pred` whose values at `positions` are `key`."""
         if not positions:
             return self.by_pred.get(pred, [])
         table = self._keyed.get((pred, positions))
@@ -103,7 +104,7 @@ class _Index:
         return table.get(key, [])
 
 
-def _bindings(cap: Capability, index: _Index, typed: Mapping[str, set[str]],
+def _bindings(cap: Capability, index: FactIndex, typed: Mapping[str, set[str]],
               typed_lists: Mapping[str, list[str]],
               static: frozenset[str]) -> Iterator[dict[str, str]]:
     params = {p.name: p.type for p in cap.pddl_parameters()}
@@ -176,7 +177,7 @@ def ground_task(task: EncodedTask, deadline: float | None = None,
     reachable = set(init_atoms)
     made: dict[tuple[str, tuple[str, ...]], GroundAction] = {}
     while True:
-        index = _Index(reachable)
+        index = FactIndex(reachable)
         new_atoms: set[Atom] = set()
         for cap in domain.capabilities:
             if deadline is not None and time.monotonic() > deadline:

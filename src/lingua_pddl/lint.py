@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 from lingua_pddl.domain import VALUE_TYPES, Capability, Domain
 from lingua_pddl.facts import Atom
-from lingua_pddl.grounding import all_objects, objects_by_type
+from lingua_pddl.grounding import FactIndex, all_objects, objects_by_type
 from lingua_pddl.task import EncodedTask, encode_task, make_task
 from lingua_pddl.world import World
 
@@ -289,31 +289,14 @@ def applying_capabilities(task: EncodedTask) -> set[str]:
         changed = {a.predicate for a in new_atoms}
 
 
-class _FactIndex:
+class _FactIndex(FactIndex):
     """Reachable facts by predicate, by the values at some positions, by the types at one."""
 
     def __init__(self, atoms: set[Atom], types_of: Mapping[str, Sequence[str]]) -> None:
-        self.by_pred: dict[str, list[tuple[str, ...]]] = defaultdict(list)
-        for atom in atoms:
-            self.by_pred[atom.predicate].append(atom.args)
+        super().__init__(atoms)
         self._types_of = types_of
-        # (predicate, bound positions) -> their values -> the argument tuples that have them
-        self._keyed: dict[tuple[str, tuple[int, ...]],
-                          dict[tuple[str, ...], list[tuple[str, ...]]]] = {}
         # (predicate, position) -> type -> the argument tuples with an object of it there
         self._typed: dict[tuple[str, int], dict[str, list[tuple[str, ...]]]] = {}
-
-    def matching(self, pred: str, positions: tuple[int, ...],
-                 key: tuple[str, ...]) -> list[tuple[str, ...]]:
-        if not positions:
-            return self.by_pred.get(pred, [])
-        table = self._keyed.get((pred, positions))
-        if table is None:
-            table = defaultdict(list)
-            for args in self.by_pred.get(pred, []):
-                table[tuple(args[i] for i in positions)].append(args)
-            self._keyed[(pred, positions)] = table
-        return table.get(key, [])
 
     def typed(self, pred: str, position: int, type_name: str) -> list[tuple[str, ...]]:
         table = self._typed.get((pred, position))
