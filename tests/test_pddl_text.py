@@ -115,23 +115,37 @@ def test_ipc_domains_and_problems_read_and_write_back(domain_dir, tmp_path):
     assert len(up_problem.goals) in (1, len(world.goals[0]))
 
 
-def test_action_costs_with_functions_are_refused_clearly():
+def test_action_costs_given_by_static_functions_are_read():
+    domain = load_pddl_domain(IPC / "elevators-sat08-strips" / "domain.pddl")
+    assert {f.name for f in domain.functions} >= {"travel-slow", "travel-fast"}
+    move = domain.capability("move-up-slow")
+    assert move is not None and move.cost_expr is not None
+    assert [t.predicate for t in move.cost_expr.terms] == ["travel-slow"]
+    assert not domain.is_conjunctive
+
+
+def test_numeric_fluents_beyond_static_costs_are_refused_clearly():
     with pytest.raises(PddlSyntaxError) as err:
-        load_pddl_domain(IPC / "elevators-sat08-strips" / "domain.pddl")
-    assert "line 20" in str(err.value) and "numeric functions" in str(err.value)
-    assert "elevators-sat08-strips/domain.pddl" in str(err.value)
+        read_domain_pddl("(define (domain d) (:functions (fuel) - number) (:predicates (p))\n"
+                         "(:action a :parameters () :precondition (> (fuel) 1)\n"
+                         ":effect (decrease (fuel) 1)))", "d.pddl")
+    assert "line 2" in str(err.value) and "numeric comparison" in str(err.value)
 
 
 @pytest.mark.parametrize(("text", "words"), [
     ("(define (domain d) (:predicates (p ?x)) (:action a :parameters (?x) "
-     ":precondition (or (p ?x) (p ?x)) :effect (p ?x)))", ["line 1", "(or ...)", "not supported"]),
+     ":precondition (or (p ?x) (p ?y)) :effect (p ?x)))", ["line 1", "?y", "not declared"]),
+    ("(define (domain d) (:predicates (p ?x)) (:action a :parameters (?x) "
+     ":effect (increase (total-cost) (p ?x))))", ["line 1", "cost (p ...) is not supported"]),
     ("(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters (?x) :effect (p ?x))",
      ["unclosed '('"]),
     ("(define (domain d) (:types a - (either b c)))", ["either"]),
     ("(define (domain d) (:predicates (p ?x - thing)))", ["undeclared type 'thing'"]),
     ("(define (domain d) (:predicates (p ?x)) (:action a :parameters (?x) :effect (q ?x)))",
      ["undeclared predicate 'q'"]),
-    ("(define (domain d) (:derived (p) (q)))", [":derived is not supported"]),
+    ("(define (domain d) (:predicates (q)) (:derived (p) (q)))", ["undeclared predicate 'p'"]),
+    ("(define (domain d) (:predicates (p ?x)) (:action a :parameters (?x) "
+     ":effect (when (p ?x) (increase (total-cost) 1))))", ["cost inside forall or when"]),
 ])
 def test_bad_pddl_gives_one_line_errors(text, words):
     with pytest.raises(CapabilityError) as err:

@@ -11,7 +11,7 @@ import sys
 import warnings
 from typing import Any
 
-from lingua_pddl.errors import BackendUnavailableError
+from lingua_pddl.errors import BackendUnavailableError, CapabilityError
 from lingua_pddl.task import EncodedTask
 
 INSTALL = "pip install unified-planning"
@@ -36,7 +36,14 @@ def to_up_problem(task: EncodedTask) -> Any:
 
     Raises:
         BackendUnavailableError: when unified-planning is not installed.
+        CapabilityError: for a domain beyond the conjunctive fragment (ADL is refused here
+            rather than compiled partially).
     """
+    if not task.domain.is_conjunctive:
+        raise CapabilityError(f"domain {task.domain.name!r} uses ADL (formulas, conditional "
+                              "effects, cost functions or derived predicates), which the "
+                              "unified-planning compilation does not cover",
+                              fix="use --planner fast-downward")
     with warnings.catch_warnings():
         # UP warns about a type and an action sharing a name; PDDL allows it (see above).
         warnings.filterwarnings("ignore", message="Name .* already defined")

@@ -20,6 +20,21 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_valida
 
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Equality, parse_atom, parse_condition, parse_literal
+from lingua_pddl.formulas import (
+    And,
+    Cost,
+    DerivedRule,
+    Effect,
+    Equals,
+    Exists,
+    Fact,
+    Forall,
+    Formula,
+    FunctionDef,
+    Imply,
+    Not,
+    Or,
+)
 from lingua_pddl.names import check_name
 
 ROOT_TYPE = "object"
@@ -85,7 +100,9 @@ def named_entries(mapping: Mapping[str, Any], key: str) -> tuple[dict[str, Any],
 
 
 class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    # defer_build: a model's validator is built when it first validates, not at import, so a
+    # run that reads its domain from the cache (loading.py) never builds one.
+    model_config = ConfigDict(frozen=True, extra="forbid", defer_build=True)
 
 
 class TypeDef(_Frozen):
@@ -341,6 +358,12 @@ class Capability(_Frozen):
     invoke: Invocation | None = None
     phrases: Strings = ()
     requires_confirmation: bool = False
+    # PDDL beyond the conjunctive fragment (never in robot files): a precondition formula that
+    # must hold besides the literals above, conditional or universal effects applied besides
+    # the plain ones, and a cost expression that replaces `cost`.
+    condition: Formula | None = None
+    conditional_effects: tuple[Effect, ...] = ()
+    cost_expr: Cost | None = None
 
     @model_validator(mode="before")
     @classmethod
@@ -377,6 +400,18 @@ class Capability(_Frozen):
     def param(self, name: str) -> Param | None:
         """Return the parameter called `name`, or None."""
         return next((p for p in self.parameters if p.name == name), None)
+
+    @property
+    def is_conjunctive(self) -> bool:
+        """True when only literals, equalities and a constant cost are used."""
+        return self.condition is None and not self.conditional_effects and self.cost_expr is None
+
+    def step_cost(self, binding: Mapping[str, str]) -> float:
+        """The cost of this capability under `binding` (inf when a cost term has no value)."""
+        if self.cost_expr is None:
+            return self.cost
+        value = self.cost_expr.value(binding)
+        return float("inf") if value is None else value
 
     def atoms(self) -> Iterable[tuple[str, Atom]]:
         """Yield (field, atom) for every precondition and effect atom."""
@@ -432,6 +467,9 @@ class Domain(_Frozen):
     capabilities: tuple[Capability, ...] = ()
     # Read from PDDL, which allows unused parameters and actions without effects.
     from_pddl: bool = False
+    # Numeric functions (static: their values are given by a problem) and derived predicates.
+    functions: tuple[FunctionDef, ...] = ()
+    derived: tuple[DerivedRule, ...] = ()
 
     @model_validator(mode="before")
     @classmethod
@@ -473,6 +511,21 @@ class Domain(_Frozen):
     def capability(self, name: str) -> Capability | None:
         """Return the capability called `name`, or None."""
         return _by_name(self, "capabilities").get(name)
+
+    @property
+    def is_conjunctive(self) -> bool:
+        """True when nothing beyond the conjunctive fragment with constant costs is used.
+
+        The fragment is STRIPS with negative preconditions and equality: no precondition
+        formulas, conditional effects, cost expressions or derived predicates. Computed once
+        per capability tuple, so it is cheap to ask.
+        """
+        cached = self.__dict__.get("_conjunctive")
+        if cached is not None and cached[0] is self.capabilities and cached[1] is self.derived:
+            return bool(cached[2])
+        value = not self.derived and all(c.is_conjunctive for c in self.capabilities)
+        self.__dict__["_conjunctive"] = (self.capabilities, self.derived, value)
+        return value
 
     def parent_of(self) -> dict[str, str]:
         """Map each declared type to its parent."""
@@ -521,7 +574,8 @@ class Domain(_Frozen):
         """
         return build_domain(name=self.name, description=self.description, types=self.types,
                             predicates=self.predicates, constants=self.constants,
-                            capabilities=tuple(capabilities), from_pddl=self.from_pddl)
+                            capabilities=tuple(capabilities), from_pddl=self.from_pddl,
+                            functions=self.functions, derived=self.derived)
 
 
 def _by_name(domain: Domain, field: str) -> dict[str, Any]:
@@ -634,6 +688,8 @@ def check_domain(domain: Domain) -> None:
                                   fix="rename one, or use update to replace it")
         seen_caps.add(cap.name)
         _check_capability(domain, cap, predicates, constants, check_type)
+    if domain.derived:
+        check_derived(domain, predicates, constants)
 
 
 def _check_capability(domain: Domain, cap: Capability, predicates: Mapping[str, Predicate],
@@ -704,6 +760,8 @@ def _check_capability(domain: Domain, cap: Capability, predicates: Mapping[str, 
                 raise CapabilityError(f"{where} field 'preconditions': {eq} names {side!r}, "
                                       "which is neither a parameter nor a constant",
                                       fix="compare parameters or constants")
+    if not cap.is_conjunctive:
+        _check_general(domain, cap, predicates, arg_type)
     if cap.invoke is not None:
         _check_invocation(cap, params)
     if domain.from_pddl:
@@ -719,6 +777,135 @@ def _check_capability(domain: Domain, cap: Capability, predicates: Mapping[str, 
             raise CapabilityError(f"{where} parameter {p.name!r} has no default and no fact "
                                   "mentions it, so nothing can choose its value",
                                   fix="give it a default, or use it in an effect")
+
+
+def _check_formula(formula: Formula, where: str, predicates: Mapping[str, Predicate],
+                   known: Callable[[str], str | None], check_type: Any) -> None:
+    """Check a formula's atoms (declared, right arity) and names (bound, or constants)."""
+    def visit(f: Formula, bound: frozenset[str]) -> None:
+        if isinstance(f, Exists | Forall):
+            for var, type_name in f.variables:
+                check_type(type_name, f"{where} variable {var!r}")
+            visit(f.body, bound | {v for v, _ in f.variables})
+        elif isinstance(f, Fact):
+            _check_atom_shape(f.atom, where, predicates)
+            for name in f.atom.args:
+                _check_known(name, bound, known, where, f)
+        elif isinstance(f, Equals):
+            for name in (f.left, f.right):
+                _check_known(name, bound, known, where, f)
+        else:
+            for part in _direct_parts(f):
+                visit(part, bound)
+
+    visit(formula, frozenset())
+
+
+def _direct_parts(f: Formula) -> tuple[Formula, ...]:
+    if isinstance(f, And | Or):
+        return f.parts
+    if isinstance(f, Not):
+        return (f.body,)
+    if isinstance(f, Imply):
+        return (f.left, f.right)
+    return ()
+
+
+def _check_known(name: str, bound: frozenset[str], known: Callable[[str], str | None],
+                 where: str, f: Formula) -> None:
+    if name not in bound and known(name) is None:
+        raise CapabilityError(f"{where}: {f} names {name!r}, which is neither a variable nor "
+                              "a constant", fix="declare the variable, or the constant")
+
+
+def _check_atom_shape(atom: Atom, where: str, predicates: Mapping[str, Predicate]) -> None:
+    pred = predicates.get(atom.predicate)
+    if pred is None:
+        raise CapabilityError(f"{where}: undeclared predicate {atom.predicate!r}"
+                              f"{_suggest(atom.predicate, predicates)}",
+                              fix="declare it under predicates, or fix the name")
+    if len(atom.args) != len(pred.args):
+        raise CapabilityError(f"{where}: {atom} has {len(atom.args)} argument(s), predicate "
+                              f"{pred.name!r} takes {len(pred.args)}",
+                              fix=f"write {pred.name}({', '.join(pred.args)})")
+
+
+def _check_general(domain: Domain, cap: Capability, predicates: Mapping[str, Predicate],
+                   arg_type: Callable[[str], str | None]) -> None:
+    """Check the formula, conditional effects and cost expression of a PDDL capability."""
+    where = f"capability {cap.name!r}"
+    known_types = {t.name for t in domain.types} | {ROOT_TYPE} | VALUE_TYPES
+
+    def check_type(name: str, what: str) -> None:
+        if name not in known_types:
+            raise CapabilityError(f"{what}: unknown type {name!r}", fix="declare it under types")
+
+    if cap.condition is not None:
+        _check_formula(cap.condition, f"{where} field 'preconditions'", predicates, arg_type,
+                       check_type)
+    derived = {r.head.predicate for r in domain.derived}
+    for effect in cap.conditional_effects:
+        bound = {v: t for v, t in effect.variables}
+        for var, type_name in effect.variables:
+            check_type(type_name, f"{where} effect variable {var!r}")
+
+        def known(name: str, bound: Mapping[str, str] = bound) -> str | None:
+            return bound.get(name) or arg_type(name)
+
+        if effect.condition is not None:
+            _check_formula(effect.condition, f"{where} field 'effects'", predicates, known,
+                           check_type)
+        for atom in (*effect.add, *effect.delete):
+            _check_formula(Fact(atom), f"{where} field 'effects'", predicates, known, check_type)
+            if atom.predicate in derived:
+                raise CapabilityError(f"{where} field 'effects': {atom} changes a derived "
+                                      "predicate", fix="derived predicates are never effects")
+    if cap.cost_expr is not None:
+        functions = {f.name: f for f in domain.functions}
+        for term in cap.cost_expr.terms:
+            function = functions.get(term.predicate)
+            if function is None or len(function.args) != len(term.args):
+                raise CapabilityError(f"{where} cost: {term} is not a declared function of "
+                                      f"{len(term.args)} argument(s)",
+                                      fix="declare it under :functions")
+            for name in term.args:
+                if arg_type(name) is None:
+                    raise CapabilityError(f"{where} cost: {term} names {name!r}, which is "
+                                          "neither a parameter nor a constant",
+                                          fix="use the action's parameters")
+
+
+def check_derived(domain: Domain, predicates: Mapping[str, Predicate],
+                  constants: Mapping[str, str]) -> None:
+    """Check derived-predicate rules: a declared head over distinct variables, a good body.
+
+    Raises:
+        CapabilityError: naming the rule and the fix.
+    """
+    known_types = {t.name for t in domain.types} | {ROOT_TYPE} | VALUE_TYPES
+
+    def check_type(name: str, what: str) -> None:
+        if name not in known_types:
+            raise CapabilityError(f"{what}: unknown type {name!r}", fix="declare it under types")
+
+    for rule in domain.derived:
+        where = f"derived predicate {rule.head.predicate!r}"
+        _check_atom_shape(rule.head, where, predicates)
+        variables = {v: t for v, t in rule.variables}
+        if tuple(rule.head.args) != tuple(variables) or len(variables) != len(rule.variables):
+            raise CapabilityError(f"{where}: the head's arguments must be distinct variables",
+                                  fix="write (:derived (p ?x ?y) ...)")
+
+        def known(name: str, variables: Mapping[str, str] = variables) -> str | None:
+            return variables.get(name) or constants.get(name)
+
+        _check_formula(rule.body, where, predicates, known, check_type)
+    for cap in domain.capabilities:
+        for atom in cap.add_effects + cap.delete_effects:
+            if any(r.head.predicate == atom.predicate for r in domain.derived):
+                raise CapabilityError(f"capability {cap.name!r} field 'effects': {atom} changes "
+                                      "a derived predicate",
+                                      fix="derived predicates are never effects")
 
 
 def _check_invocation(cap: Capability, params: Mapping[str, Param]) -> None:
@@ -829,7 +1016,8 @@ def describe_error(error: dict[str, Any], data: Any) -> str:
                 hint = f" (did you mean {close[0]!r}?)" if close else ""
                 where = " ".join(parts) or "the file"
                 fields = ", ".join(f for f in _model_fields(kind) if not f.startswith(
-                    ("negative_", "add_", "delete_", "equalities")))
+                    ("negative_", "add_", "delete_", "equalities", "condition", "cost_expr",
+                     "functions", "derived")))
                 return f"{where}: unknown field {key!r}{hint} (fields: {fields})"
             parts.append(f"field {key!r}")
             node = node.get(key) if isinstance(node, Mapping) else None

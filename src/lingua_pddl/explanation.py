@@ -151,6 +151,12 @@ def explain_unsolvable(encoded: EncodedTask, ground: GroundTask,
     Returns:
         One or more sentences in domain terms.
     """
+    if not encoded.domain.is_conjunctive:
+        # The grounding ignores conditional effects and derived predicates: its reachability
+        # is no reason in domain terms here.
+        return ("the planner found no plan (the domain uses ADL: formulas, conditional "
+                "effects, cost functions or derived predicates, which the explanation in "
+                "domain terms does not cover)")
     ex = _Explainer(encoded, ground)
     if not unreachable:
         stages = len(encoded.task.stages)

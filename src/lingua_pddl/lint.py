@@ -71,6 +71,10 @@ def lint_domain(domain: Domain, world: World | None = None, *,
                                 "planned (add capabilities: with parameters, preconditions and "
                                 "effects, as the README's 'Writing a domain' shows)"))
     produced = {a.predicate for c in domain.capabilities for a in c.add_effects}
+    # PDDL's conditional effects and derived predicates make facts true too.
+    produced |= {a.predicate for c in domain.capabilities for e in c.conditional_effects
+                 for a in e.add}
+    produced |= {r.head.predicate for r in domain.derived}
     in_world = {a.predicate for a in world.facts} if world else set()
     for cap in domain.capabilities:
         for atom in cap.preconditions:
@@ -93,7 +97,14 @@ def lint_domain(domain: Domain, world: World | None = None, *,
         if t.name not in used_with_ancestors:
             findings.append(Finding("unused-type", t.name,
                                     f"type {t.name} is declared but nothing uses it"))
-    if world is not None:
+    if world is not None and not domain.is_conjunctive:
+        # Reachability by grounding ignores conditional effects and derived predicates: it
+        # would call capabilities "never applying" that do apply.
+        findings.append(Finding("incomplete", domain.name, "the domain uses ADL (formulas, "
+                                "conditional effects, cost functions or derived predicates): "
+                                "which capabilities never apply is not checked",
+                                severity="warning"))
+    elif world is not None:
         start = time.perf_counter()
         never = _never_applies(domain, world)
         logger.info("%d of %d capabilities never apply (%.2f s)", len(never),

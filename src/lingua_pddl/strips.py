@@ -18,6 +18,7 @@ import dataclasses
 from itertools import product
 
 from lingua_pddl.domain import ROOT_TYPE, Capability, Domain, Predicate
+from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.grounding import all_objects, objects_by_type
 from lingua_pddl.task import EncodedTask, check_added_names
@@ -28,8 +29,18 @@ NOT = "lingua-not-{}"
 
 
 def compile_to_strips(task: EncodedTask) -> EncodedTask:
-    """Return an equivalent task without negative conditions, equality or costs."""
+    """Return an equivalent task without negative conditions, equality or costs.
+
+    Raises:
+        CapabilityError: for a domain beyond the conjunctive fragment (formulas, conditional
+            effects, cost expressions, derived predicates).
+    """
     domain = task.domain
+    if not domain.is_conjunctive:
+        raise CapabilityError(f"domain {domain.name!r} uses ADL (formulas, conditional effects, "
+                              "cost functions or derived predicates): the STRIPS compilation "
+                              "covers conjunctive domains only",
+                              fix="export without --strips; Fast Downward reads ADL")
     negated = {a.predicate for c in domain.capabilities for a in c.negative_preconditions}
     negated |= {g.atom.predicate for g in task.goal if not g.positive}
     objects = all_objects(task)

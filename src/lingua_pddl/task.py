@@ -16,6 +16,7 @@ goal over legal symbols:
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 
@@ -30,6 +31,7 @@ from lingua_pddl.domain import (
 )
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Equality, Literal
+from lingua_pddl.formulas import DerivedRule
 from lingua_pddl.names import NameMap
 from lingua_pddl.world import World, check_world, resolve_atom, resolve_goals, world_objects
 
@@ -38,6 +40,8 @@ STAGE_FACT = "lingua-reached-{}"
 FRESH_FACT = "lingua-fresh-{}-{}"
 CHAIN_ACTION = "lingua-chain-target"
 CHAIN_FACT = "lingua-chain-done"
+# A problem goal that is a formula becomes this derived fact (see `bind_problem`).
+GOAL_FACT = "lingua-goal"
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -81,6 +85,9 @@ def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], .
         CapabilityError: for a bad world, goal or chain target.
     """
     check_world(domain, world)
+    domain = bind_problem(domain, world)
+    if world.goal_formula is not None:
+        stages = (*stages, (Literal(Atom(GOAL_FACT)),))
     resolved = resolve_goals(domain, world, stages)
     objects = world_objects(domain, world)
     world = world.with_facts(resolve_atom(domain, world, a, where="world fact", objects=objects)
@@ -88,6 +95,37 @@ def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], .
     allowed = domain.restricted(tags, match_all) if tags else domain
     return PlanningTask(domain=allowed, world=world, stages=resolved, full_domain=domain,
                         chain=chain)
+
+
+def bind_problem(domain: Domain, world: World) -> Domain:
+    """The domain as a task over `world` needs it.
+
+    Cost expressions know the problem's values, and a goal formula is the derived fact
+    `lingua-goal`.
+
+    The goal's rule names the world's objects; a writer puts the formula back in the problem
+    (`pddl_text`). A domain without either is returned as it is.
+
+    Raises:
+        CapabilityError: when the domain already uses the name `lingua-goal`.
+    """
+    costed = any(c.cost_expr is not None for c in domain.capabilities)
+    if not costed and world.goal_formula is None:
+        return domain
+    update: dict[str, object] = {}
+    if costed:
+        table = dict(world.values)  # one table, shared by every capability's expression
+        update["capabilities"] = tuple(
+            c if c.cost_expr is None else c.model_copy(update={
+                "cost_expr": dataclasses.replace(c.cost_expr, values=table)})
+            for c in domain.capabilities)
+    if world.goal_formula is not None:
+        check_added_names(domain, [GOAL_FACT], [])
+        update["predicates"] = (*domain.predicates, Predicate.model_construct(
+            name=GOAL_FACT, args=(), description=""))
+        update["derived"] = (*domain.derived, DerivedRule(Atom(GOAL_FACT), (),
+                                                          world.goal_formula))
+    return domain.model_copy(update=update)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -176,7 +214,7 @@ def encode_task(task: PlanningTask) -> EncodedTask:
     extra_caps: list[Capability] = []
     extra_preds: list[Predicate] = []
     constants: dict[str, str] = {}
-    unit_cost = all(c.cost == 1 for c in domain.capabilities)
+    unit_cost = all(c.cost == 1 and c.cost_expr is None for c in domain.capabilities)
     goal: tuple[Literal, ...] = ()
     # Copies of capabilities that record a goal fact becoming true after the previous stage.
     variants: dict[str, Capability] = {}
@@ -242,7 +280,8 @@ def encode_task(task: PlanningTask) -> EncodedTask:
             name=domain.name, description=domain.description, types=domain.types,
             predicates=(*domain.predicates, *extra_preds),
             constants=(*domain.constants, *new_constants),
-            capabilities=(*domain.capabilities, *extra_caps), from_pddl=domain.from_pddl)
+            capabilities=(*domain.capabilities, *extra_caps), from_pddl=domain.from_pddl,
+            functions=domain.functions, derived=domain.derived)
     fixed = set(domain_constants) | set(constants)
     problem_objects = tuple(sorted(
         ((n, t) for n, t in all_objects.items() if n not in fixed),

@@ -19,6 +19,16 @@ from typing import Any
 from lingua_pddl.domain import Capability, Domain, value_label
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Literal
+from lingua_pddl.formulas import (
+    Derivation,
+    Exists,
+    Forall,
+    Universe,
+    effect_changes,
+    holds,
+    subformulas,
+    substitute,
+)
 from lingua_pddl.plan import Step
 
 
@@ -122,8 +132,16 @@ def _ground(atom: Atom, binding: Mapping[str, str]) -> Atom:
 
 
 def violated_precondition(cap: Capability, binding: Mapping[str, str],
-                          state: frozenset[Atom]) -> str | None:
-    """Return the first precondition of `cap` that is false under `binding`, or None."""
+                          state: AbstractSet[Atom], universe: Universe | None = None
+                          ) -> str | None:
+    """Return the first precondition of `cap` that is false under `binding`, or None.
+
+    A precondition formula with quantifiers needs the `universe` of objects (derived facts, if
+    the domain has any, must be in `state` already).
+
+    Raises:
+        CapabilityError: for a quantified precondition without a `universe`.
+    """
     for atom in cap.preconditions:
         ground = _ground(atom, binding)
         if ground not in state:
@@ -136,27 +154,55 @@ def violated_precondition(cap: Capability, binding: Mapping[str, str],
         left, right = binding.get(eq.left, eq.left), binding.get(eq.right, eq.right)
         if (left == right) != eq.equal:
             return f"{left} {'==' if eq.equal else '!='} {right}"
+    if cap.condition is not None and not holds(cap.condition, state, binding, universe):
+        bound = {v for node in subformulas(cap.condition) if isinstance(node, Exists | Forall)
+                 for v, _ in node.variables}
+        if bound & set(binding.values()):  # an object named like a quantified variable
+            return f"{cap.condition} (with {_binding_text(binding)})"
+        return str(substitute(cap.condition, binding))
     return None
 
 
+def _binding_text(binding: Mapping[str, str]) -> str:
+    return ", ".join(f"{k}={v}" for k, v in binding.items())
+
+
 def apply_step(cap: Capability, binding: Mapping[str, str],
-               state: frozenset[Atom]) -> frozenset[Atom]:
-    """Apply `cap`'s effects: delete effects first, then add effects."""
-    return apply_effects(cap, binding, state)[0]
+               state: frozenset[Atom], universe: Universe | None = None) -> frozenset[Atom]:
+    """Apply `cap`'s effects: delete effects first, then add effects.
+
+    Conditional effects are checked in `state` (before the step); universal ones need the
+    `universe` of objects.
+
+    Raises:
+        CapabilityError: for a universal effect without a `universe`.
+    """
+    return apply_effects(cap, binding, state, universe)[0]
 
 
-def _effects(cap: Capability, binding: Mapping[str, str],
-             state: AbstractSet[Atom]) -> tuple[set[Atom], set[Atom], frozenset[Atom]]:
+def _effects(cap: Capability, binding: Mapping[str, str], state: AbstractSet[Atom],
+             universe: Universe | None = None
+             ) -> tuple[set[Atom], set[Atom], frozenset[Atom]]:
     """(deleted, added, newly true) facts of `cap`'s effects in `state`."""
     deleted = {_ground(a, binding) for a in cap.delete_effects}
     added = {_ground(a, binding) for a in cap.add_effects}
+    if cap.conditional_effects:
+        more_deleted, more_added = effect_changes(cap.conditional_effects, binding, state,
+                                                  universe)
+        deleted |= more_deleted
+        added |= more_added
     return deleted, added, frozenset(a for a in added if a not in state)
 
 
-def apply_effects(cap: Capability, binding: Mapping[str, str],
-                  state: frozenset[Atom]) -> tuple[frozenset[Atom], frozenset[Atom]]:
-    """The state after `cap`'s effects, and the facts that became true (were false before)."""
-    deleted, added, newly = _effects(cap, binding, state)
+def apply_effects(cap: Capability, binding: Mapping[str, str], state: frozenset[Atom],
+                  universe: Universe | None = None
+                  ) -> tuple[frozenset[Atom], frozenset[Atom]]:
+    """The state after `cap`'s effects, and the facts that became true (were false before).
+
+    Raises:
+        CapabilityError: for a universal effect without a `universe`.
+    """
+    deleted, added, newly = _effects(cap, binding, state, universe)
     if not newly and not (deleted - added) & state:
         return state, newly
     return frozenset((state - deleted) | added), newly
@@ -265,6 +311,8 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
 def _simulate(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
               steps: Sequence[Step], stages: Sequence[Sequence[Literal]],
               keep_states: bool) -> ValidationReport:
+    if not domain.is_conjunctive:
+        return _simulate_general(domain, objects, init, steps, stages, keep_states)
     # Kept states are immutable snapshots; without them one mutable set is updated in place.
     start = frozenset(init)
     state: Any = start if keep_states else set(start)
@@ -306,6 +354,121 @@ def _simulate(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
         return report(valid=False, reason=ValidationReason.GOAL_NOT_REACHED, fact=str(missing),
                       message=f"goal stage {len(tracker.reached) + 1} is not reached: {why}")
     return report(valid=True)
+
+
+def _simulate_general(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
+                      steps: Sequence[Step], stages: Sequence[Sequence[Literal]],
+                      keep_states: bool) -> ValidationReport:
+    """`_simulate` for ADL domains.
+
+    Formulas are evaluated over typed objects, conditional effects in the state before the
+    step, derived facts by a stratified fixpoint; a step's cost must be defined.
+
+    States (kept, and seen by goal stages) include the derived facts; effects change only the
+    basic facts.
+    """
+    universe = Universe(objects, domain.is_subtype)
+    derived = frozenset(r.head.predicate for r in domain.derived)
+    init = frozenset(init)
+    derivation = prepare_derivation(domain, objects, init)
+
+    def closure(basic: frozenset[Atom]) -> frozenset[Atom]:
+        return basic if derivation is None else derivation.closure(basic)
+
+    basic = frozenset(a for a in init if a.predicate not in derived)
+    # A frozenset, or (without derived facts or kept states) a set updated in place.
+    state: Any = closure(basic)
+    states = [state] if keep_states else []
+    bindings: list[Mapping[str, str]] = []
+    tracker = StageTracker(stages, state)
+
+    def report(**fields: Any) -> ValidationReport:
+        return ValidationReport(states=tuple(states), stage_steps=tuple(tracker.reached),
+                                bindings=tuple(bindings), **fields)
+
+    for i, step in enumerate(steps, start=1):
+        cap = domain.capability(step.capability)
+        try:
+            binding = bind_step(domain, objects, state, step)
+        except CapabilityError as e:
+            reason = (ValidationReason.UNKNOWN_CAPABILITY if cap is None
+                      else ValidationReason.BAD_ARGUMENT)
+            return report(valid=False, reason=reason, failed_step=i,
+                          message=f"step {i} {step.capability}: {e.detail}")
+        assert cap is not None
+        violated = violated_precondition(cap, binding, state, universe)
+        if violated is None and cap.cost_expr is not None and \
+                cap.cost_expr.value(binding) is None:
+            violated = f"a value for the cost of {_describe(cap, binding)}"
+        if violated is not None:
+            return report(valid=False, reason=ValidationReason.INAPPLICABLE_STEP, failed_step=i,
+                          fact=violated, message=f"step {i} {_describe(cap, binding)}: "
+                          f"precondition {violated} does not hold")
+        deleted, added, newly = _effects(cap, binding, state, universe)
+        before = state
+        if derivation is None and not keep_states:
+            # No derived facts and no snapshots: one mutable state updated in place keeps a
+            # long plan linear in its effects, as in `_simulate`.
+            if before is basic:
+                state = set(basic)
+            state -= deleted
+            state |= added
+            tracker.step(before, state, i, newly)
+            bindings.append(binding)
+            continue
+        basic = frozenset((basic - deleted) | added)
+        state = closure(basic)
+        if keep_states:
+            states.append(state)
+        tracker.step(before, state, i)
+        bindings.append(binding)
+    if not tracker.done:
+        missing, why = tracker.missing(state)
+        return report(valid=False, reason=ValidationReason.GOAL_NOT_REACHED, fact=str(missing),
+                      message=f"goal stage {len(tracker.reached) + 1} is not reached: {why}")
+    return report(valid=True)
+
+
+# The derivation last prepared: (domain, objects, its static facts, derivation). Planning a
+# task and validating its plan prepare the same one; `solve` prepares it while the planner runs.
+_prepared: list[tuple[Domain, frozenset[tuple[str, str]], frozenset[Atom], Derivation]] = []
+
+
+def prepare_derivation(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom]
+                       ) -> Derivation | None:
+    """The derived rules of `domain` ground over `objects` and the static facts of `init`.
+
+    Grounding takes a moment on large tasks: the last one is kept, and given again for the same
+    domain (the same object), objects and static facts. None when the domain has no derived
+    predicates.
+
+    Raises:
+        CapabilityError: when the rules are not stratified.
+    """
+    if not domain.derived:
+        return None
+    changing = changed_predicates(domain)
+    derived = {r.head.predicate for r in domain.derived}
+    static = frozenset(a for a in init if a.predicate not in changing and
+                       a.predicate not in derived)
+    items = frozenset(objects.items())
+    for got_domain, got_items, got_static, derivation in _prepared:
+        if got_domain is domain and got_items == items and got_static == static:
+            return derivation
+    derivation = Derivation(domain.derived, Universe(objects, domain.is_subtype),
+                            changing=changing, init=static)
+    _prepared[:] = [(domain, items, static, derivation)]
+    return derivation
+
+
+def changed_predicates(domain: Domain) -> frozenset[str]:
+    """The predicates some capability's effects (plain, conditional or universal) change."""
+    out: set[str] = set()
+    for cap in domain.capabilities:
+        out.update(a.predicate for a in (*cap.add_effects, *cap.delete_effects))
+        for effect in cap.conditional_effects:
+            out.update(a.predicate for a in (*effect.add, *effect.delete))
+    return frozenset(out)
 
 
 def _describe(cap: Capability, binding: Mapping[str, str]) -> str:

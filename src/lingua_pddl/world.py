@@ -19,13 +19,14 @@ from lingua_pddl.domain import (
 )
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Literal, parse_atom, parse_literal
+from lingua_pddl.formulas import Formula, formula_atoms, free_names
 from lingua_pddl.names import check_name
 
 
 class WorldObject(BaseModel):
     """An object of a declared type; aliases and attributes ("colour": "red") help the words."""
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = ConfigDict(frozen=True, extra="forbid", defer_build=True)
 
     name: str
     type: str
@@ -37,11 +38,15 @@ class WorldObject(BaseModel):
 class World(BaseModel):
     """Objects and the facts that are true now (everything else is false)."""
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = ConfigDict(frozen=True, extra="forbid", defer_build=True)
 
     objects: tuple[WorldObject, ...] = ()
     facts: tuple[Atom, ...] = ()
     goals: tuple[tuple[Literal, ...], ...] = ()  # an optional default goal, stage by stage
+    # Read from PDDL: static numeric values `(= (road-length a b) 5)` as (function term, value),
+    # and a goal that is not a conjunction of literals (checked as a formula, with `goals`).
+    values: tuple[tuple[Atom, float], ...] = ()
+    goal_formula: Formula | None = None
 
     @model_validator(mode="before")
     @classmethod
@@ -112,6 +117,29 @@ def check_world(domain: Domain, world: World) -> None:
     for stage in world.goals:
         for lit in stage:
             resolve_atom(domain, world, lit.atom, where="goal", objects=objects)
+    if world.values:
+        functions = {f.name: f for f in domain.functions}
+        for term, _ in world.values:
+            function = functions.get(term.predicate)
+            if function is None or len(function.args) != len(term.args):
+                raise CapabilityError(f"value of {term}: not a declared function of "
+                                      f"{len(term.args)} argument(s)",
+                                      fix="declare it under :functions in the domain")
+            for arg in term.args:
+                if arg not in objects:
+                    raise CapabilityError(f"value of {term}: unknown object {arg!r}",
+                                          fix="declare it under :objects")
+    if world.goal_formula is not None:
+        for name in sorted(free_names(world.goal_formula)):
+            if name not in objects:
+                raise CapabilityError(f"goal {world.goal_formula}: unknown object {name!r}",
+                                      fix="declare it under :objects, or quantify it")
+        for atom in formula_atoms(world.goal_formula):
+            pred = domain.predicate(atom.predicate)
+            if pred is None or len(pred.args) != len(atom.args):
+                raise CapabilityError(f"goal {world.goal_formula}: {atom} is not a declared "
+                                      "predicate with that many arguments",
+                                      fix="use the domain's predicates")
 
 
 def resolve_atom(domain: Domain, world: World, atom: Atom, where: str = "fact",

@@ -16,6 +16,7 @@ import time
 from collections.abc import Callable
 from typing import Any
 
+from lingua_pddl.adl import expand_task
 from lingua_pddl.grounding import GroundAction, GroundingTimeout, GroundTask, ground_task
 from lingua_pddl.mutex import is_small_enough, unreachable_goal_pair
 from lingua_pddl.planners.base import PlanStatus, SearchResult, require_module
@@ -67,10 +68,15 @@ class PyperplanPlanner:
 
         Raises:
             BackendUnavailableError: when pyperplan is not installed.
+            CapabilityError: for conditional effects or recursive derived predicates (the
+                message says to use Fast Downward); quantified and disjunctive preconditions
+                are expanded into conjunctive copies (see `lingua_pddl.adl`).
         """
         require_module("pyperplan", INSTALL)
         start = time.monotonic()
         deadline = None if timeout is None else start + timeout
+        expanded = expand_task(task)
+        task = expanded.task
         try:
             ground = ground_task(task, deadline)
         except GroundingTimeout:
@@ -116,7 +122,9 @@ class PyperplanPlanner:
             # Both searches expand every reachable state before giving up: a proof.
             return SearchResult(status=PlanStatus.UNSOLVABLE, planner=self.name, stats=stats,
                                 optimal=optimal, reason="the search space is exhausted")
-        actions = tuple((by_name[n].capability, by_name[n].args) for n in plan_names)
+        actions = tuple(step for step in (expanded.original(by_name[n].capability,
+                                                            by_name[n].args)
+                                          for n in plan_names) if step is not None)
         return SearchResult(status=PlanStatus.PLANNED, planner=self.name, actions=actions,
                             optimal=optimal, stats=stats)
 
