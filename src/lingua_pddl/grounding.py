@@ -126,7 +126,7 @@ def _bindings(cap: Capability, index: FactIndex, typed: Mapping[str, set[str]],
                     continue  # a constant, matched by the key
                 bound = new.get(var)
                 if bound is None:
-                    if value not in typed[params[var]]:
+                    if value not in typed.get(params[var], ()):
                         ok = False
                         break
                     new[var] = value
@@ -232,7 +232,7 @@ def _instantiate(cap: Capability, binding: Mapping[str, str], args: tuple[str, .
     delete = frozenset(fact_text(a) for a in _subst_all(cap.delete_effects, binding)) - add
     name = f"({' '.join((cap.name, *args))})"
     return GroundAction(name=name, capability=cap.name, args=args, pre=frozenset(pre), add=add,
-                        delete=delete, cost=cap.cost)
+                        delete=delete, cost=cap.step_cost(binding))
 
 
 def _strips(task: EncodedTask, actions: list[GroundAction], init_atoms: set[Atom],

@@ -26,13 +26,14 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
+from lingua_pddl import relevance
 from lingua_pddl.domain import ArgValue, Capability, Domain
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.explanation import explain_unsolvable
 from lingua_pddl.facts import Literal
-from lingua_pddl.grounding import ground_task
+from lingua_pddl.grounding import GroundingTimeout, ground_task
 from lingua_pddl.plan import Step
-from lingua_pddl.planners.base import PlanStatus, SearchResult, get_planner
+from lingua_pddl.planners.base import PlanStatus, SearchResult, get_planner, task_size
 from lingua_pddl.task import CHAIN_ACTION, ChainTarget, EncodedTask, PlanningTask, encode_task
 from lingua_pddl.validation import ValidationReport, validate_plan
 from lingua_pddl.world import World, world_objects
@@ -42,6 +43,15 @@ if TYPE_CHECKING:
     from lingua_pddl.goals.spec import GoalSpec
 
 logger = logging.getLogger(__name__)
+
+# With `optimal` and a time limit, a large world whose ground actions may number more than this
+# (`task_size`, an upper bound) keeps the cheapest plan of a sub-world instead of searching the
+# whole world: at the household's 1,000 objects (up to 520,000) Fast Downward's A* needs 3 GB
+# and runs past 60 s; at 100 objects (up to 5,000) it takes a second.
+OPTIMAL_MAX_GROUNDINGS = 200_000
+# Seconds an explanation of "no plan" may always take, even past the time limit: enough for
+# the whole grounding of a world of a few dozen objects.
+EXPLAIN_GRACE = 2.0
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -57,6 +67,9 @@ class PlanResult:
     validation: ValidationReport | None = None
     seconds: float = 0.0
     stats: Mapping[str, float] = field(default_factory=dict)
+    # Where the plan is cheapest: "world" (no plan of the whole world costs less), "subset"
+    # (no plan over the sub-world's objects costs less; see relevance.py), None (not known).
+    optimal_scope: str | None = None
 
     @property
     def planned(self) -> bool:
@@ -128,11 +141,21 @@ def mark_prerequisites(steps: list[Step], report: ValidationReport,
 
 
 def plan_cost(domain: Domain, steps: list[Step]) -> float:
-    """The sum of the steps' capability costs."""
+    """The sum of the steps' capability costs.
+
+    Cost expressions are evaluated on the steps' arguments; a step whose cost the problem
+    leaves undefined costs inf.
+    """
     total = 0.0
     for s in steps:
         cap = domain.capability(s.capability)
-        total += cap.cost if cap else 0
+        if cap is None:
+            continue
+        if cap.cost_expr is None:
+            total += cap.cost
+        else:
+            binding = {k: str(v) for k, v in {**s.planning_args, **s.args}.items()}
+            total += cap.step_cost(binding)
     return total
 
 
@@ -149,9 +172,21 @@ def find_plan(task: PlanningTask, *, planner: str = "auto", optimal: bool = Fals
             (robot instructions are small: users expect the shortest plan), then fall back to
             the fast satisficing search for the time left.
 
+    A world of SUBSET_MIN_OBJECTS objects or more is planned on growing sub-worlds of the
+    objects nearest to the goal (see relevance.py), the last being the whole world; `stats`
+    says how many rounds it took (`subset_rounds`, 0 when the whole world was planned on at
+    once) and how many objects the last one kept (`subset_objects` of `world_objects`). With
+    `optimal` the plan is the cheapest of the whole world: a large world gets the cheapest plan
+    of a sub-world first (in at most half of `timeout`), then the whole world's search; when
+    that one runs out of time, or the world has more than OPTIMAL_MAX_GROUNDINGS possible ground
+    actions and `timeout` is given, the sub-world's plan is returned with `optimal_scope`
+    "subset" and `reason` saying so.
+
     Returns:
-        PlanResult. UNSOLVABLE carries an explanation in domain terms; a plan the validator
-        rejects is reported as ERROR, never returned as planned.
+        PlanResult. UNSOLVABLE carries an explanation in domain terms (computed on the whole
+        world); a plan the validator rejects is reported as ERROR, never returned as planned.
+        `optimal` is True when no plan of the whole world is cheaper; `optimal_scope` says
+        "subset" when the plan is only the cheapest over a sub-world's objects.
 
     Raises:
         CapabilityError: when the task has no goal.
@@ -160,32 +195,126 @@ def find_plan(task: PlanningTask, *, planner: str = "auto", optimal: bool = Fals
     if not task.stages and task.chain is None:
         raise CapabilityError("no goal given", fix='give a goal such as --goal "holding(cup)"')
     start = time.monotonic()
-    engine = get_planner(planner)
-    encoded = encode_task(task)
-    logger.info("planning with %s (optimal=%s, timeout=%s): %d capabilities, %d objects",
-                engine.name, optimal, timeout, len(encoded.domain.capabilities),
-                len(encoded.objects))
-    result = None
-    if not optimal and optimal_first > 0:
-        budget = optimal_first if timeout is None else min(optimal_first, timeout)
-        first = engine.solve(encoded, optimal=True, timeout=budget)
-        if first.status in (PlanStatus.PLANNED, PlanStatus.UNSOLVABLE):
-            result = first
-    if result is None:
-        left = None if timeout is None else max(0.1, timeout - (time.monotonic() - start))
-        result = engine.solve(encoded, optimal=optimal, timeout=left)
+    total = len(task.world.objects)
+    if total < relevance.SUBSET_MIN_OBJECTS or not relevance.is_subset_sound(task.domain):
+        # Small worlds ground in milliseconds; outside the conjunctive fragment a sub-world's
+        # plan may not be a plan of the world.
+        return _plan_in_rounds(task, [], [total], planner=planner, optimal=optimal,
+                               timeout=timeout, optimal_first=optimal_first, start=start)
+    order = relevance.relevance_order(task)
+    seeds = len(set(relevance.seed_objects(task)) & set(order))
+    sizes = list(relevance.subset_sizes(total, seeds))
+    if not optimal:
+        return _plan_in_rounds(task, order, sizes, planner=planner, optimal=False,
+                               timeout=timeout, optimal_first=optimal_first, start=start)
+    # Optimal: the answer stays exact for the whole world, which is searched in the end; the
+    # cheapest plan of a sub-world is what is left when that search runs out of time.
+    subset = None
+    if len(sizes) > 1:
+        subset = _plan_in_rounds(task, order, sizes[:-1], planner=planner, optimal=True,
+                                 timeout=None if timeout is None else timeout / 2,
+                                 optimal_first=0.0, start=start)
+    if subset is not None and subset.planned and subset.cost == 0:  # nothing is cheaper
+        return dataclasses.replace(subset, optimal=True, optimal_scope="world")
+    if subset is not None and subset.planned and timeout is not None:
+        size = task_size(encode_task(task))
+        if size > OPTIMAL_MAX_GROUNDINGS:
+            return _subset_answer(subset, total, start, f"the whole world has up to {size:,} "
+                                  "ground actions, too many to search for the cheapest plan")
+    left = None if timeout is None else max(0.1, timeout - (time.monotonic() - start))
+    whole = _plan_in_rounds(task, [], [total], planner=planner, optimal=True, timeout=left,
+                            optimal_first=0.0, start=time.monotonic())
+    if whole.status is PlanStatus.TIMEOUT and subset is not None and subset.planned:
+        return _subset_answer(subset, total, start, "the search over all of them ran out of "
+                              "time")
+    return dataclasses.replace(whole, seconds=time.monotonic() - start)
+
+
+def _subset_answer(subset: PlanResult, total: int, start: float, why: str) -> PlanResult:
+    """A sub-world's cheapest plan, standing in for the whole world's, and why."""
+    kept = int(subset.stats.get("subset_objects", 0))
+    return dataclasses.replace(
+        subset, seconds=time.monotonic() - start,
+        reason=f"the cheapest plan over the {kept} of {total} objects nearest to the goal; {why}")
+
+
+def _plan_in_rounds(task: PlanningTask, order: list[str], sizes: list[int], *, planner: str,
+                    optimal: bool, timeout: float | None, optimal_first: float,
+                    start: float) -> PlanResult:
+    """Plan on sub-worlds until one has a plan; validate it on the whole world.
+
+    Round k keeps the first `sizes[k]` objects of `order`; a size of the whole world plans on
+    `task` itself, and only its "no plan" is a verdict (explained in domain terms).
+    """
+    optimal_left = optimal_first if timeout is None else min(optimal_first, timeout)
+    world_size = len(task.world.objects)
+    encoded: EncodedTask | None = None
+    result: SearchResult | None = None
+    for n, size in enumerate(sizes, start=1):
+        last = size >= world_size
+        sub = task if last else relevance.sub_task(task, order[:size])
+        encoded = encode_task(sub)
+        engine = get_planner(planner, encoded)  # `auto` is chosen by the task's size
+        logger.info("planning with %s (optimal=%s, timeout=%s): %d capabilities, %d objects "
+                    "(round %d of at most %d, %d of %d world objects)", engine.name, optimal,
+                    timeout, len(encoded.domain.capabilities), len(encoded.objects), n,
+                    len(sizes), len(sub.world.objects), world_size)
+        result = None
+        if not optimal and optimal_left > 0:
+            began = time.monotonic()
+            first = engine.solve(encoded, optimal=True, timeout=optimal_left)
+            optimal_left -= time.monotonic() - began
+            if first.status in (PlanStatus.PLANNED, PlanStatus.UNSOLVABLE):
+                result = first
+        if result is None:
+            left = None if timeout is None else max(0.1, timeout - (time.monotonic() - start))
+            result = engine.solve(encoded, optimal=optimal, timeout=left)
+        if result.status is PlanStatus.PLANNED or last or result.status not in (
+                PlanStatus.UNSOLVABLE, PlanStatus.UNSOLVED):
+            break
+        left = None if timeout is None else timeout - (time.monotonic() - start)
+        if left is not None and left <= 0:
+            result = SearchResult(status=PlanStatus.TIMEOUT, planner=result.planner,
+                                  stats=result.stats, reason=f"no plan in {timeout:g} s")
+            break
+    assert encoded is not None and result is not None
+    stats = {**result.stats, "subset_rounds": float(n if len(sizes) > 1 else 0),
+             "subset_objects": float(len(sub.world.objects)),
+             "world_objects": float(world_size)}
+    scope = None if not result.optimal else "world" if last else "subset"
     elapsed = time.monotonic() - start
     if result.status is not PlanStatus.PLANNED:
         status, reason = result.status, result.reason
-        if status in (PlanStatus.UNSOLVABLE, PlanStatus.UNSOLVED):
-            ground = ground_task(encoded)
-            if ground.unreachable:  # relaxed unreachability is a proof
-                status = PlanStatus.UNSOLVABLE
+        if not last:  # no verdict: the caller plans on the whole world next
             if status is PlanStatus.UNSOLVABLE:
-                reason = explain_unsolvable(encoded, ground, ground.unreachable)
+                status = PlanStatus.UNSOLVED
+        elif status in (PlanStatus.UNSOLVABLE, PlanStatus.UNSOLVED) and \
+                encoded.domain.is_conjunctive:
+            # Our grounding knows no conditional effects or derived predicates, so its
+            # unreachability proves nothing outside the conjunctive fragment: there, the
+            # planner's word stands. `encoded` is the whole world's. Its grounding may take
+            # long in a large world: past the time limit (and a grace for small ones), the
+            # planner's word stands.
+            deadline = None if timeout is None else max(start + timeout,
+                                                        time.monotonic() + EXPLAIN_GRACE)
+            try:
+                ground = ground_task(encoded, deadline)
+            except GroundingTimeout:
+                reason = (f"{reason} (grounding the whole world to explain it ran past the "
+                          "time limit)")
+            else:
+                if ground.unreachable:  # relaxed unreachability is a proof
+                    status = PlanStatus.UNSOLVABLE
+                if status is PlanStatus.UNSOLVABLE:
+                    reason = explain_unsolvable(encoded, ground, ground.unreachable)
         return PlanResult(status=status, planner=result.planner, reason=reason,
-                          seconds=elapsed, stats=result.stats, optimal=result.optimal)
-    return checked_plan(task, decode_actions(encoded, result), result, start)
+                          seconds=elapsed, stats=stats, optimal=scope == "world",
+                          optimal_scope=scope)
+    result = dataclasses.replace(result, stats=stats)
+    checked = checked_plan(task, decode_actions(encoded, result), result, start)
+    if not checked.planned:
+        return checked
+    return dataclasses.replace(checked, optimal=scope == "world", optimal_scope=scope)
 
 
 def checked_plan(task: PlanningTask, steps: list[Step], result: SearchResult, start: float, *,

@@ -107,6 +107,12 @@ def tokenize(text: str, quotes: list[str] | None = None) -> list[Token]:
     return out
 
 
+# A name of only letters, digits, spaces, _ and - (most object names): its words are its runs
+# of letters and of digits. Worlds of thousands of objects read each name once.
+_PLAIN = re.compile(r"[A-Za-z0-9_ -]*")
+_PLAIN_WORD = re.compile(r"\d+|[A-Za-z]+")
+
+
 @lru_cache(maxsize=1 << 16)
 def words_of(text: str) -> tuple[str, ...]:
     """Lowercase words of a short text (a name, an alias, a phrase).
@@ -114,6 +120,8 @@ def words_of(text: str) -> tuple[str, ...]:
     Hyphens and _ split, possessives marked as in instructions ("children's ward" ->
     children 's ward).
     """
+    if _PLAIN.fullmatch(text):  # letters, digits, _ and -: what tokenize would give, faster
+        return tuple(w.lower() for w in _PLAIN_WORD.findall(text))
     text = re.sub(r"(\w)'s\b", r"\1 's", text.replace("\u2019", "'"))
     text = re.sub(r"(\w)s'(?=\s|$)", r"\1s", text)
     return tuple(t.word for t in tokenize(text.replace("_", " ").replace("-", " "))
