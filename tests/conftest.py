@@ -39,6 +39,14 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
                 item.add_marker(pytest.mark.skip(reason="fast-downward extra not installed"))
 
 
+@pytest.fixture(autouse=True, scope="session")
+def _domain_cache(tmp_path_factory: pytest.TempPathFactory):
+    """The command line's domain cache in a folder of this test session, not the user's."""
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("LINGUA_PDDL_CACHE_DIR", str(tmp_path_factory.mktemp("domain-cache")))
+        yield
+
+
 @pytest.fixture
 def update_goldens(request: pytest.FixtureRequest) -> bool:
     return bool(request.config.getoption("--update-goldens"))

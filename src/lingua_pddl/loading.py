@@ -8,14 +8,12 @@ import gc
 import json
 from collections.abc import Iterator
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
 from lingua_pddl.domain import Domain, build_domain, first_error_message
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.files import read_text
-from lingua_pddl.pddl_text import load_pddl_domain, load_pddl_problem
 from lingua_pddl.world import World, check_world
 
 
@@ -30,7 +28,9 @@ class DomainBundle:
 
 def domains_dir() -> Path:
     """The folder of bundled domains: inside the installed package, or the source checkout's."""
-    packaged = Path(str(resources.files("lingua_pddl"))) / "domains"
+    # The package's own folder, what importlib.resources.files gives for an installed package,
+    # without importing importlib.resources and zipfile (5 ms of a cold start).
+    packaged = Path(__file__).parent / "domains"
     if packaged.is_dir():
         return packaged
     return Path(__file__).resolve().parents[2] / "domains"
@@ -83,8 +83,9 @@ def _yaml_loader() -> Any:
     return _YAML_LOADER
 
 
-def _read_mapping(path: Path) -> dict[str, Any]:
-    text = read_text(path)
+def _read_mapping(path: Path, text: str | None = None) -> dict[str, Any]:
+    if text is None:
+        text = read_text(path)
     try:
         if path.suffix.lower() == ".json":
             data = json.loads(text)
@@ -155,10 +156,16 @@ def parse_world_data(data: Any, domain: Domain, source: str) -> World:
     return world
 
 
-def load_domain(spec: str | Path) -> DomainBundle:
+def load_domain(spec: str | Path, *, cache_dir: Path | None = None) -> DomainBundle:
     """Load a bundled domain by name, or a YAML, JSON or PDDL domain file.
 
     A bundled PDDL domain brings `problem.pddl` beside it as its world.
+
+    Args:
+        spec: a bundled domain's name or a file path.
+        cache_dir: keep the checked domain in this folder and read it from there while the file
+            (and this package) stay the same (see `cache.py`); None reads the file every time.
+            The result is the same either way.
 
     Raises:
         CapabilityError: for an unknown name, an unreadable or invalid file.
@@ -172,15 +179,50 @@ def load_domain(spec: str | Path) -> DomainBundle:
                               fix=f"use one of: {', '.join(bundled_domains())}, or a file path")
     if path.is_dir():
         path = path / "domain.pddl"
+    if cache_dir is not None:
+        return _load_cached(path, bundled is not None, cache_dir)
+    return _load_file(path, bundled is not None)
+
+
+def _load_file(path: Path, bundled: bool, text: str | None = None) -> DomainBundle:
     if path.suffix.lower() == ".pddl":
+        from lingua_pddl.pddl_text import load_pddl_domain, load_pddl_problem
+
         domain = load_pddl_domain(path)
         world = None
         problem = path.with_name("problem.pddl")
-        if bundled is not None and problem.is_file():
+        if bundled and problem.is_file():
             world = load_pddl_problem(problem, domain)
         return DomainBundle(domain=domain, world=world, source=str(path))
     with no_cyclic_gc():
-        return parse_domain_data(_read_mapping(path), str(path))
+        return parse_domain_data(_read_mapping(path, text), str(path))
+
+
+def _load_cached(path: Path, bundled: bool, cache_dir: Path) -> DomainBundle:
+    """`_load_file` through the domain cache: the same bundle, from the cache when it has it."""
+    from lingua_pddl import cache
+
+    kind = path.suffix.lower().lstrip(".")
+    if kind == "pddl":
+        text = read_text(path, "PDDL file")
+        problem = path.with_name("problem.pddl")
+        key = None
+        if not (bundled and problem.is_file()):
+            key = cache.cache_key(kind, text, None)
+        else:
+            with contextlib.suppress(CapabilityError):  # then the reader reports it
+                key = cache.cache_key(kind, text, read_text(problem, "PDDL file"))
+    else:
+        text = read_text(path)
+        key = cache.cache_key("json" if kind == "json" else "yaml", text)
+    if key is not None:
+        kept = cache.read_entry(cache_dir, key)
+        if kept is not None:
+            return DomainBundle(domain=kept[0], world=kept[1], source=str(path))
+    bundle = _load_file(path, bundled, None if kind == "pddl" else text)
+    if key is not None:
+        cache.write_entry(cache_dir, key, bundle.domain, bundle.world)
+    return bundle
 
 
 @contextlib.contextmanager
@@ -209,6 +251,8 @@ def load_world(path: str | Path, domain: Domain) -> World:
     """
     path = Path(path)
     if path.suffix.lower() == ".pddl":
+        from lingua_pddl.pddl_text import load_pddl_problem
+
         return load_pddl_problem(path, domain)
     data = _read_mapping(path)
     if "world" in data and "objects" not in data:
