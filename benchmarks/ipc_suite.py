@@ -34,7 +34,9 @@ import unified_planning.shortcuts as up
 from unified_planning.engines import ValidationResultStatus
 from unified_planning.io import PDDLReader
 
-up.get_environment().credits_stream = None
+env = up.get_environment()
+env.credits_stream = None
+env.error_used_name = False  # PDDL allows a type and an object of the same name (floortile)
 domain, problem, plan_file = sys.argv[1:4]
 try:
     task = PDDLReader().parse_problem(domain, problem)
@@ -43,8 +45,18 @@ except Exception as e:  # noqa: BLE001 - the benchmark reports what unified-plan
     sys.exit(0)
 text = "\n".join(line for line in open(plan_file) if line.strip().startswith("("))
 plan = PDDLReader().parse_plan_string(task, text)
-with up.PlanValidator(problem_kind=task.kind, plan_kind=plan.kind) as validator:
+# The sequential validator by name, without the kind check: IPC problems leave the values of
+# cost functions a plan never uses undefined (elevators), which the check refuses; a value
+# the plan does use and that is undefined still makes the plan invalid.
+from unified_planning.engines.plan_validator import SequentialPlanValidator
+
+validator = SequentialPlanValidator()
+validator.skip_checks = True
+try:
     result = validator.validate(task, plan)
+except Exception as e:  # noqa: BLE001 - reported as the verdict
+    print("INVALID", type(e).__name__, str(e).splitlines()[0][:120] if str(e) else "")
+    sys.exit(0)
 print("VALID" if result.status is ValidationResultStatus.VALID else "INVALID",
       getattr(result, "reason", ""))
 """
@@ -128,7 +140,8 @@ def summary(rows: list[Row], timeout: float) -> list[str]:
 def write(rows: list[Row], timeout: float) -> None:
     lines = ["# The IPC suite: `lingua-plan solve` beside Fast Downward's driver", "",
              f"Machine: {machine()}; limit {timeout:g} s per run; each cell a fresh process; "
-             "the driver runs `--alias lama-first`, `lingua-plan solve` its default planner.",
+             "the driver runs `--alias lama-first`, `lingua-plan solve` its default planner; "
+             "lingua-pddl's bytecode compiled first, as `pip install` leaves it.",
              "", *summary(rows, timeout), "",
              "| domain folder | problem | driver (s) | lingua-plan (s) | ratio | "
              "unified-planning | note |", "|---|---|---:|---:|---:|---|---|"]
@@ -153,6 +166,10 @@ def main() -> int:
         entries = [e for e in csv.DictReader(f) if args.only in e["domain_folder"]]
     if args.limit:
         entries = entries[:args.limit]
+    # Our modules' bytecode, as `pip install` leaves it (this checkout may run with
+    # PYTHONDONTWRITEBYTECODE, which would recompile them in every process).
+    subprocess.run([python(), "-m", "compileall", "-q", str(ROOT / "src" / "lingua_pddl")],
+                   check=False, capture_output=True)
     rows: list[Row] = []
     with tempfile.TemporaryDirectory(prefix="lingua-ipc-") as tmp:
         for entry in entries:

@@ -8,7 +8,8 @@ from __future__ import annotations
 from common import RESULTS, ROOT
 
 ORDER = ["startup.md", "interpretation.md", "external.md", "pddl_writing.md",
-         "planning_ratios.md", "planning.md"]
+         "ipc_suite.md", "large_worlds.md", "planner_choice.md", "planning_ratios.md",
+         "planning.md"]
 
 
 WHY = """### Where the ratios come from (targets: <= 1.1x the direct planner)

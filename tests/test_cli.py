@@ -490,7 +490,7 @@ def test_solve_uses_our_search_when_pyperplans_command_line_fails(capsys, tmp_pa
 
     monkeypatch.setattr(pyperplan_cli, "start_cli", broken)
     domain, prob = _copy_ipc(tmp_path, "blocks", "probBLOCKS-4-0")
-    code, out, _ = run(capsys, "solve", str(domain), str(prob))
+    code, out, _ = run(capsys, "solve", str(domain), str(prob), "--planner", "pyperplan")
     assert started and code == 0 and len(read_ipc_plan(out)) >= 6  # 6 is the optimum
     assert _up_validates(domain, prob, read_ipc_plan(out))
 
@@ -752,3 +752,25 @@ def test_check_stops_reading_phrases_at_its_timeout(capsys):
     code, out, _ = run(capsys, "check", "--domain", "humanoid", "--timeout", "0.000001")
     assert code == 0  # what was left out is a warning; every error is still checked
     assert "warning: incomplete" in out
+
+
+def test_importing_the_command_line_loads_no_heavy_module():
+    """`lingua-plan` imports the domain model, the parsers and the engines when a command needs
+    them (checked in a fresh process; a start-up's speed is measured by benchmarks/startup.py)."""
+    heavy = ("pydantic", "yaml", "unified_planning", "pyperplan", "jinja2", "importlib.metadata",
+             "importlib.resources", "lingua_pddl.domain", "lingua_pddl.pddl_text",
+             "lingua_pddl.ros.commands", "lingua_pddl.pipeline", "lingua_pddl.goals")
+    code = ("import sys, lingua_pddl.cli\n"
+            f"print(' '.join(m for m in {heavy!r} if m in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True,
+                          text=True)
+    assert done.stdout.split() == []
+
+
+def test_the_ros_arguments_are_built_for_the_ros_command_only(capsys):
+    with pytest.raises(SystemExit) as done:
+        cli.main(["ros", "send", "--help"])
+    assert done.value.code == 0 and "--namespace" in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        cli.main(["--help"])
+    assert "ros" in capsys.readouterr().out

@@ -121,3 +121,45 @@ def test_ipc_instances_are_solved_with_valid_plans(planner, folder, problem):
     task = make_task(domain, world.model_copy(update={"goals": ()}), world.goals)
     result = find_plan(task, planner=planner, timeout=120)
     assert result.status is PlanStatus.PLANNED and result.validation.valid
+
+
+def _scaled_humanoid(n):
+    domain = load_domain("humanoid").domain
+    objects = {f"room{i}": "location" for i in range(n)}
+    objects.update({f"thing{i}": "item" for i in range(n)})
+    facts = ["robot_at(room0)", "arm_is_free"] + [f"item_at(thing{i}, room{i})"
+                                                  for i in range(n)]
+    goal = (Literal(Atom("item_at", ("thing1", f"room{n - 1}"))),)
+    return make_task(domain, World(objects=objects, facts=facts), (goal,))
+
+
+@pytest.mark.planner("fast-downward")
+def test_auto_keeps_small_tasks_in_process_and_gives_large_ones_to_fast_downward():
+    from lingua_pddl.planners.base import AUTO_CROSSOVER, auto_planner, task_size
+    from lingua_pddl.task import encode_task
+
+    small, large = encode_task(_scaled_humanoid(4)), encode_task(_scaled_humanoid(60))
+    assert task_size(small) <= AUTO_CROSSOVER < task_size(large)
+    assert auto_planner(small)[0] == "pyperplan"
+    assert auto_planner(large)[0] == "fast-downward"
+    assert auto_planner(None)[0] == "fast-downward"  # `solve` on files: the driver starts first
+    assert get_planner("auto", large).name == "fast-downward"
+    assert find_plan(_scaled_humanoid(4), timeout=60).planner == "pyperplan"
+
+
+def test_auto_is_pyperplan_without_fast_downward(monkeypatch):
+    from lingua_pddl.planners import base
+    from lingua_pddl.task import encode_task
+
+    monkeypatch.setattr(base, "fast_downward_installed", lambda: False)
+    large = encode_task(_scaled_humanoid(60))
+    assert base.auto_planner(large) == ("pyperplan", "Fast Downward is not installed")
+    assert base.get_planner("auto", large).name == "pyperplan"
+
+
+def test_task_size_counts_groundings_of_every_capability():
+    from lingua_pddl.planners.base import task_size
+    from lingua_pddl.task import encode_task
+
+    a, b = encode_task(_scaled_humanoid(5)), encode_task(_scaled_humanoid(10))
+    assert 0 < task_size(a) < task_size(b)

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import gc
 import itertools
 import json
 import logging
@@ -51,7 +52,8 @@ class _Parser(argparse.ArgumentParser):
         raise CapabilityError(f"{self.prog}: {message}", fix=f"see '{self.prog} --help'")
 
 
-def _build_parser() -> argparse.ArgumentParser:
+def _build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The command line; `ros`'s arguments (a module to import) only for `command` ros or None."""
     parser = _Parser(prog="lingua-plan", description="Plans a robot can run, proven against "
                      "what it declared it can do.", epilog=__doc__.split("\n", 2)[2],
                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -72,8 +74,9 @@ def _build_parser() -> argparse.ArgumentParser:
                        help="with --tags: require every tag, not any")
 
     def planner_args(p: argparse.ArgumentParser) -> None:
-        p.add_argument("--planner", default="auto", help="auto (pyperplan), pyperplan, "
-                       "fast-downward, or any installed unified-planning engine name")
+        p.add_argument("--planner", default="auto", help="auto (Fast Downward when installed, "
+                       "pyperplan for small tasks or without it), pyperplan, fast-downward, or "
+                       "any installed unified-planning engine name")
         p.add_argument("--optimal", action="store_true", help="return a cheapest plan")
         p.add_argument("--timeout", type=options.seconds, default=DEFAULT_TIMEOUT,
                        help="seconds for the whole answer: the model's reply (if any) and the "
@@ -161,23 +164,24 @@ def _build_parser() -> argparse.ArgumentParser:
 
     sub.add_parser("domains", help="list the bundled domains")
 
-    from lingua_pddl.ros.commands import add_arguments
-
     ros = sub.add_parser("ros", help="ROS 2: planning node, executor, mock robot, demo, send "
                          "(needs lingua-pddl[ros])")
-    add_arguments(ros, _Parser, backend_args)
+    if command in (None, "ros"):
+        from lingua_pddl.ros.commands import add_arguments
+
+        add_arguments(ros, _Parser, backend_args)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run lingua-plan; return the exit code (see ExitCode)."""
-    parser = _build_parser()
     argv = list(sys.argv[1:] if argv is None else argv)
     lead = 0
     while lead < len(argv) and argv[lead] in ("-v", "-vv", "--verbose"):
         lead += 1
     if lead < len(argv) and not argv[lead].startswith("-") and argv[lead] not in _COMMANDS:
         argv.insert(lead, "plan")  # lingua-plan "go to the table" --domain humanoid
+    parser = _build_parser(argv[lead] if lead < len(argv) and argv[lead] in _COMMANDS else None)
     try:
         args = parser.parse_args(argv)
     except CapabilityError as e:
@@ -232,7 +236,9 @@ def _load_task(args: argparse.Namespace, *, need_goal: bool = True) -> Any:
 
     domain, world = _load_world_for(args)
     stages = tuple(parse_goal(g) for g in args.goal) or world.goals
-    if not stages and need_goal:
+    if args.goal:  # --goal replaces the problem's goal, a goal formula too
+        world = world.model_copy(update={"goal_formula": None})
+    if not stages and need_goal and world.goal_formula is None:
         raise CapabilityError("no goal given", fix='give --goal "FACT", e.g. --goal '
                               '"holding(bottle)" (or a goal: in the world file)')
     return make_task(domain, world, stages, tags=_tags(args, domain), match_all=args.all_tags)
@@ -415,9 +421,10 @@ def _exit_code(outcome: Any, quiet: bool) -> int:
 
 
 def _load_world_for(args: argparse.Namespace) -> tuple[Any, Any]:
+    from lingua_pddl.cache import default_cache_dir
     from lingua_pddl.loading import load_domain, load_world
 
-    bundle = load_domain(args.domain)
+    bundle = load_domain(args.domain, cache_dir=default_cache_dir())
     world = load_world(args.problem, bundle.domain) if args.problem else bundle.world
     if world is None:
         raise CapabilityError(f"domain {bundle.domain.name!r} has no world",
@@ -513,6 +520,7 @@ def instruction_json(outcome: Any, instruction: str | None = None) -> dict[str, 
         "planner": plan.planner if plan is not None else None,
         "backend": outcome.backend if instruction else None,
         "optimal": plan.optimal if plan is not None else False,
+        "optimal_scope": plan.optimal_scope if plan is not None else None,
     }
 
 
@@ -601,7 +609,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
 
         domain = load_pddl_domain(Path(args.domain_file))
         world = load_pddl_problem(Path(args.problem_file), domain)
-        if not world.goals:
+        if not world.goals and world.goal_formula is None:
             raise CapabilityError("the problem has no goal", source=args.problem_file,
                                   fix="add (:goal ...)")
         task = make_task(domain, world.model_copy(update={"goals": ()}), world.goals)
@@ -613,9 +621,13 @@ def _cmd_solve(args: argparse.Namespace) -> int:
     if result is None:
         result = find_plan(task, planner=args.planner, optimal=args.optimal,
                            timeout=args.timeout)
+    if args.planner in ("auto", ""):  # which planner `auto` meant, and why
+        chosen, why = getattr(args, "auto_reason", (None, ""))
+        reason = why if chosen == result.planner else "chosen by the task's size"
+        print(f"planner: {result.planner or 'none'} (auto: {reason})", file=sys.stderr)
     if result.status is PlanStatus.PLANNED:
         lines = [ipc_step(domain, s) for s in result.steps]
-        unit = all(c.cost == 1 for c in domain.capabilities)
+        unit = all(c.cost == 1 and c.cost_expr is None for c in domain.capabilities)
         lines.append(f"; cost = {_number(result.cost)} ({'unit' if unit else 'general'} cost)")
         text = "\n".join(lines) + "\n"
         sys.stdout.write(text)
@@ -647,13 +659,19 @@ def _start_early(args: argparse.Namespace) -> Early | None:
     domain, problem = Path(args.domain_file).resolve(), Path(args.problem_file).resolve()
     if not (domain.is_file() and problem.is_file()):
         return None
-    if args.planner == "fast-downward":
+    planner = args.planner
+    if planner in ("auto", ""):
+        from lingua_pddl.planners.base import auto_planner
+
+        planner, why = auto_planner()
+        args.auto_reason = (planner, why)
+    if planner == "fast-downward":
         from lingua_pddl.planners.fast_downward import start_driver
 
         folder = Path(tempfile.mkdtemp(prefix="lingua-fd-"))
         proc = start_driver(folder, args.optimal, str(domain), str(problem))
         return "fast-downward", proc, folder, time.monotonic()
-    if args.planner in ("auto", "pyperplan"):
+    if planner == "pyperplan":
         import importlib.util
 
         from lingua_pddl.planners.pyperplan_cli import can_read, start_cli
@@ -687,6 +705,14 @@ def _finish_early(early: Early, task: Any, args: argparse.Namespace) -> Any:
     kind, proc, folder, start = early
     left = None if args.timeout is None else max(0.1, args.timeout - (time.monotonic() - start))
     encoded = encode_task(task)
+    # Ground the derived rules while the planner runs: validating its plan then waits for none.
+    from lingua_pddl.validation import prepare_derivation
+    from lingua_pddl.world import world_objects
+
+    try:
+        prepare_derivation(task.domain, world_objects(task.domain, task.world), task.world.facts)
+    except CapabilityError as e:  # unstratified rules: validating a plan, if any, says so
+        logger.debug("derived rules not ground: %s", e)
     try:
         if kind == "fast-downward":
             from lingua_pddl.planners.fast_downward import finish_driver
@@ -920,7 +946,12 @@ _COMMANDS = {
 
 def run() -> None:
     """Console-script entry point."""
-    sys.exit(main())
+    code = main()
+    # The process ends here. Tearing the interpreter down, the collector went over every object
+    # the run made (a tenth of a cold start's CPU) and found nothing that needs collecting before
+    # the memory goes back; frozen, they are skipped. atexit handlers still run.
+    gc.freeze()
+    sys.exit(code)
 
 
 if __name__ == "__main__":

@@ -108,15 +108,64 @@ def check_planner_name(name: str) -> None:
                           "another one")
 
 
-def get_planner(name: str = "auto") -> Planner:
-    """Return the planner called `name` ("auto" is pyperplan; an unknown name is a UP engine).
+# `auto` keeps pyperplan in-process up to this many schema groundings (the sum over capabilities
+# of the product of their parameters' object counts): below it the search takes less than
+# Fast Downward's driver needs to start (about 0.13 s here); above it the driver wins, 3-6x at
+# a few thousand. Measured on the scaled humanoid by `benchmarks/planner_choice.py`.
+AUTO_CROSSOVER = 1200
+
+
+def fast_downward_installed() -> bool:
+    """True when the `fast-downward` extra (up-fast-downward) is installed."""
+    return importlib.util.find_spec("up_fast_downward") is not None
+
+
+def task_size(task: EncodedTask) -> int:
+    """An upper bound on the task's ground actions, without grounding anything.
+
+    Per capability, the product of the numbers of objects its parameters can take.
+    """
+    from lingua_pddl.grounding import all_objects, objects_by_type
+
+    by_type = objects_by_type(task.domain, all_objects(task))
+    total = 0
+    for cap in task.domain.capabilities:
+        count = 1
+        for p in cap.pddl_parameters():
+            count *= len(by_type.get(p.type, ()))
+        total += count
+    return total
+
+
+def auto_planner(task: EncodedTask | None = None) -> tuple[str, str]:
+    """What `auto` means for a task, and why: (planner name, reason in a few words).
+
+    Fast Downward when its extra is installed, except for tasks small enough that pyperplan's
+    in-process search finishes before the driver has started (see AUTO_CROSSOVER); pyperplan
+    when Fast Downward is not installed. Without a task (`solve` on files) the size is not known
+    before the driver must start: Fast Downward.
+    """
+    if not fast_downward_installed():
+        return "pyperplan", "Fast Downward is not installed"
+    if task is None:
+        return "fast-downward", "installed"
+    size = task_size(task)
+    if size <= AUTO_CROSSOVER and getattr(task.domain, "is_conjunctive", True):
+        return "pyperplan", f"a small task ({size} groundings): in-process search starts sooner"
+    return "fast-downward", f"{size} groundings"
+
+
+def get_planner(name: str = "auto", task: EncodedTask | None = None) -> Planner:
+    """Return the planner called `name` (an unknown name is a UP engine).
+
+    `auto` is chosen by `auto_planner` for `task`.
 
     Raises:
         CapabilityError: for a name that is no planner (see `check_planner_name`).
         BackendUnavailableError: when the planner or engine is not installed.
     """
     if name in ("auto", ""):
-        name = "pyperplan"
+        name = auto_planner(task)[0]
     factory = PLANNERS.get(name)
     if factory is not None:
         return factory()
@@ -129,7 +178,7 @@ def get_planner(name: str = "auto") -> Planner:
 def available_planners() -> list[str]:
     """Names of the planners that can run here (registry entries whose engine is installed)."""
     names = ["pyperplan"]
-    if importlib.util.find_spec("up_fast_downward") is not None:
+    if fast_downward_installed():
         names.append("fast-downward")
     return names
 
