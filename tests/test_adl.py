@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from lingua_pddl import cli
 from lingua_pddl.domain import Capability, Domain, Param
 from lingua_pddl.errors import CapabilityError
-from lingua_pddl.facts import Atom
+from lingua_pddl.facts import Atom, Literal, parse_atom
 from lingua_pddl.formulas import (
     And,
     Effect,
@@ -486,3 +486,78 @@ def test_states_agree_with_unified_planning_simulator_on_random_plans(folder):
                     assert value.bool_constant_value() == (atom in ours), (step, atom)
                     checked += 1
     assert checked > 0
+
+
+# -- review fixes: a caller's goal replaces a goal formula; what cannot be encoded is refused --
+
+OR_DOMAIN = """(define (domain t) (:requirements :adl)
+ (:predicates (p ?x) (q ?x) (r ?x))
+ (:derived (r ?x) (q ?x))
+ (:action mp :parameters (?x) :precondition (not (p ?x)) :effect (p ?x))
+ (:action mq :parameters (?x) :precondition (p ?x) :effect (q ?x))
+ (:action mw :parameters (?x ?y) :precondition (p ?x) :effect (when (q ?y) (p ?y))))"""
+OR_PROBLEM = """(define (problem a) (:domain t) (:objects a b) (:init)
+ (:goal (or (q a) (q b))))"""
+
+
+def _or_task(stages=()):
+    domain = read_domain_pddl(OR_DOMAIN)
+    world = read_problem_pddl(OR_PROBLEM, domain)
+    return domain, world, make_task(domain, world, stages)
+
+
+def test_a_goal_formula_is_the_goal_only_when_no_other_is_given():
+    _, _, own = _or_task()
+    result = find_plan(own, planner="fast-downward", timeout=60)
+    assert result.planned and [s.capability for s in result.steps] in (["mp", "mq"],)
+    _, _, other = _or_task(((Literal(Atom("p", ("b",))),),))
+    assert other.world.goal_formula is None and len(other.stages) == 1
+    result = find_plan(other, planner="fast-downward", timeout=60)
+    assert result.planned and [(s.capability, s.args) for s in result.steps] == [
+        ("mp", {"x": "b"})]
+
+
+@pytest.mark.parametrize("fact", ["r(a)", "p(b)"])
+def test_a_later_stage_that_only_a_derived_rule_or_conditional_effect_adds_is_refused(fact):
+    domain, world, _ = _or_task()
+    atom = parse_atom(fact)
+    # p(b) is added by mp too: only the derived r(a) is refused.
+    stages = ((Literal(Atom("p", ("a",))),), (Literal(atom),))
+    if fact == "r(a)":
+        with pytest.raises(CapabilityError, match="only be asked for in the first goal stage"):
+            encode_task(make_task(domain, world, stages))
+    else:
+        with pytest.raises(CapabilityError, match="conditional effect"):
+            encode_task(make_task(domain, world, stages))
+
+
+def test_negative_or_infinite_function_values_are_refused_as_costs():
+    domain = read_domain_pddl("""(define (domain c) (:requirements :action-costs)
+     (:predicates (at ?x)) (:functions (d ?x ?y) (total-cost))
+     (:action go :parameters (?x ?y) :precondition (at ?x)
+      :effect (and (not (at ?x)) (at ?y) (increase (total-cost) (d ?x ?y)))))""")
+    for value in ("-5", "inf", "nan"):
+        with pytest.raises(CapabilityError, match="finite and not negative"):
+            read_problem_pddl(f"""(define (problem p) (:domain c) (:objects a b)
+             (:init (at a) (= (d a b) {value}) (= (total-cost) 0)) (:goal (at b)))""", domain)
+
+
+def test_execution_refuses_domains_it_cannot_recheck():
+    from lingua_pddl.executors.run import check_executable
+
+    _, _, task = _or_task()
+    with pytest.raises(CapabilityError, match="execution does not re-check"):
+        check_executable(task)
+
+
+def test_pyperplans_refusal_names_the_install_command_without_fast_downward(monkeypatch):
+    from lingua_pddl import adl
+    from lingua_pddl.errors import BackendUnavailableError
+    from lingua_pddl.planners import base
+
+    monkeypatch.setattr(base, "fast_downward_installed", lambda: False)
+    error = adl.refusal("conditional effects")
+    assert isinstance(error, BackendUnavailableError) and "fast-downward" in str(error)
+    monkeypatch.setattr(base, "fast_downward_installed", lambda: True)
+    error = adl.refusal("conditional effects")
+    assert isinstance(error, CapabilityError) and "use --planner fast-downward" in str(error)

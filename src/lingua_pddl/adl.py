@@ -23,7 +23,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from lingua_pddl.domain import Capability, Domain, Param, Predicate
-from lingua_pddl.errors import CapabilityError
+from lingua_pddl.errors import BackendUnavailableError, CapabilityError
 from lingua_pddl.facts import Atom, Equality, Literal
 from lingua_pddl.formulas import (
     And,
@@ -50,6 +50,20 @@ VARIANT = "{}-lingua-v{}"
 GOAL_ACTION = STAGE_ACTION.format("goal")
 GOAL_REACHED = STAGE_FACT.format("goal")
 FIX = "use --planner fast-downward"
+
+
+def refusal(message: str, item: str | None = None) -> CapabilityError | BackendUnavailableError:
+    """The error for a task pyperplan cannot plan.
+
+    With Fast Downward installed, the wrong planner was chosen: a CapabilityError saying to use
+    it; without, a planner is missing: an environment error with the install command.
+    """
+    from lingua_pddl.planners.base import fast_downward_installed
+
+    if fast_downward_installed():
+        return CapabilityError(message, item=item, fix=FIX)
+    return BackendUnavailableError(f"{message}; Fast Downward can",
+                                   install="pip install 'lingua-pddl[fast-downward]'")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -86,16 +100,16 @@ def expand_task(task: EncodedTask) -> ExpandedTask:
         return ExpandedTask(task=task, variants={}, arity={}, checkpoints=frozenset())
     for cap in domain.capabilities:
         if cap.conditional_effects:
-            raise CapabilityError(f"capability {cap.name!r} has conditional or universal effects, "
-                                  "which pyperplan cannot plan with", item=cap.name, fix=FIX)
+            raise refusal(f"capability {cap.name!r} has conditional or universal effects, which "
+                          "pyperplan cannot plan with", item=cap.name)
     # A derived predicate holds where any of its rules' bodies does.
     rules: dict[str, list[DerivedRule]] = {}
     for rule in domain.derived:
         rules.setdefault(rule.head.predicate, []).append(rule)
     recursive = _recursive(rules)
     if recursive:
-        raise CapabilityError(f"derived predicate {recursive!r} depends on itself, which "
-                              "pyperplan cannot plan with", item=recursive, fix=FIX)
+        raise refusal(f"derived predicate {recursive!r} depends on itself, which pyperplan "
+                      "cannot plan with", item=recursive)
     universe = Universe(all_objects(task), domain.is_subtype)
     expander = _Expander(rules, universe)
     caps: list[Capability] = []
@@ -221,7 +235,7 @@ class _Expander:
     def nnf(self, f: Formula, positive: bool, depth: int) -> Formula:
         """Negation normal form with derived atoms inlined and forall expanded."""
         if depth > 64:
-            raise CapabilityError("derived predicates nest too deeply for pyperplan", fix=FIX)
+            raise refusal("derived predicates nest too deeply for pyperplan")
         if isinstance(f, Fact):
             group = self.rules.get(f.atom.predicate)
             if group is not None:
@@ -299,8 +313,8 @@ class _Expander:
 
     def check(self, clauses: list[_Clause], where: str) -> None:
         if len(clauses) > MAX_VARIANTS:
-            raise CapabilityError(f"the precondition of {where!r} has more than {MAX_VARIANTS} "
-                                  "disjuncts as conjunctions", item=where, fix=FIX)
+            raise refusal(f"the precondition of {where!r} has more than {MAX_VARIANTS} "
+                          "disjuncts as conjunctions", item=where)
 
 
 def _rename_parameters(cap: Capability, objects: set[str]) -> Capability:

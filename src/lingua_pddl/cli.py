@@ -316,6 +316,12 @@ def _check_execution_options(args: argparse.Namespace, domain: Any) -> None:
     """Refuse bad --fail and --fallback values before any planning is done."""
     if not args.execute:
         return
+    if not domain.is_conjunctive:  # refused before planning, not after
+        from lingua_pddl.executors.run import check_executable
+        from lingua_pddl.task import PlanningTask
+        from lingua_pddl.world import World
+
+        check_executable(PlanningTask(domain=domain, world=World()))
     capability_counts(args.fail, domain)
     if args.fallback and domain.capability(args.fallback) is None:
         names = ", ".join(c.name for c in domain.capabilities)
@@ -503,6 +509,18 @@ def _spinner(show: bool) -> Iterator[None]:
         thread.join()
 
 
+def goal_text(task: Any, lit: Any) -> str:
+    """A goal literal as text; a problem's goal formula is shown as the formula it stands for."""
+    from lingua_pddl.task import GOAL_FACT
+
+    formula = getattr(getattr(task, "world", None), "goal_formula", None)
+    if formula is not None and lit.positive and lit.atom.predicate == GOAL_FACT:
+        from lingua_pddl.formulas import formula_text
+
+        return formula_text(formula)
+    return str(lit)
+
+
 def instruction_json(outcome: Any, instruction: str | None = None) -> dict[str, Any]:
     """The JSON object of the command-line contract for one instruction or goal."""
     spec, plan = outcome.spec, outcome.plan
@@ -512,7 +530,7 @@ def instruction_json(outcome: Any, instruction: str | None = None) -> dict[str, 
         "instruction": instruction,
         "status": outcome.status,
         "reason": reason,
-        "goals": [[str(lit) for lit in stage] for stage in stages],
+        "goals": [[goal_text(outcome.task, lit) for lit in stage] for stage in stages],
         "bindings": dict(spec.bindings),
         "ambiguous": [a.to_json() for a in spec.ambiguous],
         "steps": [s.to_json() for s in plan.steps] if plan is not None else [],
@@ -545,7 +563,8 @@ def _print_plan(task: Any, result: Any) -> None:
     from lingua_pddl.plan import format_step
     from lingua_pddl.planners.base import PlanStatus
 
-    goals = " then ".join(", ".join(str(lit) for lit in stage) for stage in task.stages)
+    goals = " then ".join(", ".join(goal_text(task, lit) for lit in stage)
+                          for stage in task.stages)
     print(f"goal: {goals}")
     if result.status is not PlanStatus.PLANNED:
         print(f"{result.status.value}: {result.reason}")

@@ -184,14 +184,23 @@ def load_domain(spec: str | Path, *, cache_dir: Path | None = None) -> DomainBun
     return _load_file(path, bundled is not None)
 
 
-def _load_file(path: Path, bundled: bool, text: str | None = None) -> DomainBundle:
-    if path.suffix.lower() == ".pddl":
-        from lingua_pddl.pddl_text import load_pddl_domain, load_pddl_problem
+def _load_file(path: Path, bundled: bool, text: str | None = None,
+               problem_text: str | None = None) -> DomainBundle:
+    """The bundle of a file.
 
-        domain = load_pddl_domain(path)
+    `text` (and a bundled PDDL domain's `problem_text`) are given when already read, so that
+    what is cached is what was hashed.
+    """
+    if path.suffix.lower() == ".pddl":
+        from lingua_pddl.pddl_text import load_pddl_problem, read_domain_pddl, read_problem_pddl
+
+        domain = read_domain_pddl(read_text(path, "PDDL file") if text is None else text,
+                                  str(path))
         world = None
         problem = path.with_name("problem.pddl")
-        if bundled and problem.is_file():
+        if problem_text is not None:
+            world = read_problem_pddl(problem_text, domain, str(problem))
+        elif bundled and problem.is_file():
             world = load_pddl_problem(problem, domain)
         return DomainBundle(domain=domain, world=world, source=str(path))
     with no_cyclic_gc():
@@ -203,6 +212,7 @@ def _load_cached(path: Path, bundled: bool, cache_dir: Path) -> DomainBundle:
     from lingua_pddl import cache
 
     kind = path.suffix.lower().lstrip(".")
+    problem_text = None
     if kind == "pddl":
         text = read_text(path, "PDDL file")
         problem = path.with_name("problem.pddl")
@@ -211,7 +221,8 @@ def _load_cached(path: Path, bundled: bool, cache_dir: Path) -> DomainBundle:
             key = cache.cache_key(kind, text, None)
         else:
             with contextlib.suppress(CapabilityError):  # then the reader reports it
-                key = cache.cache_key(kind, text, read_text(problem, "PDDL file"))
+                problem_text = read_text(problem, "PDDL file")
+                key = cache.cache_key(kind, text, problem_text)
     else:
         text = read_text(path)
         key = cache.cache_key("json" if kind == "json" else "yaml", text)
@@ -219,7 +230,7 @@ def _load_cached(path: Path, bundled: bool, cache_dir: Path) -> DomainBundle:
         kept = cache.read_entry(cache_dir, key)
         if kept is not None:
             return DomainBundle(domain=kept[0], world=kept[1], source=str(path))
-    bundle = _load_file(path, bundled, None if kind == "pddl" else text)
+    bundle = _load_file(path, bundled, text, problem_text)
     if key is not None:
         cache.write_entry(cache_dir, key, bundle.domain, bundle.world)
     return bundle

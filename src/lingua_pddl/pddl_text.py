@@ -18,6 +18,7 @@ predicate declaration is read as the closest common parent type. Neither appears
 from __future__ import annotations
 
 import difflib
+import math
 import re
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from collections.abc import Set as AbstractSet
@@ -1020,6 +1021,9 @@ def _read_value(r: _Reader, node: _Node, functions: set[str]) -> tuple[Atom, flo
                      fix="give numeric functions numbers") from None
     if term.predicate == "total-cost":
         return None
+    if not math.isfinite(number) or number < 0:  # the values are action costs
+        raise r.fail(node, f"{term} = {node.items[2].text}: action costs must be finite and "
+                     "not negative", fix="give the function a value of 0 or more")
     if term.predicate not in functions:
         raise r.fail(node, f"{term.predicate!r} is not a function the domain declares",
                      fix="declare it under :functions")

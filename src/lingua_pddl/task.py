@@ -85,9 +85,12 @@ def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], .
         CapabilityError: for a bad world, goal or chain target.
     """
     check_world(domain, world)
-    domain = bind_problem(domain, world)
     if world.goal_formula is not None:
-        stages = (*stages, (Literal(Atom(GOAL_FACT)),))
+        if stages or chain is not None:  # the caller's goal replaces the problem's
+            world = world.model_copy(update={"goal_formula": None})
+        else:
+            stages = ((Literal(Atom(GOAL_FACT)),),)
+    domain = bind_problem(domain, world)
     resolved = resolve_goals(domain, world, stages)
     objects = world_objects(domain, world)
     world = world.with_facts(resolve_atom(domain, world, a, where="world fact", objects=objects)
@@ -233,6 +236,7 @@ def encode_task(task: PlanningTask) -> EncodedTask:
             previous = Atom(STAGE_FACT.format(k - 1))
             for i, lit in enumerate(stage, start=1):
                 if lit.positive and lit.atom not in init:
+                    _check_fresh_goal(domain, lit.atom)
                     flag = Atom(FRESH_FACT.format(k, i))
                     extra_preds.append(Predicate.model_construct(name=flag.predicate, args=(),
                                                                  description=""))
@@ -290,6 +294,25 @@ def encode_task(task: PlanningTask) -> EncodedTask:
                        goal=goal, names=names, checkpoints=frozenset(checkpoint_names),
                        variants=variant_of,
                        unit_cost=unit_cost)
+
+
+def _check_fresh_goal(domain: Domain, goal: Atom) -> None:
+    """Refuse a later-stage goal fact that the freshness copies cannot see become true.
+
+    They copy the capabilities whose plain effects add the fact; a fact that a conditional or
+    universal effect adds, or a derived one, would never count as reached.
+
+    Raises:
+        CapabilityError: naming the fact and the fix.
+    """
+    derived = any(r.head.predicate == goal.predicate for r in domain.derived)
+    conditional = any(a.predicate == goal.predicate for c in domain.capabilities
+                      for e in c.conditional_effects for a in e.add)
+    if derived or conditional:
+        how = "derived" if derived else "made true by a conditional effect"
+        raise CapabilityError(f"goal {goal}: a fact that is {how} can only be asked for in "
+                              "the first goal stage", item=str(goal),
+                              fix="give the goal as one stage (one --goal with every fact)")
 
 
 def _fresh_variants(domain: Domain, goal: Atom, previous: Atom,

@@ -262,6 +262,24 @@ class _Run:
         return result.steps if result.planned else ()
 
 
+def check_executable(task: PlanningTask) -> None:
+    """Refuse to run a plan whose domain the executors cannot re-check step by step.
+
+    Raises:
+        CapabilityError: when the domain uses precondition formulas, conditional effects or
+            derived predicates (PDDL beyond the conjunctive fragment; cost functions are fine).
+    """
+    domain = task.full_domain or task.domain
+    if domain.derived or any(c.condition is not None or c.conditional_effects
+                             for c in domain.capabilities):
+        raise CapabilityError(f"domain {domain.name!r} uses PDDL beyond conjunctive "
+                              "preconditions and effects (formulas, conditional effects or "
+                              "derived predicates), which execution does not re-check step "
+                              "by step", item=domain.name,
+                              fix="plan without --execute, or validate the plan with "
+                              "lingua-plan validate")
+
+
 def execute_plan(task: PlanningTask, steps: tuple[Step, ...], executor: Executor, *,
                  policy: RecoveryPolicy | None = None,
                  subscribers: Iterable[Subscriber] = (), cancel: threading.Event | None = None,
@@ -284,7 +302,13 @@ def execute_plan(task: PlanningTask, steps: tuple[Step, ...], executor: Executor
 
     Returns:
         ExecutionReport: completed, failed (with the reason and what was tried) or cancelled.
+
+    Raises:
+        CapabilityError: for a domain beyond the conjunctive fragment (quantified or
+            disjunctive conditions, conditional effects, derived predicates), which the
+            step-by-step re-checking does not simulate.
     """
+    check_executable(task)
     cancel = cancel or threading.Event()
     run = _Run(task, executor, policy or RecoveryPolicy(), subscribers, cancel, confirm,
                replan or _planner_replan(planner, planner_timeout), cancel.wait)
