@@ -8,13 +8,17 @@ is checked by an independent validator, unified-planning's sequential plan valid
 original files (unified-planning cannot read `:derived` predicates: those plans are checked by
 Fast Downward's own validation of its plan only, and the table says so).
 
-Usage: `ipc_suite.py [--timeout S] [--only TEXT] [--limit N]`; writes `results/ipc_suite.md`.
+Usage: `ipc_suite.py [--timeout S] [--only TEXT[,TEXT...]] [--limit N] [--merge]`; writes
+`results/ipc_suite.md` and the rows to `results/ipc_suite.json`; `--merge` re-runs only the
+chosen folders and keeps the other rows of the last run (the table says which were re-run).
 """
 
 from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
+import json
 import statistics
 import subprocess
 import sys
@@ -43,6 +47,12 @@ try:
 except Exception as e:  # noqa: BLE001 - the benchmark reports what unified-planning cannot read
     print("UNREADABLE", type(e).__name__, str(e).splitlines()[0][:120] if str(e) else "")
     sys.exit(0)
+# An IPC problem may leave (total-cost) out of :init; it starts at 0 (IPC rules, Fast Downward).
+for fluent in task.fluents:
+    if fluent.name == "total-cost" and fluent.arity == 0:
+        value = up.FluentExp(fluent)
+        if value not in task.explicit_initial_values:
+            task.set_initial_value(value, 0)
 text = "\n".join(line for line in open(plan_file) if line.strip().startswith("("))
 plan = PDDLReader().parse_plan_string(task, text)
 # The sequential validator by name, without the kind check: IPC problems leave the values of
@@ -137,11 +147,12 @@ def summary(rows: list[Row], timeout: float) -> list[str]:
     return lines
 
 
-def write(rows: list[Row], timeout: float) -> None:
+def write(rows: list[Row], timeout: float, header: str, rerun: list[str]) -> None:
+    again = (f" Re-run later with `--merge`: {', '.join(rerun)}." if rerun else "")
     lines = ["# The IPC suite: `lingua-plan solve` beside Fast Downward's driver", "",
-             f"Machine: {machine()}; limit {timeout:g} s per run; each cell a fresh process; "
+             f"{header}; limit {timeout:g} s per run; each cell a fresh process; "
              "the driver runs `--alias lama-first`, `lingua-plan solve` its default planner; "
-             "lingua-pddl's bytecode compiled first, as `pip install` leaves it.",
+             f"lingua-pddl's bytecode compiled first, as `pip install` leaves it.{again}",
              "", *summary(rows, timeout), "",
              "| domain folder | problem | driver (s) | lingua-plan (s) | ratio | "
              "unified-planning | note |", "|---|---|---:|---:|---:|---|---|"]
@@ -154,16 +165,24 @@ def write(rows: list[Row], timeout: float) -> None:
                      f"{note} |")
     RESULTS.mkdir(parents=True, exist_ok=True)
     (RESULTS / "ipc_suite.md").write_text("\n".join(lines) + "\n")
+    kept = {"header": header, "timeout": timeout, "rerun": rerun,
+            "rows": [dataclasses.asdict(r) for r in rows]}
+    (RESULTS / "ipc_suite.json").write_text(json.dumps(kept, indent=0) + "\n")
 
 
 def main() -> int:
     parser = argparse.ArgumentParser()
     parser.add_argument("--timeout", type=float, default=60.0, help="seconds per run")
-    parser.add_argument("--only", default="", help="domain folders containing this text")
+    parser.add_argument("--only", default="",
+                        help="domain folders containing this text (or any of a comma list)")
     parser.add_argument("--limit", type=int, default=0, help="at most this many problems")
+    parser.add_argument("--merge", action="store_true",
+                        help="keep the other rows of results/ipc_suite.json")
     args = parser.parse_args()
+    wanted = [w for w in args.only.split(",") if w] or [""]
     with (SUITE / "index.csv").open() as f:
-        entries = [e for e in csv.DictReader(f) if args.only in e["domain_folder"]]
+        entries = [e for e in csv.DictReader(f)
+                   if any(w in e["domain_folder"] for w in wanted)]
     if args.limit:
         entries = entries[:args.limit]
     # Our modules' bytecode, as `pip install` leaves it (this checkout may run with
@@ -177,7 +196,15 @@ def main() -> int:
             rows.append(row)
             print(f"{row.folder:34} driver={row.driver} ours={row.ours} code={row.ours_code} "
                   f"{row.verdict} {row.note[:80]}", flush=True)
-    write(rows, args.timeout)
+    header, rerun = f"Machine: {machine()}", []
+    if args.merge:
+        kept = json.loads((RESULTS / "ipc_suite.json").read_text())
+        if kept["timeout"] != args.timeout:
+            sys.exit(f"--merge: the kept rows ran with --timeout {kept['timeout']:g}")
+        fresh = {r.folder: r for r in rows}
+        header, rerun = kept["header"], sorted({*kept["rerun"], *fresh})
+        rows = [fresh.get(r["folder"]) or Row(**r) for r in kept["rows"]]
+    write(rows, args.timeout, header, rerun)
     return 0
 
 

@@ -163,3 +163,22 @@ def test_task_size_counts_groundings_of_every_capability():
 
     a, b = encode_task(_scaled_humanoid(5)), encode_task(_scaled_humanoid(10))
     assert 0 < task_size(a) < task_size(b)
+
+
+
+def test_a_planners_processes_inherit_a_cpu_limit_past_the_timeout():
+    """SIGKILL on lingua-plan reaches the driver only: the search it started must stop by
+    itself, which the CPU-time limit every descendant inherits makes sure of."""
+    import subprocess
+    import sys
+
+    from lingua_pddl.planners.base import planner_preexec
+
+    grandchild = ("import resource, subprocess, sys; subprocess.run([sys.executable, '-c', "
+                  "'import resource; print(resource.getrlimit(resource.RLIMIT_CPU))'])")
+    out = subprocess.run([sys.executable, "-c", grandchild], capture_output=True, text=True,
+                         preexec_fn=planner_preexec(5), check=True).stdout
+    assert out.strip() == "(7, 10)"
+    out = subprocess.run([sys.executable, "-c", grandchild], capture_output=True, text=True,
+                         preexec_fn=planner_preexec(None), check=True).stdout
+    assert out.strip() == "(-1, -1)"  # no timeout: no limit

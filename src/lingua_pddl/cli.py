@@ -688,7 +688,8 @@ def _start_early(args: argparse.Namespace) -> Early | None:
         from lingua_pddl.planners.fast_downward import start_driver
 
         folder = Path(tempfile.mkdtemp(prefix="lingua-fd-"))
-        proc = start_driver(folder, args.optimal, str(domain), str(problem))
+        proc = start_driver(folder, args.optimal, str(domain), str(problem),
+                            timeout=args.timeout)
         return "fast-downward", proc, folder, time.monotonic()
     if planner == "pyperplan":
         import importlib.util

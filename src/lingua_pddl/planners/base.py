@@ -189,6 +189,28 @@ def require_module(module: str, install: str) -> None:
         raise BackendUnavailableError(f"{module} is not installed", install=install)
 
 
+def planner_preexec(cpu_seconds: float | None) -> Callable[[], None]:
+    """A `preexec_fn` for a planner that starts processes of its own.
+
+    Fast Downward's driver runs its translator and search as children. This is
+    `planner_process_setup`, plus a CPU-time limit a little past `cpu_seconds` that every process
+    the planner starts inherits: the kernel's SIGKILL on lingua-plan's death reaches only the
+    driver, so a search left behind when lingua-plan is killed (a benchmark's or supervisor's
+    timeout) still stops by itself. CPU time never runs ahead of wall time for these
+    single-threaded programs, so the limit never ends a search before the timeout does.
+    """
+    def setup() -> None:
+        planner_process_setup()
+        if cpu_seconds is not None:
+            import math
+            import resource
+
+            soft = math.ceil(cpu_seconds) + 2
+            resource.setrlimit(resource.RLIMIT_CPU, (soft, soft + 3))
+
+    return setup
+
+
 def planner_process_setup() -> None:
     """`preexec_fn` of a planner subprocess: its own process group, killed with lingua-plan.
 

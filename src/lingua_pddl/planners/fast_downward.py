@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from lingua_pddl.errors import BackendUnavailableError
-from lingua_pddl.planners.base import PlanStatus, SearchResult, planner_process_setup
+from lingua_pddl.planners.base import PlanStatus, SearchResult, planner_preexec
 
 if TYPE_CHECKING:  # `lingua-plan solve` starts the driver before the domain model is loaded
     from lingua_pddl.task import EncodedTask
@@ -65,8 +65,12 @@ def driver_command(driver: Path, optimal: bool, domain: str = "domain.pddl",
 
 
 def start_driver(folder: Path, optimal: bool, domain: str = "domain.pddl",
-                 problem: str = "problem.pddl") -> subprocess.Popen[str]:
+                 problem: str = "problem.pddl",
+                 timeout: float | None = None) -> subprocess.Popen[str]:
     """Start Fast Downward's driver in `folder` (its own process group, so it can be killed).
+
+    With a `timeout`, the driver and everything it starts also get a CPU-time limit just past
+    it (see `planner_preexec`).
 
     Raises:
         BackendUnavailableError: when up-fast-downward is not installed.
@@ -74,7 +78,7 @@ def start_driver(folder: Path, optimal: bool, domain: str = "domain.pddl",
     cmd = driver_command(driver_path(), optimal, domain, problem)
     logger.info("running %s", " ".join(cmd))
     return subprocess.Popen(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True, preexec_fn=planner_process_setup)
+                            text=True, preexec_fn=planner_preexec(timeout))
 
 
 def finish_driver(proc: subprocess.Popen[str], folder: Path, timeout: float | None,
@@ -143,5 +147,5 @@ class FastDownwardPlanner:
             folder = Path(tmp)
             (folder / "domain.pddl").write_text(write_domain_pddl(task), encoding="utf-8")
             (folder / "problem.pddl").write_text(write_problem_pddl(task), encoding="utf-8")
-            proc = start_driver(folder, optimal)
+            proc = start_driver(folder, optimal, timeout=timeout)
             return finish_driver(proc, folder, timeout, optimal, start)
