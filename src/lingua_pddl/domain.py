@@ -830,15 +830,22 @@ def _check_atom_shape(atom: Atom, where: str, predicates: Mapping[str, Predicate
                               fix=f"write {pred.name}({', '.join(pred.args)})")
 
 
-def _check_general(domain: Domain, cap: Capability, predicates: Mapping[str, Predicate],
-                   arg_type: Callable[[str], str | None]) -> None:
-    """Check the formula, conditional effects and cost expression of a PDDL capability."""
-    where = f"capability {cap.name!r}"
+def _type_check(domain: Domain) -> Callable[[str, str], None]:
+    """A check that a variable's type is declared (or a value type), for formulas and rules."""
     known_types = {t.name for t in domain.types} | {ROOT_TYPE} | VALUE_TYPES
 
     def check_type(name: str, what: str) -> None:
         if name not in known_types:
             raise CapabilityError(f"{what}: unknown type {name!r}", fix="declare it under types")
+
+    return check_type
+
+
+def _check_general(domain: Domain, cap: Capability, predicates: Mapping[str, Predicate],
+                   arg_type: Callable[[str], str | None]) -> None:
+    """Check the formula, conditional effects and cost expression of a PDDL capability."""
+    where = f"capability {cap.name!r}"
+    check_type = _type_check(domain)
 
     if cap.condition is not None:
         _check_formula(cap.condition, f"{where} field 'preconditions'", predicates, arg_type,
@@ -882,11 +889,7 @@ def check_derived(domain: Domain, predicates: Mapping[str, Predicate],
     Raises:
         CapabilityError: naming the rule and the fix.
     """
-    known_types = {t.name for t in domain.types} | {ROOT_TYPE} | VALUE_TYPES
-
-    def check_type(name: str, what: str) -> None:
-        if name not in known_types:
-            raise CapabilityError(f"{what}: unknown type {name!r}", fix="declare it under types")
+    check_type = _type_check(domain)
 
     for rule in domain.derived:
         where = f"derived predicate {rule.head.predicate!r}"
