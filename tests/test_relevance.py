@@ -136,7 +136,18 @@ def test_optimal_is_exact_for_the_world(tiny_subsets, case):
     if best is not None:
         assert len(result.steps) == best[0]
         assert result.optimal and result.optimal_scope == "world"
-        assert result.stats["subset_rounds"] == 0
+        # The whole world is searched, unless a sub-world's plan costs nothing: none is cheaper.
+        assert result.stats["subset_rounds"] == 0 or result.cost == 0
+
+
+def test_a_goal_already_true_is_the_worlds_cheapest_plan_from_the_first_round(tiny_subsets):
+    world = rooms_world(9, [(i, i + 1) for i in range(8)], locked=[], keys={},
+                        items={"thing0": 0})
+    task = make_task(ROOMS, world, (tuple(parse_goal("at(r0)")),))
+    result = find_plan(task, planner="pyperplan", optimal=True)
+    assert result.planned and result.steps == [] and result.cost == 0
+    assert result.optimal and result.optimal_scope == "world"
+    assert result.stats["subset_rounds"] == 1  # no whole-world search: nothing is cheaper
 
 
 def corridor_with_far_key(length):
