@@ -195,24 +195,23 @@ def test_the_command_line_keeps_its_domain(monkeypatch, tmp_path, capsys):
     assert capsys.readouterr().out == first
 
 
-def test_a_run_from_the_cache_reads_no_file_and_builds_no_validator(tmp_path):
-    """In a fresh process with the domain kept: no YAML parser, no pydantic schema, none of
-    the modules only other commands need."""
+def test_a_run_from_the_cache_reads_no_file_and_imports_no_validator(tmp_path):
+    """In a fresh process with the domain kept: no YAML parser, no pydantic, none of the
+    modules only other commands need; the first run (a miss) did validate with pydantic."""
     code = (
         "import sys, io, contextlib\n"
         "from lingua_pddl.cli import main\n"
         "with contextlib.redirect_stdout(io.StringIO()):\n"
         "    assert main(['go to the table and pick up the bottle', '--domain', 'humanoid']) == 0\n"
-        "from lingua_pddl.domain import Domain\n"
-        "from lingua_pddl.world import World\n"
-        "print(Domain.__pydantic_complete__, World.__pydantic_complete__)\n"
-        "print(' '.join(sorted(m for m in ('yaml', 'importlib.metadata', 'importlib.resources', "
-        "'jinja2', 'unified_planning', 'lingua_pddl.pddl_text', 'lingua_pddl.ros.commands', "
-        "'lingua_pddl.goals.schema') if m in sys.modules)))\n")
+        "print(' '.join(sorted(m for m in ('yaml', 'pydantic', 'pydantic_core', "
+        "'importlib.metadata', 'importlib.resources', 'jinja2', 'unified_planning', "
+        "'lingua_pddl.pddl_text', 'lingua_pddl.ros.commands', 'lingua_pddl.goals.schema') "
+        "if m in sys.modules)))\n")
     env = {**os.environ, "LINGUA_PDDL_CACHE_DIR": str(tmp_path)}
-    subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True)
+    first = subprocess.run([sys.executable, "-c", code], env=env, check=True,
+                           capture_output=True, text=True)
+    assert "pydantic" in first.stdout.split() and "yaml" in first.stdout.split()
     done = subprocess.run([sys.executable, "-c", code], env=env, check=True,
                           capture_output=True, text=True)
-    built, imported = done.stdout.splitlines()
-    assert built == "False False", "a run from the cache built a pydantic validator"
+    imported = done.stdout.strip()
     assert imported == "", f"a run from the cache imported {imported}"

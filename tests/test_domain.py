@@ -1,4 +1,5 @@
 import copy
+import dataclasses
 
 import pytest
 import yaml
@@ -167,7 +168,7 @@ def test_value_labels_are_canonical():
 
 
 def test_models_are_immutable(humanoid):
-    with pytest.raises(ValueError):
+    with pytest.raises(dataclasses.FrozenInstanceError):
         humanoid.domain.name = "other"  # type: ignore[misc]
 
 

@@ -145,7 +145,7 @@ def test_a_goal_already_true_is_the_worlds_cheapest_plan_from_the_first_round(ti
                         items={"thing0": 0})
     task = make_task(ROOMS, world, (tuple(parse_goal("at(r0)")),))
     result = find_plan(task, planner="pyperplan", optimal=True)
-    assert result.planned and result.steps == [] and result.cost == 0
+    assert result.planned and not result.steps and result.cost == 0
     assert result.optimal and result.optimal_scope == "world"
     assert result.stats["subset_rounds"] == 1  # no whole-world search: nothing is cheaper
 

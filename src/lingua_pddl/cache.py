@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """The domain cache: checked domains kept between runs, found by a hash of what they came from.
 
-Reading a domain file (importing the YAML parser, building pydantic's validators, the domain's
+Reading a domain file (importing the YAML parser and pydantic, validating it, the domain's
 own checks) is a large part of a cold `lingua-plan`, and gives the same domain every time the
 file is the same. A domain that loaded without error is pickled under the user's cache folder,
 named by a hash of
@@ -36,7 +36,7 @@ logger = logging.getLogger(__name__)
 
 CACHE_ENV = "LINGUA_PDDL_CACHE_DIR"
 # Bumped when what an entry holds changes.
-FORMAT = 1
+FORMAT = 2
 # Entries kept, and their bytes in all; past either, the oldest go when one is written (an
 # entry of a 20,000-capability domain is tens of MB).
 MAX_ENTRIES = 200
@@ -65,31 +65,32 @@ def _code() -> str:
     if not _code_hash:
         digest = hashlib.sha256(f"{FORMAT}\0{sys.version}\0".encode())
         try:
-            import pydantic_core
-            from pydantic.version import VERSION
-
-            digest.update(f"{VERSION}\0{pydantic_core.__version__}\0".encode())
             package = Path(__file__).parent
             for path in sorted(package.rglob("*.py")):
                 digest.update(path.relative_to(package).as_posix().encode() + b"\0")
                 digest.update(path.read_bytes())
-            digest.update(_yaml_version().encode())
+            # What checked the entries: pydantic (which pins its pydantic-core) and PyYAML.
+            digest.update(_version_line("pydantic", "version.py", "VERSION").encode())
+            digest.update(_version_line("yaml", "__init__.py", "__version__").encode())
         except OSError:
             return ""
         _code_hash = digest.hexdigest()
     return _code_hash
 
 
-def _yaml_version() -> str:
-    """PyYAML's version line, read without importing PyYAML (which is what the cache saves)."""
+def _version_line(package: str, module: str, name: str) -> str:
+    """The line of `package`'s `module` file that sets its version `name`.
+
+    Read without importing the package (which is what the cache saves); the file's start
+    when no line sets it.
+    """
     import importlib.util
 
-    spec = importlib.util.find_spec("yaml")
+    spec = importlib.util.find_spec(package)
     if spec is None or spec.origin is None:
-        return "no yaml"
-    text = Path(spec.origin).read_text(encoding="utf-8", errors="replace")
-    return next((line for line in text.splitlines() if line.startswith("__version__")),
-                text[:4096])
+        return f"no {package}"
+    text = (Path(spec.origin).parent / module).read_text(encoding="utf-8", errors="replace")
+    return next((line for line in text.splitlines() if line.startswith(name)), text[:4096])
 
 
 def cache_key(kind: str, *texts: str | None) -> str | None:

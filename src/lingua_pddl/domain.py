@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-"""The domain model: types, predicates, capabilities and their parameters (pydantic v2, frozen).
+"""The domain model: types, predicates, capabilities and their parameters (frozen records).
 
 A capability is what a robot declares; it compiles to one PDDL action schema. Its parameters are
 either objects the planner chooses (`location_name: location`), values passed to the robot
@@ -10,13 +10,12 @@ domain is built, so that a bad file fails with the capability, the field and the
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import functools
 from collections.abc import Callable, Iterable, Mapping
 from functools import cached_property
 from typing import Annotated, Any
-
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Equality, parse_atom, parse_condition, parse_literal
@@ -36,6 +35,7 @@ from lingua_pddl.formulas import (
     Or,
 )
 from lingua_pddl.names import check_name
+from lingua_pddl.records import Before, Bound, Record
 
 ROOT_TYPE = "object"
 
@@ -87,7 +87,7 @@ def _as_tuple(value: Any) -> Any:
     return value  # pydantic reports it: "Input should be a valid tuple"
 
 
-Strings = Annotated[tuple[str, ...], BeforeValidator(_as_tuple)]
+Strings = Annotated[tuple[str, ...], Before(_as_tuple)]
 
 
 def named_entries(mapping: Mapping[str, Any], key: str) -> tuple[dict[str, Any], ...]:
@@ -99,13 +99,14 @@ def named_entries(mapping: Mapping[str, Any], key: str) -> tuple[dict[str, Any],
                  for k, v in mapping.items())
 
 
-class _Frozen(BaseModel):
-    # defer_build: a model's validator is built when it first validates, not at import, so a
-    # run that reads its domain from the cache (loading.py) never builds one.
-    model_config = ConfigDict(frozen=True, extra="forbid", defer_build=True)
+# The form of every class of the model: a frozen record (records.py) checked when built from
+# data, plain to read and to unpickle, so that a run that reads its domain from the cache
+# (loading.py) never imports pydantic.
+record = dataclasses.dataclass(frozen=True, kw_only=True, init=False)
 
 
-class TypeDef(_Frozen):
+@record
+class TypeDef(Record):
     """An object type with its explicit parent (`object` at the root)."""
 
     name: str
@@ -113,17 +114,17 @@ class TypeDef(_Frozen):
     description: str = ""
 
 
-class Predicate(_Frozen):
+@record
+class Predicate(Record):
     """A predicate with the types of its arguments; zero arity is a state token."""
 
     name: str
     args: Strings = ()
     description: str = ""
 
-    @model_validator(mode="before")
     @classmethod
     @shape_checked
-    def _shorthand(cls, data: Any) -> Any:
+    def _before(cls, data: Any) -> Any:
         if isinstance(data, dict) and "args" in data:
             args = data["args"]
             if isinstance(args, Mapping):  # {who: item, where: location} keeps only the types
@@ -133,7 +134,8 @@ class Predicate(_Frozen):
         return data
 
 
-class Param(_Frozen):
+@record
+class Param(Record):
     """A capability parameter: an object of a type, a value for the robot, or planning-only."""
 
     name: str
@@ -147,10 +149,9 @@ class Param(_Frozen):
     exclusive_min: bool = False
     exclusive_max: bool = False
 
-    @model_validator(mode="before")
     @classmethod
     @shape_checked
-    def _normalise(cls, data: Any) -> Any:
+    def _before(cls, data: Any) -> Any:
         if isinstance(data, dict):
             data = dict(data)
             data.pop("required", None)  # the predecessor's flag: a default means optional
@@ -229,10 +230,11 @@ def _pairs(value: Any) -> Any:
 
 
 # A mapping kept as pairs in declaration order, so that a frozen domain stays hashable.
-Pairs = Annotated[tuple[tuple[str, str], ...], BeforeValidator(_pairs)]
+Pairs = Annotated[tuple[tuple[str, str], ...], Before(_pairs)]
 
 
-class FieldMap(_Frozen):
+@record
+class FieldMap(Record):
     """Where one argument goes in a goal or request: a field path, and optional enum codes.
 
     `codes` maps argument values to the integers an enum-like field expects (`{left: 0,
@@ -271,7 +273,8 @@ RESULT_KEYS = ("success", "facts", "error")
 ALL_ARGS = "*"
 
 
-class Invocation(_Frozen):
+@record
+class Invocation(Record):
     """How the robot runs a capability: a ROS 2 action or service, or a Python callable.
 
     For ROS 2, `interface` is the type (`nav2_msgs/action/NavigateToPose`, `std_srvs/srv/Trigger`),
@@ -284,16 +287,15 @@ class Invocation(_Frozen):
     ros_action: str | None = None
     ros_service: str | None = None
     interface: str | None = None  # e.g. "nav2_msgs/action/NavigateToPose"
-    goal: Annotated[tuple[FieldMap, ...], BeforeValidator(_field_maps)] = ()
+    goal: Annotated[tuple[FieldMap, ...], Before(_field_maps)] = ()
     result: Pairs = ()  # (success|facts|error, field path)
     feedback: str | None = None
     python: str | None = None  # "package.module:function"
-    timeout: float | None = Field(default=None, gt=0)
+    timeout: Annotated[float | None, Bound(gt=0)] = None
 
-    @model_validator(mode="before")
     @classmethod
     @shape_checked
-    def _aliases(cls, data: Any) -> Any:
+    def _before(cls, data: Any) -> Any:
         if isinstance(data, dict):  # services speak of requests and responses
             data = dict(data)
             if "request" in data:
@@ -335,10 +337,11 @@ def _atoms(value: Any) -> Any:
     return tuple(parse_atom(v) if isinstance(v, str) else v for v in _as_tuple(value))
 
 
-Atoms = Annotated[tuple[Atom, ...], BeforeValidator(_atoms)]
+Atoms = Annotated[tuple[Atom, ...], Before(_atoms)]
 
 
-class Capability(_Frozen):
+@record
+class Capability(Record):
     """What a robot declares it can do; compiles to one PDDL action schema.
 
     In files, `preconditions` and `effects` are lists of fact strings: `not p(x)` is a negative
@@ -353,7 +356,7 @@ class Capability(_Frozen):
     add_effects: Atoms = ()
     delete_effects: Atoms = ()
     equalities: tuple[Equality, ...] = ()
-    cost: float = Field(default=1, ge=0)
+    cost: Annotated[float, Bound(ge=0)] = 1
     tags: Strings = ()
     invoke: Invocation | None = None
     phrases: Strings = ()
@@ -365,10 +368,9 @@ class Capability(_Frozen):
     conditional_effects: tuple[Effect, ...] = ()
     cost_expr: Cost | None = None
 
-    @model_validator(mode="before")
     @classmethod
     @shape_checked
-    def _from_file(cls, data: Any) -> Any:
+    def _before(cls, data: Any) -> Any:
         if not isinstance(data, dict):
             return data
         data = dict(data)
@@ -449,14 +451,16 @@ class Capability(_Frozen):
         return f"{self.name}({', '.join(parts)})"
 
 
-class Constant(_Frozen):
+@record
+class Constant(Record):
     """An object the domain itself names (`home` in `return_to_home`)."""
 
     name: str
     type: str
 
 
-class Domain(_Frozen):
+@record
+class Domain(Record):
     """Types, predicates, constants and capabilities: a robot's vocabulary."""
 
     name: str
@@ -471,10 +475,9 @@ class Domain(_Frozen):
     functions: tuple[FunctionDef, ...] = ()
     derived: tuple[DerivedRule, ...] = ()
 
-    @model_validator(mode="before")
     @classmethod
     @shape_checked
-    def _from_file(cls, data: Any) -> Any:
+    def _before(cls, data: Any) -> Any:
         if not isinstance(data, dict):
             return data
         data = dict(data)
@@ -497,10 +500,10 @@ class Domain(_Frozen):
             data["constants"] = named_entries(consts, "type")
         return data
 
-    @model_validator(mode="after")
-    def _check(self) -> Domain:
-        check_domain(self)
-        return self
+    @classmethod
+    def _after(cls, domain: Domain) -> Domain:
+        check_domain(domain)
+        return domain
 
     # -- lookups -------------------------------------------------------------------------------
 
@@ -983,13 +986,16 @@ def _entries(node: Any, key: str) -> list[tuple[str | None, Any]]:
     return []
 
 
+# pydantic's error types for a key no field has (a record is a dataclass to pydantic).
+_UNKNOWN_KEY = ("unexpected_keyword_argument", "extra_forbidden")
+
+
 def _model_fields(kind: str) -> list[str]:
     model = {"capability": Capability, "parameter": Param, "predicate": Predicate,
              "type": TypeDef, "constant": Constant, "domain": Domain}.get(kind)
     if model is None:
         return []
-    fields: dict[str, Any] = model.model_fields  # type: ignore[attr-defined]
-    return [*fields, *_FILE_KEYS.get(kind, ())]
+    return [*model.field_names(), *_FILE_KEYS.get(kind, ())]
 
 
 def describe_error(error: dict[str, Any], data: Any) -> str:
@@ -1014,7 +1020,7 @@ def describe_error(error: dict[str, Any], data: Any) -> str:
             i += 2
             continue
         if isinstance(key, str):
-            if error.get("type") == "extra_forbidden" and i == len(loc) - 1:
+            if error.get("type") in _UNKNOWN_KEY and i == len(loc) - 1:
                 close = difflib.get_close_matches(key, _model_fields(kind), n=1)
                 hint = f" (did you mean {close[0]!r}?)" if close else ""
                 where = " ".join(parts) or "the file"

@@ -278,7 +278,8 @@ def _plan_in_rounds(task: PlanningTask, order: list[str], sizes: list[int], *, p
                                   stats=result.stats, reason=f"no plan in {timeout:g} s")
             break
     assert encoded is not None and result is not None
-    stats = {**result.stats, "subset_rounds": float(n if len(sizes) > 1 else 0),
+    # 0 rounds: the whole world planned on at once.
+    stats = {**result.stats, "subset_rounds": float(0 if last and len(sizes) == 1 else n),
              "subset_objects": float(len(sub.world.objects)),
              "world_objects": float(world_size)}
     scope = None if not result.optimal else "world" if last else "subset"

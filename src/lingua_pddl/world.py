@@ -5,15 +5,15 @@ from __future__ import annotations
 
 import difflib
 from collections.abc import Iterable, Mapping
+from dataclasses import field
 from typing import Any
-
-from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from lingua_pddl.domain import (
     VALUE_TYPES,
     ArgValue,
     Domain,
     named_entries,
+    record,
     shape_checked,
     value_label,
 )
@@ -21,24 +21,23 @@ from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Literal, parse_atom, parse_literal
 from lingua_pddl.formulas import Formula, formula_atoms, free_names
 from lingua_pddl.names import check_name
+from lingua_pddl.records import Record
 
 
-class WorldObject(BaseModel):
+@record
+class WorldObject(Record):
     """An object of a declared type; aliases and attributes ("colour": "red") help the words."""
-
-    model_config = ConfigDict(frozen=True, extra="forbid", defer_build=True)
 
     name: str
     type: str
     aliases: tuple[str, ...] = ()
-    attributes: dict[str, str] = Field(default_factory=dict)
+    attributes: dict[str, str] = field(default_factory=dict)
     description: str = ""
 
 
-class World(BaseModel):
+@record
+class World(Record):
     """Objects and the facts that are true now (everything else is false)."""
-
-    model_config = ConfigDict(frozen=True, extra="forbid", defer_build=True)
 
     objects: tuple[WorldObject, ...] = ()
     facts: tuple[Atom, ...] = ()
@@ -48,10 +47,9 @@ class World(BaseModel):
     values: tuple[tuple[Atom, float], ...] = ()
     goal_formula: Formula | None = None
 
-    @model_validator(mode="before")
     @classmethod
     @shape_checked
-    def _from_file(cls, data: Any) -> Any:
+    def _before(cls, data: Any) -> Any:
         if not isinstance(data, dict):
             return data
         data = dict(data)
