@@ -205,7 +205,8 @@ def test_a_run_from_the_cache_reads_no_file_and_imports_no_validator(tmp_path):
         "    assert main(['go to the table and pick up the bottle', '--domain', 'humanoid']) == 0\n"
         "print(' '.join(sorted(m for m in ('yaml', 'pydantic', 'pydantic_core', "
         "'importlib.metadata', 'importlib.resources', 'jinja2', 'unified_planning', "
-        "'lingua_pddl.pddl_text', 'lingua_pddl.ros.commands', 'lingua_pddl.goals.schema') "
+        "'lingua_pddl.pddl_text', 'lingua_pddl.ros.commands', 'lingua_pddl.goals.schema', "
+        "'lingua_pddl.formulas', 'lingua_pddl.adl') "
         "if m in sys.modules)))\n")
     env = {**os.environ, "LINGUA_PDDL_CACHE_DIR": str(tmp_path)}
     first = subprocess.run([sys.executable, "-c", code], env=env, check=True,

@@ -182,3 +182,16 @@ def test_a_planners_processes_inherit_a_cpu_limit_past_the_timeout():
     out = subprocess.run([sys.executable, "-c", grandchild], capture_output=True, text=True,
                          preexec_fn=planner_preexec(None), check=True).stdout
     assert out.strip() == "(-1, -1)"  # no timeout: no limit
+
+
+def test_a_greedy_plan_as_short_as_the_lm_cut_bound_needs_no_a_star(humanoid, monkeypatch):
+    from lingua_pddl.planners import pyperplan as pp
+
+    task = make_task(humanoid.domain, humanoid.world,
+                     [[Literal(Atom("holding", ("bottle",)))]])
+    quick = find_plan(task, planner="pyperplan", optimal=True)
+    monkeypatch.setattr(pp, "QUICK_MAX_S", 0.0)  # no time for the greedy search: A* only
+    full = find_plan(task, planner="pyperplan", optimal=True)
+    assert quick.optimal and full.optimal
+    assert len(quick.steps) == len(full.steps) == 3
+    assert quick.stats["evaluations"] < full.stats["evaluations"]

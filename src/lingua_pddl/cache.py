@@ -7,7 +7,7 @@ file is the same. A domain that loaded without error is pickled under the user's
 named by a hash of
 
 - the text of its file (and of the problem file that came with it),
-- the source of every module of this package,
+- the size and modification time of every module of this package,
 - Python's, pydantic's and PyYAML's versions,
 
 so an edited file, an edited or upgraded package never finds an older entry. A file that fails
@@ -65,10 +65,8 @@ def _code() -> str:
     if not _code_hash:
         digest = hashlib.sha256(f"{FORMAT}\0{sys.version}\0".encode())
         try:
-            package = Path(__file__).parent
-            for path in sorted(package.rglob("*.py")):
-                digest.update(path.relative_to(package).as_posix().encode() + b"\0")
-                digest.update(path.read_bytes())
+            for name, size, mtime in _sources(os.path.dirname(__file__)):
+                digest.update(f"{name}\0{size}\0{mtime}\0".encode())
             # What checked the entries: pydantic (which pins its pydantic-core) and PyYAML.
             digest.update(_version_line("pydantic", "version.py", "VERSION").encode())
             digest.update(_version_line("yaml", "__init__.py", "__version__").encode())
@@ -76,6 +74,23 @@ def _code() -> str:
             return ""
         _code_hash = digest.hexdigest()
     return _code_hash
+
+
+def _sources(folder: str, prefix: str = "") -> list[tuple[str, int, int]]:
+    """(path, size, modification time in ns) of every .py file under `folder`, sorted.
+
+    An edited, replaced or upgraded module changes its size or time, so the key changes;
+    reading the files instead cost more than the rest of the key.
+    """
+    out: list[tuple[str, int, int]] = []
+    with os.scandir(folder) as entries:
+        for entry in entries:
+            if entry.is_dir(follow_symlinks=False) and entry.name != "__pycache__":
+                out += _sources(entry.path, f"{prefix}{entry.name}/")
+            elif entry.name.endswith(".py"):
+                info = entry.stat()
+                out.append((prefix + entry.name, info.st_size, info.st_mtime_ns))
+    return sorted(out)
 
 
 def _version_line(package: str, module: str, name: str) -> str:

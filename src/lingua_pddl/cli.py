@@ -188,6 +188,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return ExitCode.BAD_INPUT
     _configure_logging(args.verbose)
+    if args.command in _LONG_RUNNING or getattr(args, "execute", None):
+        gc.freeze()  # what start-up made lives on: later passes need not walk it
+        gc.enable()
     if args.command is None:
         parser.print_help()
         return ExitCode.BAD_INPUT
@@ -964,8 +967,17 @@ _COMMANDS = {
 }
 
 
+# Commands that may run for long (a dialogue, ROS nodes, a plan executed): they collect cyclic
+# garbage as usual. The others run start to end in a fraction of a second.
+_LONG_RUNNING = ("chat", "ros")
+
+
 def run() -> None:
     """Console-script entry point."""
+    # A run is mostly start-up: importing modules and unpickling the domain make hundreds of
+    # thousands of objects and no garbage cycles worth a pass of the collector (its passes were
+    # a twentieth of a cold `plan TEXT`). Commands that run for long turn it back on.
+    gc.disable()
     code = main()
     # The process ends here. Tearing the interpreter down, the collector went over every object
     # the run made (a tenth of a cold start's CPU) and found nothing that needs collecting before

@@ -15,29 +15,31 @@ import difflib
 import functools
 from collections.abc import Callable, Iterable, Mapping
 from functools import cached_property
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Equality, parse_atom, parse_condition, parse_literal
-from lingua_pddl.formulas import (
-    And,
-    Cost,
-    DerivedRule,
-    Effect,
-    Equals,
-    Exists,
-    Fact,
-    Forall,
-    Formula,
-    FunctionDef,
-    Imply,
-    Not,
-    Or,
-)
 from lingua_pddl.names import check_name
 from lingua_pddl.records import Before, Bound, Record
 
+if TYPE_CHECKING:
+    from lingua_pddl.formulas import Cost, DerivedRule, Effect, Formula, FunctionDef
+
 ROOT_TYPE = "object"
+
+# PDDL beyond the conjunctive fragment (formulas.py) is imported where a domain uses it: a robot
+# domain read from the cache never does, and the module's classes were a tenth of a cold start.
+_FORMULA_FIELD_TYPES = ("Cost", "DerivedRule", "Effect", "Formula", "FunctionDef")
+
+
+def bind_annotation_names() -> None:
+    """Bind the lazily imported names that field annotations use.
+
+    records.py calls this before pydantic first reads the annotations.
+    """
+    from lingua_pddl import formulas
+
+    globals().update({name: getattr(formulas, name) for name in _FORMULA_FIELD_TYPES})
 
 # Types of values passed to the robot; "string" is read as "text".
 VALUE_TYPES = frozenset({"text", "int", "float", "bool"})
@@ -785,6 +787,8 @@ def _check_capability(domain: Domain, cap: Capability, predicates: Mapping[str, 
 def _check_formula(formula: Formula, where: str, predicates: Mapping[str, Predicate],
                    known: Callable[[str], str | None], check_type: Any) -> None:
     """Check a formula's atoms (declared, right arity) and names (bound, or constants)."""
+    from lingua_pddl.formulas import Equals, Exists, Fact, Forall
+
     def visit(f: Formula, bound: frozenset[str]) -> None:
         if isinstance(f, Exists | Forall):
             for var, type_name in f.variables:
@@ -805,6 +809,8 @@ def _check_formula(formula: Formula, where: str, predicates: Mapping[str, Predic
 
 
 def _direct_parts(f: Formula) -> tuple[Formula, ...]:
+    from lingua_pddl.formulas import And, Imply, Not, Or
+
     if isinstance(f, And | Or):
         return f.parts
     if isinstance(f, Not):
@@ -847,6 +853,8 @@ def _type_check(domain: Domain) -> Callable[[str, str], None]:
 def _check_general(domain: Domain, cap: Capability, predicates: Mapping[str, Predicate],
                    arg_type: Callable[[str], str | None]) -> None:
     """Check the formula, conditional effects and cost expression of a PDDL capability."""
+    from lingua_pddl.formulas import Fact
+
     where = f"capability {cap.name!r}"
     check_type = _type_check(domain)
 

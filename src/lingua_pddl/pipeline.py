@@ -29,7 +29,6 @@ from typing import TYPE_CHECKING
 from lingua_pddl import relevance
 from lingua_pddl.domain import ArgValue, Capability, Domain
 from lingua_pddl.errors import CapabilityError
-from lingua_pddl.explanation import explain_unsolvable
 from lingua_pddl.facts import Literal
 from lingua_pddl.grounding import GroundingTimeout, ground_task
 from lingua_pddl.plan import Step
@@ -307,6 +306,8 @@ def _plan_in_rounds(task: PlanningTask, order: list[str], sizes: list[int], *, p
                 if ground.unreachable:  # relaxed unreachability is a proof
                     status = PlanStatus.UNSOLVABLE
                 if status is PlanStatus.UNSOLVABLE:
+                    from lingua_pddl.explanation import explain_unsolvable
+
                     reason = explain_unsolvable(encoded, ground, ground.unreachable)
         return PlanResult(status=status, planner=result.planner, reason=reason,
                           seconds=elapsed, stats=stats, optimal=scope == "world",

@@ -7,7 +7,8 @@ validation with the conversions and checks the classes declare: a `_before` hook
 file shorthand, an `_after` hook that checks the whole, `Before`/`Bound` markers on fields, and
 no unknown fields. Reading them is plain attribute access, and unpickling one (the domain cache)
 needs no pydantic at all: a run that finds its domain in the cache never imports it, which is
-most of a cold start.
+most of a cold start. A module whose annotations name lazily imported types defines
+`bind_annotation_names()`, called before pydantic first reads them.
 
 The methods keep the names of pydantic's BaseModel that the code uses: `model_validate`,
 `model_construct` (no checks: for values built from checked ones), `model_copy(update=...)`
@@ -17,6 +18,7 @@ The methods keep the names of pydantic's BaseModel that the code uses: `model_va
 from __future__ import annotations
 
 import dataclasses
+import sys
 from collections.abc import Callable, Mapping
 from typing import Any, ClassVar, TypeVar
 
@@ -42,6 +44,10 @@ def _adapter(cls: type) -> Any:
     if adapter is None:
         from pydantic import TypeAdapter
 
+        # A module that imports the types of some annotations lazily binds them first.
+        bind = getattr(sys.modules[cls.__module__], "bind_annotation_names", None)
+        if bind is not None:
+            bind()
         adapter = _ADAPTERS[cls] = TypeAdapter(cls)
     return adapter
 
@@ -120,14 +126,12 @@ class Record:
         from pydantic_core import core_schema
 
         schema = handler(source)
-        after = cls.__dict__.get("_after")
+        after = getattr(cls, "_after", None)
         if after is not None:
-            schema = core_schema.no_info_after_validator_function(cls._after,
-                                                                  schema)
-        before = cls.__dict__.get("_before")
+            schema = core_schema.no_info_after_validator_function(after, schema)
+        before = getattr(cls, "_before", None)
         if before is not None:
-            schema = core_schema.no_info_before_validator_function(cls._before,
-                                                                   schema)
+            schema = core_schema.no_info_before_validator_function(before, schema)
         return schema
 
 

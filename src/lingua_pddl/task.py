@@ -31,7 +31,6 @@ from lingua_pddl.domain import (
 )
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Equality, Literal
-from lingua_pddl.formulas import DerivedRule
 from lingua_pddl.names import NameMap
 from lingua_pddl.world import World, check_world, resolve_atom, resolve_goals, world_objects
 
@@ -123,6 +122,8 @@ def bind_problem(domain: Domain, world: World) -> Domain:
                 "cost_expr": dataclasses.replace(c.cost_expr, values=table)})
             for c in domain.capabilities)
     if world.goal_formula is not None:
+        from lingua_pddl.formulas import DerivedRule
+
         check_added_names(domain, [GOAL_FACT], [])
         update["predicates"] = (*domain.predicates, Predicate.model_construct(
             name=GOAL_FACT, args=(), description=""))

@@ -14,22 +14,15 @@ from collections.abc import Iterable, Mapping, Sequence
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, field
 from itertools import product
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from lingua_pddl.domain import Capability, Domain, value_label
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Literal
-from lingua_pddl.formulas import (
-    Derivation,
-    Exists,
-    Forall,
-    Universe,
-    effect_changes,
-    holds,
-    subformulas,
-    substitute,
-)
 from lingua_pddl.plan import Step
+
+if TYPE_CHECKING:  # formulas.py is imported where a domain has formulas (see domain.py)
+    from lingua_pddl.formulas import Derivation, Universe
 
 
 class ValidationReason(enum.Enum):
@@ -154,7 +147,11 @@ def violated_precondition(cap: Capability, binding: Mapping[str, str],
         left, right = binding.get(eq.left, eq.left), binding.get(eq.right, eq.right)
         if (left == right) != eq.equal:
             return f"{left} {'==' if eq.equal else '!='} {right}"
-    if cap.condition is not None and not holds(cap.condition, state, binding, universe):
+    if cap.condition is None:
+        return None
+    from lingua_pddl.formulas import Exists, Forall, holds, subformulas, substitute
+
+    if not holds(cap.condition, state, binding, universe):
         bound = {v for node in subformulas(cap.condition) if isinstance(node, Exists | Forall)
                  for v, _ in node.variables}
         if bound & set(binding.values()):  # an object named like a quantified variable
@@ -187,6 +184,8 @@ def _effects(cap: Capability, binding: Mapping[str, str], state: AbstractSet[Ato
     deleted = {_ground(a, binding) for a in cap.delete_effects}
     added = {_ground(a, binding) for a in cap.add_effects}
     if cap.conditional_effects:
+        from lingua_pddl.formulas import effect_changes
+
         more_deleted, more_added = effect_changes(cap.conditional_effects, binding, state,
                                                   universe)
         deleted |= more_deleted
@@ -367,6 +366,8 @@ def _simulate_general(domain: Domain, objects: Mapping[str, str], init: Iterable
     States (kept, and seen by goal stages) include the derived facts; effects change only the
     basic facts.
     """
+    from lingua_pddl.formulas import Universe
+
     universe = Universe(objects, domain.is_subtype)
     derived = frozenset(r.head.predicate for r in domain.derived)
     init = frozenset(init)
@@ -455,6 +456,8 @@ def prepare_derivation(domain: Domain, objects: Mapping[str, str], init: Iterabl
     for got_domain, got_items, got_static, derivation in _prepared:
         if got_domain is domain and got_items == items and got_static == static:
             return derivation
+    from lingua_pddl.formulas import Derivation, Universe
+
     derivation = Derivation(domain.derived, Universe(objects, domain.is_subtype),
                             changing=changing, init=static)
     _prepared[:] = [(domain, items, static, derivation)]

@@ -6,7 +6,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Iterable, Mapping
 from dataclasses import field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from lingua_pddl.domain import (
     VALUE_TYPES,
@@ -19,9 +19,21 @@ from lingua_pddl.domain import (
 )
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Literal, parse_atom, parse_literal
-from lingua_pddl.formulas import Formula, formula_atoms, free_names
 from lingua_pddl.names import check_name
 from lingua_pddl.records import Record
+
+if TYPE_CHECKING:  # imported where a world has a goal formula (see bind_annotation_names)
+    from lingua_pddl.formulas import Formula
+
+
+def bind_annotation_names() -> None:
+    """Bind the lazily imported names that field annotations use.
+
+    records.py calls this before pydantic first reads the annotations.
+    """
+    from lingua_pddl import formulas
+
+    globals()["Formula"] = formulas.Formula
 
 
 @record
@@ -128,6 +140,8 @@ def check_world(domain: Domain, world: World) -> None:
                     raise CapabilityError(f"value of {term}: unknown object {arg!r}",
                                           fix="declare it under :objects")
     if world.goal_formula is not None:
+        from lingua_pddl.formulas import formula_atoms, free_names
+
         for name in sorted(free_names(world.goal_formula)):
             if name not in objects:
                 raise CapabilityError(f"goal {world.goal_formula}: unknown object {name!r}",

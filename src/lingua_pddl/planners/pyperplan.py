@@ -2,7 +2,8 @@
 """pyperplan, reached through its public search and heuristic modules on our own grounding.
 
 Satisficing: greedy best-first search with h_FF. Optimal: A* with LM-cut (admissible) for unit
-costs; for general costs, our A* over the same task with LM-cut scaled by the cheapest action
+costs, unless a quick greedy plan is as short as LM-cut's bound at the start, which proves it
+optimal; for general costs, our A* over the same task with LM-cut scaled by the cheapest action
 cost (pyperplan's own searches count steps, not costs). The deadline is checked at every
 heuristic call, so a timeout really stops the search.
 """
@@ -16,7 +17,6 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-from lingua_pddl.adl import expand_task
 from lingua_pddl.grounding import GroundAction, GroundingTimeout, GroundTask, ground_task
 from lingua_pddl.mutex import is_small_enough, unreachable_goal_pair
 from lingua_pddl.planners.base import PlanStatus, SearchResult, require_module
@@ -75,8 +75,12 @@ class PyperplanPlanner:
         require_module("pyperplan", INSTALL)
         start = time.monotonic()
         deadline = None if timeout is None else start + timeout
-        expanded = expand_task(task)
-        task = expanded.task
+        original = _same_step
+        if not task.domain.is_conjunctive:  # formulas.py and adl.py only where needed
+            from lingua_pddl.adl import expand_task
+
+            expanded = expand_task(task)
+            task, original = expanded.task, expanded.original
         try:
             ground = ground_task(task, deadline)
         except GroundingTimeout:
@@ -88,12 +92,16 @@ class PyperplanPlanner:
             return SearchResult(status=PlanStatus.UNSOLVABLE, planner=self.name, stats=stats,
                                 optimal=optimal, reason="goal not reachable even ignoring "
                                 "delete effects")
-        if is_small_enough(ground) and unreachable_goal_pair(ground) is not None:
-            return SearchResult(status=PlanStatus.UNSOLVABLE, planner=self.name, stats=stats,
-                                optimal=optimal, reason="goal facts that can never hold together")
         if ground.goal <= ground.init:
             return SearchResult(status=PlanStatus.PLANNED, planner=self.name, stats=stats,
                                 optimal=True)
+        never = SearchResult(status=PlanStatus.UNSOLVABLE, planner=self.name, stats=stats,
+                             optimal=optimal, reason="goal facts that can never hold together")
+        quick = optimal and task.unit_cost
+        # Goal facts that are mutually exclusive make the search exhaust every state: a check
+        # of a few milliseconds first, except where a quick plan comes first (see below).
+        if not quick and is_small_enough(ground) and unreachable_goal_pair(ground) is not None:
+            return never
         by_name = {a.name: a for a in ground.actions}
         ptask = pyperplan_task(ground)
         try:
@@ -105,12 +113,20 @@ class PyperplanPlanner:
                 from pyperplan.search import astar_search, greedy_best_first_search
 
                 if optimal:
-                    h = _TimedHeuristic(LmCutHeuristic(ptask), deadline, cancel)
-                    ops = astar_search(ptask, h)
+                    lmcut = LmCutHeuristic(ptask)
+                    ops, calls = _certified_quick_plan(ptask, lmcut, deadline, cancel)
+                    if ops is _NOT_CERTIFIED or ops is None:  # no plan, or no proof: the check
+                        if is_small_enough(ground) and unreachable_goal_pair(ground) is not None:
+                            return never
+                    if ops is _NOT_CERTIFIED:
+                        h = _TimedHeuristic(lmcut, deadline, cancel)
+                        ops = astar_search(ptask, h)
+                        calls += h.calls
                 else:
                     h = _TimedHeuristic(hFFHeuristic(ptask), deadline, cancel)
                     ops = greedy_best_first_search(ptask, h)
-                stats["evaluations"] = h.calls
+                    calls = h.calls
+                stats["evaluations"] = calls
                 plan_names = None if ops is None else [op.name for op in ops]
         except _Deadline:
             return SearchResult(status=PlanStatus.TIMEOUT, planner=self.name, stats=stats,
@@ -122,11 +138,57 @@ class PyperplanPlanner:
             # Both searches expand every reachable state before giving up: a proof.
             return SearchResult(status=PlanStatus.UNSOLVABLE, planner=self.name, stats=stats,
                                 optimal=optimal, reason="the search space is exhausted")
-        actions = tuple(step for step in (expanded.original(by_name[n].capability,
-                                                            by_name[n].args)
+        actions = tuple(step for step in (original(by_name[n].capability, by_name[n].args)
                                           for n in plan_names) if step is not None)
         return SearchResult(status=PlanStatus.PLANNED, planner=self.name, actions=actions,
                             optimal=optimal, stats=stats)
+
+
+def _same_step(name: str, args: tuple[str, ...]) -> tuple[str, tuple[str, ...]] | None:
+    """A step of a conjunctive task is a step of the task itself."""
+    return name, args
+
+
+# `_certified_quick_plan` found no plan it can prove cheapest.
+_NOT_CERTIFIED: Any = object()
+# The greedy search of `_certified_quick_plan` gets this share of the time left (and at most
+# QUICK_MAX_S): A*'s search is what the rest is for.
+QUICK_SHARE = 0.1
+QUICK_MAX_S = 0.25
+
+
+def _certified_quick_plan(ptask: Any, lmcut: Any, deadline: float | None,
+                          cancel: threading.Event | None) -> tuple[Any, int]:
+    """A greedy plan with a proof that no plan is shorter (or _NOT_CERTIFIED), and the calls.
+
+    The calls are the heuristic evaluations spent.
+
+    LM-cut is admissible: no plan from the initial state has fewer steps than its value
+    there. A greedy best-first plan (h_FF, usually a handful of evaluations) of exactly that
+    many steps is therefore optimal, and A* (dozens of LM-cut evaluations on a robot task) is
+    not needed. The greedy search exhausting the state space is a proof of unsolvability
+    like A*'s (returned as None).
+    """
+    from pyperplan.heuristics.relaxation import hFFHeuristic
+    from pyperplan.search import greedy_best_first_search
+    from pyperplan.search.searchspace import make_root_node
+
+    bound = lmcut(make_root_node(ptask.initial_state))
+    if bound == float("inf"):
+        return None, 1
+    now = time.monotonic()
+    budget = QUICK_MAX_S if deadline is None else min(QUICK_MAX_S,
+                                                       QUICK_SHARE * (deadline - now))
+    h = _TimedHeuristic(hFFHeuristic(ptask), now + budget, cancel)
+    try:
+        ops = greedy_best_first_search(ptask, h)
+    except _Deadline:
+        if cancel is not None and cancel.is_set():
+            raise
+        return _NOT_CERTIFIED, h.calls + 1
+    if ops is None or len(ops) == bound:
+        return ops, h.calls + 1
+    return _NOT_CERTIFIED, h.calls + 1
 
 
 def _cost_astar(ptask: Any, ground: GroundTask, deadline: float | None) -> list[str] | None:
