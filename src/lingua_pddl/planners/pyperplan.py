@@ -115,9 +115,10 @@ class PyperplanPlanner:
                 if optimal:
                     lmcut = LmCutHeuristic(ptask)
                     ops, calls = _certified_quick_plan(ptask, lmcut, deadline, cancel)
-                    if ops is _NOT_CERTIFIED or ops is None:  # no plan, or no proof: the check
-                        if is_small_enough(ground) and unreachable_goal_pair(ground) is not None:
-                            return never
+                    # No plan, or no proof that it is the shortest: the check, as above.
+                    if (ops is _NOT_CERTIFIED or ops is None) and is_small_enough(ground) and \
+                            unreachable_goal_pair(ground) is not None:
+                        return never
                     if ops is _NOT_CERTIFIED:
                         h = _TimedHeuristic(lmcut, deadline, cancel)
                         ops = astar_search(ptask, h)
