@@ -708,13 +708,13 @@ def _start_early(args: argparse.Namespace) -> Early | None:
 
 
 def _stop_early(early: Early) -> None:
-    import os
     import shutil
-    import signal
+
+    from lingua_pddl.planners.base import kill_process_group
 
     _, proc, folder, _ = early
     if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGKILL)
+        kill_process_group(proc.pid)
     proc.communicate()
     shutil.rmtree(folder, ignore_errors=True)
 

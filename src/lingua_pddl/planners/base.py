@@ -211,6 +211,24 @@ def planner_preexec(cpu_seconds: float | None) -> Callable[[], None]:
     return setup
 
 
+def kill_process_group(pid: int) -> None:
+    """Kill a planner process and every process it started.
+
+    The planner was started with `planner_process_setup` (or `planner_preexec`). A forked
+    planner makes its group first thing; killed before that, it has started nothing and dies
+    alone.
+    """
+    import contextlib
+    import os
+    import signal
+
+    try:
+        os.killpg(pid, signal.SIGKILL)
+    except ProcessLookupError:
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(pid, signal.SIGKILL)
+
+
 def planner_process_setup() -> None:
     """`preexec_fn` of a planner subprocess: its own process group, killed with lingua-plan.
 

@@ -1,12 +1,18 @@
 # SPDX-License-Identifier: MIT
-"""Fast Downward, run through its own driver on the PDDL text we write.
+"""Fast Downward on the PDDL text we write (or the user's files, for `solve`).
 
-The driver ships in the up-fast-downward wheel: `lama-first` for satisficing plans,
-`astar(lmcut())` for optimal ones. It runs as a separate process, so a timeout kills it for real.
+The planner ships in the up-fast-downward wheel: `lama-first` for satisficing plans,
+`astar(lmcut())` for optimal ones. Its driver would start a Python process for itself and one
+for the translator before the search; on a small task those starts are most of the time. So a
+forked child of lingua-plan translates in-process (the translator is the installed
+fast-downward.translate package) and then becomes the search binary, with the options the
+driver's own alias table gives and the driver's exit codes. It runs as a separate process group,
+so a timeout kills it for real. Where there is no fork (Windows), the driver runs instead.
 """
 
 from __future__ import annotations
 
+import contextlib
 import importlib.util
 import logging
 import os
@@ -15,11 +21,17 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NoReturn
 
 from lingua_pddl.errors import BackendUnavailableError
-from lingua_pddl.planners.base import PlanStatus, SearchResult, planner_preexec
+from lingua_pddl.planners.base import (
+    PlanStatus,
+    SearchResult,
+    kill_process_group,
+    planner_preexec,
+)
 
 if TYPE_CHECKING:  # `lingua-plan solve` starts the driver before the domain model is loaded
     from lingua_pddl.task import EncodedTask
@@ -66,29 +78,162 @@ def driver_command(driver: Path, optimal: bool, domain: str = "domain.pddl",
 
 def start_driver(folder: Path, optimal: bool, domain: str = "domain.pddl",
                  problem: str = "problem.pddl",
-                 timeout: float | None = None) -> subprocess.Popen[str]:
-    """Start Fast Downward's driver in `folder` (its own process group, so it can be killed).
+                 timeout: float | None = None) -> subprocess.Popen[str] | ForkedPlanner:
+    """Start Fast Downward in `folder` (its own process group, so it can be killed).
 
-    With a `timeout`, the driver and everything it starts also get a CPU-time limit just past
-    it (see `planner_preexec`).
+    It writes plan.txt there. With a `timeout`, it and everything it starts also get a CPU-time
+    limit just past it (see `planner_preexec`).
 
     Raises:
         BackendUnavailableError: when up-fast-downward is not installed.
     """
-    cmd = driver_command(driver_path(), optimal, domain, problem)
+    driver = driver_path()
+    search = driver.parent / "builds" / "release" / "bin" / "downward"
+    if hasattr(os, "fork") and search.is_file() and \
+            importlib.util.find_spec("fast_downward.translate") is not None:
+        return ForkedPlanner.start(folder, driver.parent, search, optimal, domain, problem,
+                                   timeout)
+    cmd = driver_command(driver, optimal, domain, problem)
     logger.info("running %s", " ".join(cmd))
     return subprocess.Popen(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True, preexec_fn=planner_preexec(timeout))
 
 
-def finish_driver(proc: subprocess.Popen[str], folder: Path, timeout: float | None,
+# The driver's exit codes for translator failures (driver/returncodes.py).
+_TRANSLATE_OUT_OF_MEMORY = 20
+_TRANSLATE_OUT_OF_TIME = 21
+_TRANSLATE_INPUT_ERROR = 31
+_TRANSLATE_CRITICAL_ERROR = 32
+
+
+class ForkedPlanner:
+    """A forked child that runs the translator in-process, then execs the search binary.
+
+    Waited for like a `subprocess.Popen` (`poll`, `communicate`, `returncode`, `pid`); its
+    output (the translator's and the search's) is in `folder`/output.log.
+    """
+
+    def __init__(self, pid: int, log: Path) -> None:
+        self.pid = pid
+        self.log = log
+        self.returncode: int | None = None
+
+    @classmethod
+    def start(cls, folder: Path, downward: Path, search: Path, optimal: bool, domain: str,
+              problem: str, timeout: float | None) -> ForkedPlanner:
+        """Fork the child that plans on `domain` and `problem` in `folder`."""
+        log = folder / "output.log"
+        setup = planner_preexec(timeout)
+        for stream in (sys.stdout, sys.stderr):  # nothing buffered is written twice
+            with contextlib.suppress(Exception):
+                stream.flush()
+        pid = os.fork()
+        if pid == 0:  # the child: never returns
+            _child(folder, downward, search, optimal, domain, problem, log, setup)
+        logger.info("Fast Downward in process %d: translating %s %s in-process, then %s",
+                    pid, domain, problem, search)
+        return cls(pid, log)
+
+    def poll(self) -> int | None:
+        """The exit code, or None while the child runs."""
+        if self.returncode is None:
+            pid, status = os.waitpid(self.pid, os.WNOHANG)
+            if pid == self.pid:
+                self.returncode = os.waitstatus_to_exitcode(status)
+        return self.returncode
+
+    def communicate(self, timeout: float | None = None) -> tuple[str, None]:
+        """Wait for the end (subprocess.TimeoutExpired past `timeout`); the output."""
+        if self.returncode is None:
+            self._wait(timeout)
+        text = self.log.read_text(encoding="utf-8", errors="replace") \
+            if self.log.is_file() else ""
+        return text, None
+
+    def _wait(self, timeout: float | None) -> None:
+        if timeout is not None:
+            import select
+
+            try:
+                handle = os.pidfd_open(self.pid)
+            except (AttributeError, OSError):  # no pidfd: poll
+                end = time.monotonic() + timeout
+                while self.poll() is None:
+                    if time.monotonic() >= end:
+                        raise subprocess.TimeoutExpired(str(self.pid), timeout) from None
+                    time.sleep(0.002)
+                return
+            try:
+                ready, _, _ = select.select([handle], [], [], max(0.0, timeout))
+            finally:
+                os.close(handle)
+            if not ready:
+                raise subprocess.TimeoutExpired(str(self.pid), timeout)
+        _, status = os.waitpid(self.pid, 0)
+        self.returncode = os.waitstatus_to_exitcode(status)
+
+
+def _child(folder: Path, downward: Path, search: Path, optimal: bool, domain: str,
+           problem: str, log: Path, setup: Callable[[], None]) -> NoReturn:
+    """The forked child: translate, then become the search (or exit with the driver's code)."""
+    code = _TRANSLATE_CRITICAL_ERROR
+    try:
+        out = os.open(log, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+        os.dup2(out, 1)
+        os.dup2(out, 2)
+        os.close(out)
+        # Fresh streams: a lock another thread of the parent held at the fork stays held.
+        sys.stdout = sys.stderr = open(1, "w", encoding="utf-8", closefd=False)  # noqa: SIM115
+        setup()  # its own session and group; the parent's death kills it; the CPU-time limit
+        signal.signal(signal.SIGXCPU, lambda *_: os._exit(_TRANSLATE_OUT_OF_TIME))
+        os.chdir(folder)
+        code = _translate(domain, problem)
+        sys.stdout.flush()
+        if code == 0:
+            sys.path.insert(0, str(downward))  # the driver's package, for its alias table
+            from driver.aliases import ALIASES
+
+            options = ["--search", "astar(lmcut())"] if optimal else list(ALIASES["lama-first"])
+            sas = os.open("output.sas", os.O_RDONLY)
+            os.dup2(sas, 0)
+            os.close(sas)
+            os.execv(search, [str(search), *options, "--internal-plan-file", "plan.txt"])
+    except SystemExit as e:
+        code = e.code if isinstance(e.code, int) else _TRANSLATE_CRITICAL_ERROR
+    except BaseException:
+        import traceback
+
+        with contextlib.suppress(Exception):
+            traceback.print_exc()
+            sys.stdout.flush()
+    os._exit(code)
+
+
+def _translate(domain: str, problem: str) -> int:
+    """Fast Downward's translator, in this process: output.sas; the driver's exit code."""
+    from fast_downward.translate import pddl_parser
+    from fast_downward.translate.main import main
+    from fast_downward.translate.options import set_options
+
+    set_options([domain, problem, "--sas-file", "output.sas"])
+    try:
+        main()
+    except MemoryError:
+        return _TRANSLATE_OUT_OF_MEMORY
+    except pddl_parser.ParseError as e:
+        print(e)
+        return _TRANSLATE_INPUT_ERROR
+    return 0
+
+
+def finish_driver(proc: subprocess.Popen[str] | ForkedPlanner, folder: Path, timeout: float | None,
                   optimal: bool, start: float) -> SearchResult:
     """Wait for a driver started by `start_driver` and read its outcome and plan."""
     name = FastDownwardPlanner.name
     try:
         output, _ = proc.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
+        kill_process_group(proc.pid)
         proc.communicate()
         return SearchResult(status=PlanStatus.TIMEOUT, planner=name,
                             reason=f"Fast Downward did not finish in {timeout:g} s")

@@ -13,13 +13,17 @@ from __future__ import annotations
 import os
 import re
 import shutil
-import signal
 import subprocess
 import sys
 import time
 from pathlib import Path
 
-from lingua_pddl.planners.base import PlanStatus, SearchResult, planner_process_setup
+from lingua_pddl.planners.base import (
+    PlanStatus,
+    SearchResult,
+    kill_process_group,
+    planner_process_setup,
+)
 
 # Requirements pyperplan's own parser refuses.
 _BEYOND = re.compile(r":(negative-preconditions|equality|action-costs|adl|conditional-effects|"
@@ -54,7 +58,7 @@ def start_cli(folder: Path, domain: Path, problem: Path, optimal: bool) -> subpr
 def stop_cli(proc: subprocess.Popen[str]) -> None:
     """Kill it (and its group) if it still runs."""
     if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGKILL)
+        kill_process_group(proc.pid)
     proc.wait()
 
 
