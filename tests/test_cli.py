@@ -4,6 +4,7 @@ import json
 import re
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -522,21 +523,38 @@ def test_a_killed_solve_leaves_no_planner_running(tmp_path, planner):
                             stderr=subprocess.DEVNULL)
     marker = "pyperplan" if planner == "pyperplan" else "downward"
 
-    def children():
-        out = subprocess.run(["pgrep", "-f", f"{marker}.*{tmp_path.name}"], capture_output=True,
-                             text=True).stdout.split()
-        return [int(p) for p in out if int(p) != proc.pid]
+    def descendants(pid):
+        out = subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True)
+        kids = [int(p) for p in out.stdout.split()]
+        return kids + [d for k in kids for d in descendants(k)]
 
+    def command(pid):
+        try:
+            return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode()
+        except OSError:
+            return ""
+
+    def alive(pid):  # a process that is not a zombie
+        try:
+            status = Path(f"/proc/{pid}/status").read_text()
+        except OSError:
+            return False
+        return "State:\tZ" not in status
+
+    seen: set[int] = set()
     deadline = time.monotonic() + 20
-    while not children() and time.monotonic() < deadline:
+    while time.monotonic() < deadline:  # until the planner's search itself runs
+        seen.update(descendants(proc.pid))
+        if any(marker in command(p) and "lingua_pddl" not in command(p) for p in seen):
+            break
         time.sleep(0.05)
-    assert children(), "the planner's own program did not start"
+    assert seen, "the planner's own program did not start"
     os.kill(proc.pid, signal.SIGKILL)  # no chance to clean up
     proc.wait()
     deadline = time.monotonic() + 5
-    while children() and time.monotonic() < deadline:
+    while any(alive(p) for p in seen) and time.monotonic() < deadline:
         time.sleep(0.05)
-    assert children() == []
+    assert not [p for p in seen if alive(p)]
 
 
 def test_explain_says_how_the_words_were_read(capsys):

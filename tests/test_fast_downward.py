@@ -71,3 +71,14 @@ def test_without_fork_the_driver_runs(tmp_path, monkeypatch):
     proc, result = run(tmp_path, "gripper", "prob01.pddl")
     assert not isinstance(proc, fd.ForkedPlanner)
     assert result.status is PlanStatus.PLANNED and result.actions
+
+
+def test_killed_at_once_the_child_dies_before_it_made_its_group(tmp_path):
+    from lingua_pddl.planners.base import kill_process_group
+
+    for _ in range(5):  # right after the fork: mostly before the child's setsid
+        proc = fd.start_driver(tmp_path, False, str(SUITE / "gripper" / "domain.pddl"),
+                               str(SUITE / "gripper" / "prob01.pddl"), timeout=30)
+        kill_process_group(proc.pid)
+        proc.communicate()
+        assert proc.returncode is not None and proc.returncode != 0

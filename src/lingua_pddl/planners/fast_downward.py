@@ -221,7 +221,7 @@ def _translate(domain: str, problem: str) -> int:
     except MemoryError:
         return _TRANSLATE_OUT_OF_MEMORY
     except pddl_parser.ParseError as e:
-        print(e)
+        sys.stdout.write(f"{e}\n")  # to the child's log, as the translator's own main does
         return _TRANSLATE_INPUT_ERROR
     return 0
 
