@@ -2,7 +2,7 @@
 """lingua_pddl: plans a robot can run, proven against what it declared it can do.
 
 The names below are imported when first used, so that `lingua-plan` can start a planner
-process before the domain model (pydantic) is loaded.
+process before the domain model is loaded.
 """
 
 from __future__ import annotations

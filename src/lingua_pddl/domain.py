@@ -586,8 +586,8 @@ class Domain(Record):
 def _by_name(domain: Domain, field: str) -> dict[str, Any]:
     """Name -> item of a domain's `predicates` or `capabilities` (the first of a name).
 
-    Built on first use and kept in the instance, beside the tuple it indexes: `model_copy`
-    copies the instance's dict, so an index whose tuple is no longer the field's is rebuilt.
+    Built on first use and kept in the instance, beside the tuple it indexes (a `model_copy`
+    starts without it); an index whose tuple is no longer the field's is rebuilt.
     """
     items = getattr(domain, field)
     key = f"_index_{field}"
