@@ -32,17 +32,15 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
-from lingua_pddl import options
+from lingua_pddl import contract, options
 from lingua_pddl.errors import BackendUnavailableError, CapabilityError, LinguaPddlError
 from lingua_pddl.exit_codes import ExitCode
 from lingua_pddl.files import read_text, write_files
 from lingua_pddl.planners.base import check_planner_name
+from lingua_pddl.settings import DEFAULT_TIMEOUT, OPTIMAL_FIRST
 
 logger = logging.getLogger("lingua_pddl")
 
-DEFAULT_TIMEOUT = 60.0
-# `plan` and `chat` try an optimal search this long before the fast one (`solve` does not).
-OPTIMAL_FIRST = 1.0
 
 
 class _Parser(argparse.ArgumentParser):
@@ -253,6 +251,7 @@ def _number(x: float) -> int | float:
 
 def _cmd_plan(args: argparse.Namespace) -> int:
     from lingua_pddl.pipeline import InstructionResult, find_plan
+    from lingua_pddl.session import time_left
 
     if args.text and args.goal:
         raise CapabilityError("give an instruction or --goal facts, not both",
@@ -263,14 +262,14 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     if args.text:
         loaded = _load_world_for(args)
         _check_execution_options(args, loaded[0])
-        outcome = _plan_text(args, args.text, None, loaded, started)
+        outcome = _instruct(args, _session(args, loaded, dialogue=False), args.text, started)
     else:
         from lingua_pddl.goals.spec import GoalSpec, GoalStatus
 
         task = _load_task(args)
         _check_execution_options(args, task.full_domain or task.domain)
         result = find_plan(task, planner=args.planner, optimal=args.optimal,
-                           timeout=_left(args.timeout, started), optimal_first=OPTIMAL_FIRST)
+                           timeout=time_left(args.timeout, started), optimal_first=OPTIMAL_FIRST)
         outcome = InstructionResult(spec=GoalSpec(status=GoalStatus.PLANNED, stages=task.stages),
                                     task=task, plan=result)
     report = None
@@ -279,7 +278,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
             _print_outcome(outcome)
         report = _execute(args, outcome)
     if args.json:
-        obj = instruction_json(outcome, args.text or None)
+        obj = contract.instruction_json(outcome, args.text or None)
         if args.explain:
             obj["explanation"] = list(outcome.spec.explanation)
         if report is not None:
@@ -295,26 +294,6 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     return code
 
 
-def capability_counts(items: list[str], domain: Any, option: str = "--fail") -> dict[str, int]:
-    """Read `CAPABILITY[:N]` options (N defaults to 1), checking the capability exists."""
-    out: dict[str, int] = {}
-    for item in items:
-        name, _, count = item.partition(":")
-        if domain.capability(name) is None:
-            names = ", ".join(c.name for c in domain.capabilities)
-            raise CapabilityError(f"{option} {item}: no capability {name!r}",
-                                  fix=f"use one of: {names}")
-        try:
-            out[name] = int(count) if count else 1
-        except ValueError:
-            raise CapabilityError(f"{option} {item}: {count!r} is not a count",
-                                  fix="write CAPABILITY:N") from None
-        if out[name] < 1:
-            raise CapabilityError(f"{option} {item}: the count must be 1 or more",
-                                  fix="write CAPABILITY:N with N >= 1, or leave the option out")
-    return out
-
-
 def _check_execution_options(args: argparse.Namespace, domain: Any) -> None:
     """Refuse bad --fail and --fallback values before any planning is done."""
     if not args.execute:
@@ -325,7 +304,7 @@ def _check_execution_options(args: argparse.Namespace, domain: Any) -> None:
         from lingua_pddl.world import World
 
         check_executable(PlanningTask(domain=domain, world=World()))
-    capability_counts(args.fail, domain)
+    options.capability_counts(args.fail, domain)
     if args.fallback and domain.capability(args.fallback) is None:
         names = ", ".join(c.name for c in domain.capabilities)
         raise CapabilityError(f"--fallback: no capability {args.fallback!r}",
@@ -343,7 +322,7 @@ def _execute(args: argparse.Namespace, outcome: Any) -> Any:
 
     task = outcome.task
     domain = task.full_domain or task.domain
-    fails = capability_counts(args.fail, domain)  # checked before planning
+    fails = options.capability_counts(args.fail, domain)  # checked before planning
     policy = RecoveryPolicy(default=StepPolicy(timeout=args.step_timeout, retries=args.retries),
                             replan_budget=args.replans, fallback=args.fallback)
     subscribers = []
@@ -453,38 +432,30 @@ def _tags(args: argparse.Namespace, domain: Any) -> tuple[str, ...]:
     return tags
 
 
-def _left(timeout: float, started: float) -> float:
-    """What is left of `timeout` seconds counted from `started` (at least 0.1 s)."""
-    return max(0.1, timeout - (time.monotonic() - started))
+def _session(args: argparse.Namespace, loaded: tuple[Any, Any], *, dialogue: bool) -> Any:
+    """The Session of `plan TEXT` (one instruction) or `chat` (a dialogue) for these options."""
+    from lingua_pddl.session import Session
+    from lingua_pddl.settings import PlanSettings, backend_options
+
+    domain, world = loaded
+    settings = PlanSettings(
+        planner=args.planner, optimal=args.optimal, timeout=args.timeout,
+        optimal_first=OPTIMAL_FIRST, backend=args.backend, repairs=args.repairs,
+        backend_options=backend_options(args.backend, model=args.model,
+                                        timeout=args.llm_timeout, base_url=args.base_url,
+                                        host=args.host, replies=args.replies),
+        tags=_tags(args, domain), match_all=args.all_tags)
+    return Session(domain, world, settings, dialogue=dialogue)
 
 
-def _plan_text(args: argparse.Namespace, text: str, context: Any,
-               loaded: tuple[Any, Any] | None = None, started: float | None = None) -> Any:
-    from lingua_pddl.pipeline import plan_from_text
+def _instruct(args: argparse.Namespace, session: Any, text: str,
+              started: float | None = None) -> Any:
+    """One instruction through the session, its time counted from `started` (or now)."""
+    from lingua_pddl.session import time_left
 
-    domain, world = loaded or _load_world_for(args)
-    if context is not None:
-        world = context.world
-    options = {"model": args.model, "timeout": args.llm_timeout}
-    if args.backend.endswith(("openai", "anthropic")):
-        options["base_url"] = args.base_url
-    if args.backend.endswith(("ollama", "auto")):
-        options["host"] = args.host
-    if args.backend.endswith("scripted"):
-        if not args.replies:
-            raise CapabilityError("the scripted backend needs --replies FILE",
-                                  fix="give a JSON list of recorded replies")
-        options = {"replies": args.replies}
-    if args.backend.endswith("llamacpp") and not args.model:
-        raise CapabilityError("the llamacpp backend needs --model PATH.gguf",
-                              fix="give the path of a GGUF model file")
     with _spinner(args.backend not in ("rules",) and not args.json):
-        return plan_from_text(text, domain, world, context=context, tags=_tags(args, domain),
-                              match_all=args.all_tags, planner=args.planner,
-                              optimal=args.optimal,
-                              timeout=_left(args.timeout, started or time.monotonic()),
-                              optimal_first=OPTIMAL_FIRST, backend=args.backend,
-                              backend_options=options, repairs=args.repairs)
+        return session.instruct(text, timeout=time_left(args.timeout,
+                                                        started or time.monotonic()))
 
 
 @contextlib.contextmanager
@@ -512,39 +483,6 @@ def _spinner(show: bool) -> Iterator[None]:
         thread.join()
 
 
-def goal_text(task: Any, lit: Any) -> str:
-    """A goal literal as text; a problem's goal formula is shown as the formula it stands for."""
-    from lingua_pddl.task import GOAL_FACT
-
-    formula = getattr(getattr(task, "world", None), "goal_formula", None)
-    if formula is not None and lit.positive and lit.atom.predicate == GOAL_FACT:
-        from lingua_pddl.formulas import formula_text
-
-        return formula_text(formula)
-    return str(lit)
-
-
-def instruction_json(outcome: Any, instruction: str | None = None) -> dict[str, Any]:
-    """The JSON object of the command-line contract for one instruction or goal."""
-    spec, plan = outcome.spec, outcome.plan
-    reason = plan.reason if plan is not None else spec.reason
-    stages = outcome.task.stages if outcome.task is not None else spec.stages
-    return {
-        "instruction": instruction,
-        "status": outcome.status,
-        "reason": reason,
-        "goals": [[goal_text(outcome.task, lit) for lit in stage] for stage in stages],
-        "bindings": dict(spec.bindings),
-        "ambiguous": [a.to_json() for a in spec.ambiguous],
-        "steps": [s.to_json() for s in plan.steps] if plan is not None else [],
-        "cost": _number(plan.cost) if plan is not None else 0,
-        "planner": plan.planner if plan is not None else None,
-        "backend": outcome.backend if instruction else None,
-        "optimal": plan.optimal if plan is not None else False,
-        "optimal_scope": plan.optimal_scope if plan is not None else None,
-    }
-
-
 def _print_explanation(outcome: Any) -> None:
     lines = outcome.spec.explanation or ("(no interpretation: the goal was given as facts)",)
     print("reading:")
@@ -566,7 +504,7 @@ def _print_plan(task: Any, result: Any) -> None:
     from lingua_pddl.plan import format_step
     from lingua_pddl.planners.base import PlanStatus
 
-    goals = " then ".join(", ".join(goal_text(task, lit) for lit in stage)
+    goals = " then ".join(", ".join(contract.goal_text(task, lit) for lit in stage)
                           for stage in task.stages)
     print(f"goal: {goals}")
     if result.status is not PlanStatus.PLANNED:
@@ -906,19 +844,15 @@ def _cmd_domains(args: argparse.Namespace) -> int:
 
 
 def _cmd_chat(args: argparse.Namespace) -> int:
-    from lingua_pddl.goals.context import DialogueContext
-
-    loaded = _load_world_for(args)
-    domain, world = loaded
-    context = DialogueContext(world=world)
+    session = _session(args, _load_world_for(args), dialogue=True)
     worst = int(ExitCode.OK)
     for line in sys.stdin:
         text = line.strip()
         if not text:
             continue
-        outcome = _plan_text(args, text, context, loaded)
+        outcome = _instruct(args, session, text)
         if args.json:
-            obj = instruction_json(outcome, text)
+            obj = contract.instruction_json(outcome, text)
             if args.explain:
                 obj["explanation"] = list(outcome.spec.explanation)
             print(json.dumps(obj), flush=True)
@@ -930,23 +864,7 @@ def _cmd_chat(args: argparse.Namespace) -> int:
         code = _exit_code(outcome, quiet=args.json)
         if code != ExitCode.OK:
             worst = max(worst, code)
-        carry_over(domain, context, outcome)
     return worst
-
-
-def carry_over(domain: Any, context: Any, outcome: Any) -> None:
-    """After a planned turn: the simulated world, and where the robot stood before it moved."""
-    from lingua_pddl.goals.rules import RulesInterpreter
-
-    plan = outcome.plan
-    if plan is None or not plan.planned or plan.validation is None:
-        return
-    reader = RulesInterpreter(domain, context.world)
-    before = reader.robot_location(context.world)
-    context.world = context.world.with_facts(plan.validation.states[-1])
-    after = reader.robot_location(context.world)
-    if before is not None and after != before:
-        context.previous_location = before
 
 
 def _cmd_ros(args: argparse.Namespace) -> int:

@@ -1,14 +1,21 @@
 # SPDX-License-Identifier: MIT
-"""Types for command-line options that check their range before any work is done.
+"""Command-line options that check their range before any work is done.
 
-Each is an argparse `type=`: a bad value is argparse's usage error (exit 2, one line naming the
-option and the value), so `--timeout -1`, `--timeout nan` or `--replans -5` never reach a planner.
+Most are an argparse `type=`: a bad value is argparse's usage error (exit 2, one line naming
+the option and the value), so `--timeout -1`, `--timeout nan` or `--replans -5` never reach a
+planner. `capability_counts` reads `--fail CAPABILITY[:N]`, which needs the domain.
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+from typing import TYPE_CHECKING
+
+from lingua_pddl.errors import CapabilityError
+
+if TYPE_CHECKING:
+    from lingua_pddl.domain import Domain
 
 
 def seconds(text: str) -> float:
@@ -46,3 +53,28 @@ def _number(text: str) -> float:
     if not math.isfinite(value):
         raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
     return value
+
+
+def capability_counts(items: list[str], domain: Domain, option: str = "--fail"
+                      ) -> dict[str, int]:
+    """Read `CAPABILITY[:N]` options (N defaults to 1), checking the capability exists.
+
+    Raises:
+        CapabilityError: naming the option, the capability and the fix.
+    """
+    out: dict[str, int] = {}
+    for item in items:
+        name, _, count = item.partition(":")
+        if domain.capability(name) is None:
+            names = ", ".join(c.name for c in domain.capabilities)
+            raise CapabilityError(f"{option} {item}: no capability {name!r}",
+                                  fix=f"use one of: {names}")
+        try:
+            out[name] = int(count) if count else 1
+        except ValueError:
+            raise CapabilityError(f"{option} {item}: {count!r} is not a count",
+                                  fix="write CAPABILITY:N") from None
+        if out[name] < 1:
+            raise CapabilityError(f"{option} {item}: the count must be 1 or more",
+                                  fix="write CAPABILITY:N with N >= 1, or leave the option out")
+    return out

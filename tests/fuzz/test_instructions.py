@@ -1,7 +1,7 @@
 """Instructions through the rules interpreter and the pipeline: a documented status, never a crash.
 
 `lingua-plan plan TEXT --domain D` runs plan_from_text with the rules backend; `chat` does the
-same turn after turn with a DialogueContext, carrying the world over (cli.carry_over).
+same turn after turn through a Session, which carries the world and the mentions over.
 """
 
 from __future__ import annotations
@@ -12,13 +12,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from lingua_pddl.cli import carry_over
 from lingua_pddl.errors import CapabilityError
-from lingua_pddl.goals.context import DialogueContext
 from lingua_pddl.goals.rules import RulesInterpreter
 from lingua_pddl.goals.spec import GoalSpec, GoalStatus
 from lingua_pddl.loading import bundled_domains, load_domain
 from lingua_pddl.pipeline import InstructionResult, plan_from_text
+from lingua_pddl.session import Session
+from lingua_pddl.settings import PlanSettings
 
 from ..strategies import SALAD_WORDS, phrase_instructions
 from .contract import FUZZ, answer
@@ -132,11 +132,12 @@ def test_dialogue(case):
     """`chat`: each turn sees the world and the mentions the turns before it left."""
     name, turns = case
     bundle = BUNDLES[name]
-    context = DialogueContext(world=bundle.world)
+    session = Session(bundle.domain, bundle.world, PlanSettings(timeout=10.0))
     for text in turns:
-        outcome = plan(name, text, context, context.world)
+        outcome = answer(lambda: session.instruct(text))  # noqa: B023
+        assert isinstance(outcome, (InstructionResult, CapabilityError))
         if isinstance(outcome, InstructionResult):
-            answer(lambda: carry_over(bundle.domain, context, outcome))  # noqa: B023
+            assert outcome.status in STATUSES, outcome.status
 
 
 @pytest.mark.parametrize("text", [

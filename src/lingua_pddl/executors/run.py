@@ -27,6 +27,7 @@ from lingua_pddl.executors.base import (
 )
 from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.plan import Step
+from lingua_pddl.settings import OPTIMAL_FIRST
 from lingua_pddl.task import PlanningTask
 from lingua_pddl.validation import StageTracker, apply_step, bind_step, violated_precondition
 from lingua_pddl.world import resolve_atom, world_objects
@@ -77,7 +78,7 @@ def _planner_replan(planner: str, timeout: float | None) -> Replanner:
     def replan(task: PlanningTask) -> tuple[Step, ...] | str:
         from lingua_pddl.pipeline import find_plan
 
-        result = find_plan(task, planner=planner, timeout=timeout, optimal_first=1.0)
+        result = find_plan(task, planner=planner, timeout=timeout, optimal_first=OPTIMAL_FIRST)
         return result.steps if result.planned else (result.reason or result.status.value)
 
     return replan

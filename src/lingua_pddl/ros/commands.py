@@ -108,13 +108,6 @@ def add_arguments(ros: argparse.ArgumentParser, parser_class: type[argparse.Argu
     robot(p)
 
 
-def capability_counts(items: list[str], domain: Any, option: str) -> dict[str, int]:
-    """`CAPABILITY[:N]` options, as the main command line reads them."""
-    from lingua_pddl.cli import capability_counts as counts
-
-    return counts(items, domain, option)
-
-
 def run_command(args: argparse.Namespace) -> int:
     """Run one `ros` sub-command."""
     from lingua_pddl.ros import require_rclpy
@@ -167,17 +160,14 @@ def _planner(args: argparse.Namespace) -> int:
     from lingua_pddl.ros.planner_node import make_planning_node
 
     domain, world = _world(args)
-    options: dict[str, object] = {"model": args.model, "timeout": args.llm_timeout}
-    if args.backend.endswith(("openai", "anthropic")):
-        options["base_url"] = args.base_url
-    if args.backend.endswith(("ollama", "auto")):
-        options["host"] = args.host
-    if args.backend.endswith("scripted"):
-        options = {"replies": args.replies}
+    from lingua_pddl.settings import backend_options
+
+    checked = backend_options(args.backend, model=args.model, timeout=args.llm_timeout,
+                              base_url=args.base_url, host=args.host, replies=args.replies)
     rclpy.init()
     node = make_planning_node(domain, world, namespace=args.namespace, backend=args.backend,
                               planner=args.planner, timeout=args.timeout,
-                              backend_options=options, repairs=args.repairs)
+                              backend_options=checked, repairs=args.repairs)
     return _spin([node])
 
 
@@ -201,8 +191,8 @@ def _mock_robot(args: argparse.Namespace) -> int:
     from lingua_pddl.ros.mock_robot import make_mock_robot
 
     domain, world = _world(args)
-    fails = capability_counts(args.fail, domain, "--fail")
-    down = frozenset(capability_counts(args.down, domain, "--down"))
+    fails = options.capability_counts(args.fail, domain, "--fail")
+    down = frozenset(options.capability_counts(args.down, domain, "--down"))
     rclpy.init()
     node = make_mock_robot(domain, world, namespace=args.namespace,
                            duration=args.step_duration, fail_first=fails, down=down)
@@ -215,8 +205,8 @@ def _demo(args: argparse.Namespace) -> int:
 
     require_rclpy()
     domain, _ = _world(args)  # a bad domain fails here, once, before anything starts
-    capability_counts(args.fail, domain, "--fail")
-    capability_counts(args.down, domain, "--down")
+    options.capability_counts(args.fail, domain, "--fail")
+    options.capability_counts(args.down, domain, "--down")
     base = [sys.executable, "-m", "lingua_pddl.cli", "ros"]
     ns = ["--namespace", args.namespace] if args.namespace else []
     where = ["--domain", args.domain] + (["--problem", args.problem] if args.problem else [])

@@ -21,7 +21,6 @@ from typing import Any
 from lingua_pddl.domain import Domain
 from lingua_pddl.errors import BackendUnavailableError, CapabilityError, LinguaPddlError
 from lingua_pddl.facts import parse_literal
-from lingua_pddl.goals.context import DialogueContext
 from lingua_pddl.ros.protocol import (
     CAPABILITIES_TOPIC,
     GET_WORLD,
@@ -43,6 +42,8 @@ from lingua_pddl.ros.protocol import (
     encode,
 )
 from lingua_pddl.ros.state import PlannerState
+from lingua_pddl.session import Session
+from lingua_pddl.settings import PlanSettings
 from lingua_pddl.world import World
 
 logger = logging.getLogger(__name__)
@@ -51,39 +52,25 @@ logger = logging.getLogger(__name__)
 EXECUTOR_DISCOVERY_S = 3.0
 
 
-def plan_request(state: PlannerState, request: PlanRequest, *, backend: str, planner: str,
-                 timeout: float, backend_options: Mapping[str, object] | None = None,
-                 context: DialogueContext | None = None,
-                 repairs: int = 2) -> tuple[dict[str, Any], Any]:
+def plan_request(state: PlannerState, request: PlanRequest,
+                 session: Session) -> tuple[dict[str, Any], Any]:
     """Plan for a request on the current snapshot: (the CLI's JSON object, the outcome).
 
-    With a dialogue `context`, text requests carry over what `chat` carries over: mentions
-    ("it", "the cup" just named) and where the robot stood before it moved ("go back").
+    The `session` keeps the conversation, as `chat` does: text requests carry over mentions
+    ("it", "the cup" just named) and where the robot stood before it moved ("go back"); what
+    the robots report replaces what the last plan predicted.
     """
-    from lingua_pddl.cli import OPTIMAL_FIRST, carry_over, instruction_json
-    from lingua_pddl.goals.spec import GoalSpec, GoalStatus
-    from lingua_pddl.pipeline import InstructionResult, find_plan, plan_from_text
-    from lingua_pddl.task import make_task
+    from lingua_pddl.contract import instruction_json
 
     domain, world = state.snapshot()
+    session.observe(world, domain=domain)
     tags = tuple(request.tags)
     if request.text:
-        if context is not None:
-            context.world = world  # what the robots report now, not what the last plan said
-        outcome = plan_from_text(request.text, domain, world, context=context, tags=tags,
-                                 planner=planner, optimal=request.optimal, timeout=timeout,
-                                 optimal_first=OPTIMAL_FIRST,
-                                 backend=request.backend or backend,
-                                 backend_options=backend_options, repairs=repairs)
-        if context is not None:
-            carry_over(domain, context, outcome)
+        outcome = session.instruct(request.text, optimal=request.optimal, tags=tags,
+                                   backend=request.backend or None)
     elif request.goals:
         stages = tuple(tuple(parse_literal(f) for f in stage) for stage in request.goals)
-        task = make_task(domain, world, stages, tags=tags)
-        result = find_plan(task, planner=planner, optimal=request.optimal, timeout=timeout,
-                           optimal_first=OPTIMAL_FIRST)
-        outcome = InstructionResult(spec=GoalSpec(status=GoalStatus.PLANNED, stages=task.stages),
-                                    task=task, plan=result)
+        outcome = session.plan_goals(stages, optimal=request.optimal, tags=tags)
     else:
         raise CapabilityError("plan request: neither text nor goals",
                               fix='send {"text": "..."} or {"goals": [["fact"]]}')
@@ -125,7 +112,9 @@ def make_planning_node(domain: Domain, world: World, *, namespace: str = "",
             self.running: str | None = None  # the plan sent to the executor and not finished
             self.sent: set[str] = set()
             self.lock = threading.Lock()
-            self.conversation = DialogueContext(world=world)  # one per robot
+            self.session = Session(domain, world, PlanSettings(  # one per robot
+                planner=planner, timeout=timeout, backend=backend,
+                backend_options=dict(backend_options or {}), repairs=repairs))
             self.dialogue = threading.Lock()  # text requests read and update it in turn
             fast = MutuallyExclusiveCallbackGroup()
             slow = ReentrantCallbackGroup()
@@ -200,10 +189,7 @@ def make_planning_node(domain: Domain, world: World, *, namespace: str = "",
                                                   install="wait for it, or cancel it "
                                                   "(lingua/cancel)")
             with self.dialogue:
-                obj, outcome = plan_request(self.state, request, backend=backend,
-                                            planner=planner, timeout=timeout,
-                                            backend_options=backend_options,
-                                            context=self.conversation, repairs=repairs)
+                obj, outcome = plan_request(self.state, request, self.session)
             data: dict[str, Any] = {"result": obj, "plan_id": None,
                                     "session": self.state.session}
             if obj["status"] != "planned" or not request.execute:

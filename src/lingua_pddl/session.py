@@ -1,0 +1,141 @@
+# SPDX-License-Identifier: MIT
+"""One robot's conversation: instructions or goals in, validated plans out, the context kept.
+
+A `Session` is what every front end drives (the command line's `plan` and `chat`, the ROS
+planning node): it interprets an instruction with the settings' backend, plans, validates, and
+carries the dialogue over from one turn to the next (the world after the last plan, what was
+mentioned, where the robot stood before it moved: "put it down", "go back"). Observed facts
+replace the simulated ones; a robot that registers capabilities changes the domain.
+
+    session = Session(domain, world, PlanSettings(planner="pyperplan"))
+    first = session.instruct("go to the kitchen and pick up the cup")
+    second = session.instruct("go back")   # knows where the robot was
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Sequence
+from typing import TYPE_CHECKING
+
+from lingua_pddl.settings import PlanSettings
+
+if TYPE_CHECKING:
+    from lingua_pddl.domain import Domain
+    from lingua_pddl.facts import Atom, Literal
+    from lingua_pddl.goals.context import DialogueContext
+    from lingua_pddl.pipeline import InstructionResult
+    from lingua_pddl.world import World
+
+
+class Session:
+    """A conversation with one robot over a domain and its world.
+
+    With `dialogue=False` every instruction stands alone on the world given (a one-shot
+    command): nothing is carried over, which also saves the work of doing so.
+    """
+
+    def __init__(self, domain: Domain, world: World, settings: PlanSettings | None = None,
+                 *, dialogue: bool = True) -> None:
+        self.domain = domain
+        self.settings = settings or PlanSettings()
+        self._world = world
+        self._context: DialogueContext | None = None
+        if dialogue:
+            from lingua_pddl.goals.context import DialogueContext
+
+            self._context = DialogueContext(world=world)
+
+    @property
+    def world(self) -> World:
+        """The world the next instruction is planned on (after the last plan, in a dialogue)."""
+        return self._context.world if self._context is not None else self._world
+
+    @property
+    def context(self) -> DialogueContext | None:
+        """The dialogue context (None without a dialogue); read it, the session writes it."""
+        return self._context
+
+    def observe(self, world: World | None = None, *, facts: Iterable[Atom] | None = None,
+                domain: Domain | None = None) -> None:
+        """Take what the robot reports now; it replaces what the last plan predicted.
+
+        A new world, or the facts true now, or a new domain (capabilities registered).
+        """
+        if domain is not None:
+            self.domain = domain
+        if world is None and facts is not None:
+            world = self.world.with_facts(facts)
+        if world is not None:
+            self._world = world
+            if self._context is not None:
+                self._context.world = world
+
+    def instruct(self, text: str, *, timeout: float | None = None,
+                 optimal: bool | None = None, tags: Sequence[str] | None = None,
+                 backend: str | None = None) -> InstructionResult:
+        """Interpret `text`, plan for it and validate the plan; carry the dialogue over.
+
+        `timeout`, `optimal`, `tags` and `backend` override the settings for this instruction.
+
+        Raises:
+            CapabilityError: for bad options (a tag filter that leaves nothing, ...).
+            BackendUnavailableError: when the planner or backend is not installed or reachable.
+            BackendError: when a model backend keeps failing.
+        """
+        from lingua_pddl.pipeline import plan_from_text
+
+        s = self.settings
+        outcome = plan_from_text(
+            text, self.domain, self.world, context=self._context,
+            tags=tuple(s.tags if tags is None else tags), match_all=s.match_all,
+            planner=s.planner, optimal=s.optimal if optimal is None else optimal,
+            timeout=s.timeout if timeout is None else timeout, optimal_first=s.optimal_first,
+            backend=backend or s.backend, backend_options=s.backend_options, repairs=s.repairs)
+        self._carry_over(outcome)
+        return outcome
+
+    def plan_goals(self, stages: Sequence[Sequence[Literal]], *, timeout: float | None = None,
+                   optimal: bool | None = None,
+                   tags: Sequence[str] | None = None) -> InstructionResult:
+        """Plan for goal stages (facts, in order) and validate the plan; carry the world over.
+
+        Raises:
+            CapabilityError: for a goal the domain cannot state, or bad options.
+            BackendUnavailableError: when the planner is not installed.
+        """
+        from lingua_pddl.goals.spec import GoalSpec, GoalStatus
+        from lingua_pddl.pipeline import InstructionResult, find_plan
+        from lingua_pddl.task import make_task
+
+        s = self.settings
+        task = make_task(self.domain, self.world, tuple(tuple(stage) for stage in stages),
+                         tags=tuple(s.tags if tags is None else tags), match_all=s.match_all)
+        result = find_plan(task, planner=s.planner,
+                           optimal=s.optimal if optimal is None else optimal,
+                           timeout=s.timeout if timeout is None else timeout,
+                           optimal_first=s.optimal_first)
+        outcome = InstructionResult(spec=GoalSpec(status=GoalStatus.PLANNED, stages=task.stages),
+                                    task=task, plan=result)
+        self._carry_over(outcome)
+        return outcome
+
+    def _carry_over(self, outcome: InstructionResult) -> None:
+        """After a planned turn: the simulated world, and where the robot stood before."""
+        context = self._context
+        plan = outcome.plan
+        if context is None or plan is None or not plan.planned or plan.validation is None:
+            return
+        from lingua_pddl.goals.rules import RulesInterpreter
+
+        reader = RulesInterpreter(self.domain, context.world)
+        before = reader.robot_location(context.world)
+        context.world = context.world.with_facts(plan.validation.states[-1])
+        after = reader.robot_location(context.world)
+        if before is not None and after != before:
+            context.previous_location = before
+
+
+def time_left(timeout: float, started: float) -> float:
+    """What is left of `timeout` seconds counted from `started` (at least 0.1 s)."""
+    return max(0.1, timeout - (time.monotonic() - started))

@@ -1,0 +1,78 @@
+import pytest
+
+from lingua_pddl.errors import CapabilityError
+from lingua_pddl.facts import Atom, parse_goal
+from lingua_pddl.loading import load_domain
+from lingua_pddl.session import Session
+from lingua_pddl.settings import PlanSettings, backend_options
+
+
+@pytest.fixture(scope="module")
+def humanoid():
+    return load_domain("humanoid")
+
+
+def robot_at(world):
+    return next(a.args[0] for a in world.facts if a.predicate == "robot_at")
+
+
+def test_a_dialogue_carries_the_world_the_mentions_and_the_last_place_over(humanoid):
+    session = Session(humanoid.domain, humanoid.world, PlanSettings(planner="pyperplan"))
+    start = robot_at(session.world)
+    first = session.instruct("grab the cup")
+    assert first.plan.planned
+    assert Atom("holding", ("cup",)) in session.world.facts  # the world after the plan
+    assert session.context.mentioned[-1] == "cup"
+    second = session.instruct("now put it on the shelf")  # "it": the cup just named
+    assert [[str(g) for g in stage] for stage in second.task.stages] == [["item_at(cup,shelf)"]]
+    back = session.instruct("go back")  # to where the robot stood before the last move
+    assert back.plan.planned and back.plan.steps[-1].args["location_name"] != "shelf"
+    assert robot_at(session.world) == back.plan.steps[-1].args["location_name"]
+    assert robot_at(humanoid.world) == start  # the bundle's world is left alone
+
+
+def test_one_shot_sessions_keep_nothing(humanoid):
+    session = Session(humanoid.domain, humanoid.world, dialogue=False)
+    assert session.context is None
+    outcome = session.instruct("grab the cup")
+    assert outcome.plan.planned and session.world is humanoid.world
+
+
+def test_observed_facts_replace_what_the_plan_predicted(humanoid):
+    session = Session(humanoid.domain, humanoid.world)
+    session.instruct("grab the cup")
+    observed = [a for a in humanoid.world.facts if a.predicate != "holding"]
+    session.observe(facts=observed)
+    assert Atom("holding", ("cup",)) not in session.world.facts
+    assert session.context.world is session.world
+
+
+def test_goal_stages_plan_on_the_session_world_and_override_settings(humanoid):
+    session = Session(humanoid.domain, humanoid.world, PlanSettings(optimal=False))
+    outcome = session.plan_goals([parse_goal("holding(cup)")], optimal=True)
+    assert outcome.plan.planned and outcome.plan.optimal
+    assert Atom("holding", ("cup",)) in session.world.facts
+
+
+def test_backend_options_are_checked_once_for_every_front_end():
+    with pytest.raises(CapabilityError, match="--replies"):
+        backend_options("scripted")
+    with pytest.raises(CapabilityError, match="GGUF"):
+        backend_options("llamacpp")
+    assert backend_options("openai", model="m", base_url="http://x") == {
+        "model": "m", "timeout": None, "base_url": "http://x"}
+    assert backend_options("scripted", replies="r.json") == {"replies": "r.json"}
+
+
+def test_no_module_imports_the_command_line():
+    from pathlib import Path
+
+    import lingua_pddl
+
+    package = Path(lingua_pddl.__file__).parent
+    for path in package.rglob("*.py"):
+        if path.name == "cli.py":
+            continue
+        text = path.read_text(encoding="utf-8")
+        assert "from lingua_pddl.cli import" not in text and "import lingua_pddl.cli" not in \
+            text, path
