@@ -429,7 +429,7 @@ def test_solve_adl_cost_and_derived_problems_with_fast_downward(folder, tmp_path
     assert cli.main(["validate", "--domain", str(domain_file), "--problem", str(problem_file),
                      str(plan_file)]) == 0
     _, _, task = suite_task(folder)
-    from lingua_pddl.cli import load_plan_steps
+    from lingua_pddl.plan_files import load_plan_steps
 
     steps = load_plan_steps(plan_file, task)
     assert validate_task_plan(task, steps).valid

@@ -7,6 +7,7 @@ import time
 
 import pytest
 
+from lingua_pddl.plan_files import read_ipc_plan
 from lingua_pddl.planners import fast_downward as fd
 from lingua_pddl.planners.base import PlanStatus
 
@@ -41,7 +42,7 @@ def test_optimal_gives_the_same_length_as_the_driver(tmp_path):
     cmd = fd.driver_command(fd.driver_path(), True, str(SUITE / "blocks" / "domain.pddl"),
                             str(SUITE / "blocks" / "probBLOCKS-4-1.pddl"))
     subprocess.run(cmd, cwd=theirs, capture_output=True, check=True, timeout=60)
-    driver_plan = fd.read_plan((theirs / "plan.txt").read_text())
+    driver_plan = read_ipc_plan((theirs / "plan.txt").read_text())
     assert forked.status is PlanStatus.PLANNED
     assert len(forked.actions) == len(driver_plan)
 

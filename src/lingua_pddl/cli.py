@@ -35,7 +35,7 @@ from typing import Any
 from lingua_pddl import contract, options
 from lingua_pddl.errors import BackendUnavailableError, CapabilityError, LinguaPddlError
 from lingua_pddl.exit_codes import ExitCode
-from lingua_pddl.files import read_text, write_files
+from lingua_pddl.files import write_files
 from lingua_pddl.planners.base import check_planner_name
 from lingua_pddl.settings import DEFAULT_TIMEOUT, OPTIMAL_FIRST
 
@@ -537,7 +537,7 @@ def _cmd_export(args: argparse.Namespace) -> int:
     files = {
         "domain.pddl": write_domain_pddl(encoded),
         "problem.pddl": write_problem_pddl(encoded),
-        "names.json": json.dumps(name_map_json(encoded), indent=2) + "\n",
+        "names.json": json.dumps(contract.name_map_json(encoded), indent=2) + "\n",
     }
     if out.exists() and not out.is_dir():
         raise CapabilityError("is a file, not a folder", source=str(out),
@@ -548,48 +548,20 @@ def _cmd_export(args: argparse.Namespace) -> int:
     return ExitCode.OK
 
 
-def name_map_json(encoded: Any) -> dict[str, Any]:
-    """What the symbols of an exported task stand for."""
-    return {
-        "values": {symbol: label for symbol, label in encoded.names.items()},
-        "stage_actions": sorted(encoded.checkpoints),
-        "fresh_actions": dict(sorted(encoded.variants.items())),
-        "note": "stage actions mark ordered goal stages; fresh actions are copies of a "
-                "capability that make a goal fact true after the previous stage",
-    }
-
-
 def _cmd_solve(args: argparse.Namespace) -> int:
-    early = _start_early(args)
-    try:
-        from lingua_pddl.pddl_text import load_pddl_domain, load_pddl_problem
-        from lingua_pddl.pipeline import find_plan
-        from lingua_pddl.planners.base import PlanStatus
-        from lingua_pddl.task import make_task
+    from lingua_pddl.planners.base import PlanStatus
+    from lingua_pddl.solving import solve_files
 
-        domain = load_pddl_domain(Path(args.domain_file))
-        world = load_pddl_problem(Path(args.problem_file), domain)
-        if not world.goals and world.goal_formula is None:
-            raise CapabilityError("the problem has no goal", source=args.problem_file,
-                                  fix="add (:goal ...)")
-        task = make_task(domain, world.model_copy(update={"goals": ()}), world.goals)
-        result = _finish_early(early, task, args) if early is not None else None
-        early = None
-    finally:
-        if early is not None:  # bad input: the planner process is not needed any more
-            _stop_early(early)
-    if result is None:
-        result = find_plan(task, planner=args.planner, optimal=args.optimal,
-                           timeout=args.timeout)
-    if args.planner in ("auto", ""):  # which planner `auto` meant, and why
-        chosen, why = getattr(args, "auto_reason", (None, ""))
-        reason = why if chosen == result.planner else "chosen by the task's size"
-        print(f"planner: {result.planner or 'none'} (auto: {reason})", file=sys.stderr)
+    solved = solve_files(Path(args.domain_file), Path(args.problem_file), planner=args.planner,
+                         optimal=args.optimal, timeout=args.timeout)
+    domain, result = solved.domain, solved.result
+    if solved.auto_reason is not None:  # which planner `auto` meant, and why
+        print(f"planner: {result.planner or 'none'} (auto: {solved.auto_reason})",
+              file=sys.stderr)
     if result.status is PlanStatus.PLANNED:
-        lines = [ipc_step(domain, s) for s in result.steps]
-        unit = all(c.cost == 1 and c.cost_expr is None for c in domain.capabilities)
-        lines.append(f"; cost = {_number(result.cost)} ({'unit' if unit else 'general'} cost)")
-        text = "\n".join(lines) + "\n"
+        from lingua_pddl.plan_files import write_ipc_plan
+
+        text = write_ipc_plan(domain, result.steps, result.cost)
         sys.stdout.write(text)
         if args.plan_file:
             plan_file = Path(args.plan_file)
@@ -603,133 +575,9 @@ def _cmd_solve(args: argparse.Namespace) -> int:
     }.get(result.status, ExitCode.ENVIRONMENT)
 
 
-Early = tuple[str, Any, Path, float]  # (planner, process, scratch folder, start time)
-
-
-def _start_early(args: argparse.Namespace) -> Early | None:
-    """Start the planner's own program on the files as given, before our reader loads.
-
-    Fast Downward's driver or pyperplan's command line runs alone (we then wait for it), so the
-    same files always give the same plan. Reading, checking and validating run beside it, so
-    `solve` costs little more than the planner itself. None when the files cannot be handed
-    over as they are.
-    """
-    import tempfile
-
-    domain, problem = Path(args.domain_file).resolve(), Path(args.problem_file).resolve()
-    if not (domain.is_file() and problem.is_file()):
-        return None
-    planner = args.planner
-    if planner in ("auto", ""):
-        from lingua_pddl.planners.base import auto_planner
-
-        planner, why = auto_planner()
-        args.auto_reason = (planner, why)
-    if planner == "fast-downward":
-        from lingua_pddl.planners.fast_downward import start_driver
-
-        folder = Path(tempfile.mkdtemp(prefix="lingua-fd-"))
-        proc = start_driver(folder, args.optimal, str(domain), str(problem),
-                            timeout=args.timeout)
-        return "fast-downward", proc, folder, time.monotonic()
-    if planner == "pyperplan":
-        import importlib.util
-
-        from lingua_pddl.planners.pyperplan_cli import can_read, start_cli
-
-        if importlib.util.find_spec("pyperplan") is None or not can_read(domain):
-            return None
-        folder = Path(tempfile.mkdtemp(prefix="lingua-pyperplan-"))
-        return "pyperplan", start_cli(folder, domain, problem, args.optimal), folder, \
-            time.monotonic()
-    return None
-
-
-def _stop_early(early: Early) -> None:
-    import shutil
-
-    from lingua_pddl.planners.base import kill_process_group
-
-    _, proc, folder, _ = early
-    if proc.poll() is None:
-        kill_process_group(proc.pid)
-    proc.communicate()
-    shutil.rmtree(folder, ignore_errors=True)
-
-
-def _finish_early(early: Early, task: Any, args: argparse.Namespace) -> Any:
-    """The early planner's plan, decoded and validated like any planner's; None to plan again."""
-    from lingua_pddl.pipeline import PlanResult, checked_plan, decode_actions
-    from lingua_pddl.planners.base import PlanStatus
-    from lingua_pddl.task import encode_task
-
-    kind, proc, folder, start = early
-    left = None if args.timeout is None else max(0.1, args.timeout - (time.monotonic() - start))
-    encoded = encode_task(task)
-    # Ground the derived rules while the planner runs: validating its plan then waits for none.
-    from lingua_pddl.validation import prepare_derivation
-    from lingua_pddl.world import world_objects
-
-    try:
-        prepare_derivation(task.domain, world_objects(task.domain, task.world), task.world.facts)
-    except CapabilityError as e:  # unstratified rules: validating a plan, if any, says so
-        logger.debug("derived rules not ground: %s", e)
-    try:
-        if kind == "fast-downward":
-            from lingua_pddl.planners.fast_downward import finish_driver
-
-            found = finish_driver(proc, folder, left, args.optimal, start)
-        else:
-            found = _wait_pyperplan(proc, folder, left, args.optimal, start)
-    finally:
-        _stop_early(early)
-    if found is None or found.status in (PlanStatus.UNSOLVABLE, PlanStatus.UNSOLVED,
-                                         PlanStatus.ERROR):
-        # Our own path explains a failure in domain terms, and gets a second chance with the
-        # PDDL we write when the planner choked on the file as given.
-        return None
-    if found.status is not PlanStatus.PLANNED:
-        return PlanResult(status=found.status, planner=found.planner, reason=found.reason,
-                          seconds=time.monotonic() - start)
-    try:
-        steps = decode_actions(encoded, found)
-    except (KeyError, ValueError, CapabilityError):
-        logger.info("the plan of %s does not decode against our reading; planning again", kind)
-        return None
-    return checked_plan(task, steps, found, start, keep_states=False)  # the verdict suffices
-
-
-def _wait_pyperplan(proc: Any, folder: Path, timeout: float | None, optimal: bool,
-                    start: float) -> Any:
-    """Pyperplan's command line on the files as given: its plan is the answer.
-
-    One search decides, so the same files always give the same plan (a race against our
-    in-process search gave whichever finished first). None when it found no plan or failed:
-    our own search then runs and explains the outcome in domain terms.
-    """
-    import subprocess
-
-    from lingua_pddl.planners.base import PlanStatus, SearchResult
-    from lingua_pddl.planners.pyperplan_cli import cli_result
-
-    try:
-        proc.wait(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return SearchResult(status=PlanStatus.TIMEOUT, planner="pyperplan",
-                            reason=f"no plan within {timeout:g} s")
-    return cli_result(proc, folder, optimal, start)
-
-
-def ipc_step(domain: Any, step: Any) -> str:
-    """A step in IPC plan format: `(action arg1 arg2)` in PDDL parameter order."""
-    cap = domain.capability(step.capability)
-    values = {**step.planning_args, **step.args}
-    args = [str(values[p.name]) for p in cap.pddl_parameters()] if cap else []
-    return f"({' '.join([step.capability, *args])})"
-
-
 def _cmd_validate(args: argparse.Namespace) -> int:
     from lingua_pddl.pipeline import plan_cost, validate_task_plan
+    from lingua_pddl.plan_files import load_plan_steps
 
     task = _load_task(args)
     steps = load_plan_steps(Path(args.plan_file), task)
@@ -744,65 +592,6 @@ def _cmd_validate(args: argparse.Namespace) -> int:
     else:
         print(f"invalid: {report.message}")
     return ExitCode.OK if report.valid else ExitCode.NOT_PLANNED
-
-
-def load_plan_steps(path: Path, task: Any) -> list[Any]:
-    """Read a plan: JSON (plan --json output or a list of steps) or IPC `(action a b)` lines.
-
-    Raises:
-        CapabilityError: for an unreadable file or a malformed step.
-    """
-    from lingua_pddl.pipeline import decode_actions
-    from lingua_pddl.plan import Step
-    from lingua_pddl.planners.base import PlanStatus, SearchResult
-    from lingua_pddl.task import encode_task
-
-    text = read_text(path, "plan")
-    stripped = text.lstrip()
-    if stripped.startswith(("{", "[")):
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as e:
-            raise CapabilityError(f"line {e.lineno}: invalid JSON: {e.msg}", source=str(path),
-                                  fix="fix the JSON syntax") from None
-        except RecursionError:
-            raise CapabilityError("JSON nested too deeply", source=str(path),
-                                  fix="write steps as in plan --json") from None
-        items = data.get("steps", []) if isinstance(data, dict) else data
-        if not isinstance(items, list):
-            raise CapabilityError(f"'steps' is {type(items).__name__}, not a list of steps",
-                                  source=str(path), fix="write steps as in plan --json")
-        steps = []
-        for i, item in enumerate(items, start=1):
-            if not isinstance(item, dict) or not isinstance(item.get("capability"), str) or \
-                    not isinstance(item.get("args", {}), dict):
-                raise CapabilityError(f"step {i} is not {{'capability': NAME, 'args': {{...}}}}",
-                                      source=str(path), fix="write steps as in plan --json")
-            steps.append(Step(capability=item["capability"], args=dict(item.get("args", {}))))
-        return steps
-    actions = []
-    for n, line in enumerate(text.splitlines(), start=1):
-        line = line.split(";", 1)[0].strip()
-        if not line:
-            continue
-        if not (line.startswith("(") and line.endswith(")")):
-            raise CapabilityError(f"line {n}: expected (action arg ...), got {line!r}",
-                                  source=str(path), fix="one IPC step per line")
-        parts = line[1:-1].lower().split()
-        if not parts:
-            raise CapabilityError(f"line {n}: empty step", source=str(path),
-                                  fix="write (action arg ...)")
-        actions.append((parts[0], tuple(parts[1:])))
-    encoded = encode_task(task)
-    for name, args in actions:
-        cap = task.domain.capability(name)
-        if cap is not None and len(args) != len(cap.pddl_parameters()):
-            raise CapabilityError(f"({name} {' '.join(args)}) has {len(args)} arguments, "
-                                  f"{name} takes {len(cap.pddl_parameters())}", source=str(path),
-                                  fix="parameters: " + ", ".join(
-                                      p.name for p in cap.pddl_parameters()))
-    result = SearchResult(status=PlanStatus.PLANNED, planner="file", actions=tuple(actions))
-    return decode_actions(encoded, result)
 
 
 def _cmd_check(args: argparse.Namespace) -> int:

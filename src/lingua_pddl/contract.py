@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from lingua_pddl.facts import Literal
     from lingua_pddl.pipeline import InstructionResult
-    from lingua_pddl.task import PlanningTask
+    from lingua_pddl.task import EncodedTask, PlanningTask
 
 
 def json_number(x: float) -> int | float:
@@ -50,4 +50,15 @@ def instruction_json(outcome: InstructionResult, instruction: str | None = None
         "backend": outcome.backend if instruction else None,
         "optimal": plan.optimal if plan is not None else False,
         "optimal_scope": plan.optimal_scope if plan is not None else None,
+    }
+
+
+def name_map_json(encoded: EncodedTask) -> dict[str, Any]:
+    """What the symbols of an exported task stand for (`export`'s names.json)."""
+    return {
+        "values": {symbol: label for symbol, label in encoded.names.items()},
+        "stage_actions": sorted(encoded.checkpoints),
+        "fresh_actions": dict(sorted(encoded.variants.items())),
+        "note": "stage actions mark ordered goal stages; fresh actions are copies of a "
+                "capability that make a goal fact true after the previous stage",
     }

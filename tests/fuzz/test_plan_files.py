@@ -11,11 +11,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from lingua_pddl.cli import load_plan_steps
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import parse_goal
 from lingua_pddl.loading import load_domain
 from lingua_pddl.pipeline import plan_cost, validate_task_plan
+from lingua_pddl.plan_files import load_plan_steps
 from lingua_pddl.task import make_task
 from lingua_pddl.validation import ValidationReport
 

@@ -290,7 +290,8 @@ def test_the_mixin_keeps_one_timer_and_cleans_up(nodes):
         robot.destroy_node()  # and again through destroy_node: no error
     finally:
         client.close()
-        executor.shutdown(timeout_sec=1)
+        executor.shutdown(timeout_sec=5)
+        spinner.join(timeout=5)  # the spin thread must be gone before its context is
         context.try_shutdown()
 
 

@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, NoReturn
 
 from lingua_pddl.errors import BackendUnavailableError
+from lingua_pddl.plan_files import read_ipc_plan
 from lingua_pddl.planners.base import (
     PlanStatus,
     SearchResult,
@@ -246,7 +247,7 @@ def finish_driver(proc: subprocess.Popen[str] | ForkedPlanner, folder: Path, tim
                                 reason="Fast Downward reported success but wrote no plan")
         text = plans[-1].read_text(encoding="utf-8")
         return SearchResult(status=PlanStatus.PLANNED, planner=name, stats=stats,
-                            actions=tuple(read_plan(text)), optimal=optimal)
+                            actions=tuple(read_ipc_plan(text)), optimal=optimal)
     if code in _UNSOLVABLE:
         return SearchResult(status=PlanStatus.UNSOLVABLE, planner=name, stats=stats,
                             reason="Fast Downward proved the task unsolvable", optimal=optimal)
@@ -259,18 +260,6 @@ def finish_driver(proc: subprocess.Popen[str] | ForkedPlanner, folder: Path, tim
     tail = " | ".join(output.strip().splitlines()[-3:])
     return SearchResult(status=PlanStatus.ERROR, planner=name, stats=stats,
                         reason=f"Fast Downward failed with exit code {code}: {tail}")
-
-
-def read_plan(text: str) -> list[tuple[str, tuple[str, ...]]]:
-    """Parse IPC plan text `(action a b)` lines; comments after ';' are skipped."""
-    actions = []
-    for line in text.splitlines():
-        line = line.split(";", 1)[0].strip()
-        if line.startswith("(") and line.endswith(")"):
-            parts = line[1:-1].split()
-            if parts:
-                actions.append((parts[0].lower(), tuple(p.lower() for p in parts[1:])))
-    return actions
 
 
 class FastDownwardPlanner:

@@ -65,12 +65,12 @@ def stop_cli(proc: subprocess.Popen[str]) -> None:
 def cli_result(proc: subprocess.Popen[str], folder: Path, optimal: bool,
                start: float) -> SearchResult | None:
     """The finished command's plan; None when it found none (or failed: we search ourselves)."""
-    from lingua_pddl.planners.fast_downward import read_plan
+    from lingua_pddl.plan_files import read_ipc_plan
 
     solution = folder / "problem.pddl.soln"
     if proc.returncode != 0 or not solution.is_file():
         return None
-    actions = tuple(read_plan(solution.read_text(encoding="utf-8")))
+    actions = tuple(read_ipc_plan(solution.read_text(encoding="utf-8")))
     return SearchResult(status=PlanStatus.PLANNED, planner="pyperplan", actions=actions,
                         optimal=optimal, stats={"total_s": time.monotonic() - start,
                                                 "pyperplan_cli": 1.0})
