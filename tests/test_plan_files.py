@@ -9,7 +9,8 @@ from lingua_pddl.solving import solve_files
 from .conftest import ROOT
 
 SUITE = ROOT / "benchmarks" / "data" / "ipc_suite"
-PLANNER_OUTPUT = "(MOVE rooma roomb)\n; cost = 1 (unit cost)\nFound plan:\n\n()\n(pick ball1 rooma left)\n"
+PLANNER_OUTPUT = ("(MOVE rooma roomb)\n; cost = 1 (unit cost)\nFound plan:\n\n()\n"
+                  "(pick ball1 rooma left)\n")
 
 
 def test_one_reader_for_planner_output_and_user_files():

@@ -76,3 +76,33 @@ def test_no_module_imports_the_command_line():
         text = path.read_text(encoding="utf-8")
         assert "from lingua_pddl.cli import" not in text and "import lingua_pddl.cli" not in \
             text, path
+
+
+def test_execution_runs_one_plan_at_a_time_and_leaves_the_world_it_ends_in(humanoid):
+    import threading
+
+    from lingua_pddl.executors import SimulatedExecutor
+
+    session = Session(humanoid.domain, humanoid.world, PlanSettings(planner="pyperplan"))
+    outcome = session.instruct("bring the cup to the shelf")
+    session.observe(humanoid.world)  # what the robot reports: nothing has happened yet
+    started, release = threading.Event(), threading.Event()
+
+    def slow(event):
+        if event.kind.value == "step_started":
+            started.set()
+            release.wait(10)
+
+    box = {}
+    runner = threading.Thread(target=lambda: box.update(report=session.execute(
+        outcome, SimulatedExecutor(), subscribers=[slow])))
+    runner.start()
+    assert started.wait(10) and session.running
+    with pytest.raises(CapabilityError, match="still running"):
+        session.execute(outcome, SimulatedExecutor())
+    release.set()
+    runner.join(10)
+    assert box["report"].status.value == "completed" and not session.running
+    assert Atom("item_at", ("cup", "shelf")) in session.world.facts
+    with pytest.raises(CapabilityError, match="no plan"):
+        session.execute(session.instruct("xyzzy"), SimulatedExecutor())

@@ -262,12 +262,18 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     if args.text:
         loaded = _load_world_for(args)
         _check_execution_options(args, loaded[0])
-        outcome = _instruct(args, _session(args, loaded, dialogue=False), args.text, started)
+        session = _session(args, loaded, dialogue=False)
+        outcome = _instruct(args, session, args.text, started)
     else:
         from lingua_pddl.goals.spec import GoalSpec, GoalStatus
+        from lingua_pddl.session import Session
+        from lingua_pddl.settings import PlanSettings
 
         task = _load_task(args)
         _check_execution_options(args, task.full_domain or task.domain)
+        session = Session(task.full_domain or task.domain, task.world,
+                          PlanSettings(planner=args.planner, timeout=args.timeout),
+                          dialogue=False)
         result = find_plan(task, planner=args.planner, optimal=args.optimal,
                            timeout=time_left(args.timeout, started), optimal_first=OPTIMAL_FIRST)
         outcome = InstructionResult(spec=GoalSpec(status=GoalStatus.PLANNED, stages=task.stages),
@@ -276,7 +282,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     if args.execute and outcome.plan is not None and outcome.plan.planned:
         if not args.json and not args.events:
             _print_outcome(outcome)
-        report = _execute(args, outcome)
+        report = _execute(args, session, outcome)
     if args.json:
         obj = contract.instruction_json(outcome, args.text or None)
         if args.explain:
@@ -311,14 +317,9 @@ def _check_execution_options(args: argparse.Namespace, domain: Any) -> None:
                               fix=f"use one of: {names}")
 
 
-def _execute(args: argparse.Namespace, outcome: Any) -> Any:
+def _execute(args: argparse.Namespace, session: Any, outcome: Any) -> Any:
     """Run the plan on the simulated robot with live progress; Ctrl-C cancels cleanly."""
-    from lingua_pddl.executors import (
-        RecoveryPolicy,
-        SimulatedExecutor,
-        StepPolicy,
-        execute_plan,
-    )
+    from lingua_pddl.executors import RecoveryPolicy, SimulatedExecutor, StepPolicy
 
     task = outcome.task
     domain = task.full_domain or task.domain
@@ -341,9 +342,9 @@ def _execute(args: argparse.Namespace, outcome: Any) -> Any:
         try:
             durations = {c.name: args.step_duration for c in domain.capabilities}
             executor = SimulatedExecutor(fail_first=fails, durations=durations)
-            box["report"] = execute_plan(task, outcome.plan.steps, executor, policy=policy,
-                                         subscribers=subscribers, cancel=cancel, confirm=_ask,
-                                         planner=args.planner, planner_timeout=args.timeout)
+            box["report"] = session.execute(outcome, executor, policy=policy,
+                                            subscribers=subscribers, cancel=cancel,
+                                            confirm=_ask)
         finally:
             finished.set()
 

@@ -5,7 +5,9 @@ A `Session` is what every front end drives (the command line's `plan` and `chat`
 planning node): it interprets an instruction with the settings' backend, plans, validates, and
 carries the dialogue over from one turn to the next (the world after the last plan, what was
 mentioned, where the robot stood before it moved: "put it down", "go back"). Observed facts
-replace the simulated ones; a robot that registers capabilities changes the domain.
+replace the simulated ones; a robot that registers capabilities changes the domain. A plan runs
+through an executor with the recovery policy, one run at a time; the world it leaves is the
+session's world.
 
     session = Session(domain, world, PlanSettings(planner="pyperplan"))
     first = session.instruct("go to the kitchen and pick up the cup")
@@ -14,17 +16,21 @@ replace the simulated ones; a robot that registers capabilities changes the doma
 
 from __future__ import annotations
 
+import threading
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from typing import TYPE_CHECKING
 
+from lingua_pddl.errors import CapabilityError
 from lingua_pddl.settings import PlanSettings
 
 if TYPE_CHECKING:
     from lingua_pddl.domain import Domain
+    from lingua_pddl.executors import ExecutionEvent, ExecutionReport, Executor, RecoveryPolicy
     from lingua_pddl.facts import Atom, Literal
     from lingua_pddl.goals.context import DialogueContext
     from lingua_pddl.pipeline import InstructionResult
+    from lingua_pddl.plan import Step
     from lingua_pddl.world import World
 
 
@@ -45,6 +51,8 @@ class Session:
             from lingua_pddl.goals.context import DialogueContext
 
             self._context = DialogueContext(world=world)
+        self._lock = threading.Lock()
+        self._running = False
 
     @property
     def world(self) -> World:
@@ -119,6 +127,48 @@ class Session:
                                     task=task, plan=result)
         self._carry_over(outcome)
         return outcome
+
+    @property
+    def running(self) -> bool:
+        """True while a plan of this session is being executed."""
+        return self._running
+
+    def execute(self, outcome: InstructionResult, executor: Executor, *,
+                policy: RecoveryPolicy | None = None,
+                subscribers: Iterable[Callable[[ExecutionEvent], None]] = (),
+                cancel: threading.Event | None = None,
+                confirm: Callable[[Step], bool] | None = None) -> ExecutionReport:
+        """Run the outcome's plan; the world it ends in becomes the session's world.
+
+        Each step is re-checked against the observed state, retried and replanned as `policy`
+        says. Set `cancel` (from any thread) to stop the run, also in the middle of a step.
+
+        Raises:
+            CapabilityError: when the outcome has no plan, when a run of this session is still
+                going, or for a domain the step-by-step re-checking cannot simulate.
+        """
+        from lingua_pddl.executors import execute_plan
+        from lingua_pddl.facts import parse_atom
+
+        plan, task = outcome.plan, outcome.task
+        if plan is None or not plan.planned or task is None:
+            raise CapabilityError("there is no plan to execute",
+                                  fix="execute an instruction or goal that was planned")
+        with self._lock:
+            if self._running:
+                raise CapabilityError("a plan is still running",
+                                      fix="wait for it to end, or cancel it")
+            self._running = True
+        try:
+            report = execute_plan(task, plan.steps, executor, policy=policy,
+                                  subscribers=subscribers, cancel=cancel, confirm=confirm,
+                                  planner=self.settings.planner,
+                                  planner_timeout=self.settings.timeout)
+        finally:
+            with self._lock:
+                self._running = False
+        self.observe(facts=[parse_atom(f) for f in report.final_state])
+        return report
 
     def _carry_over(self, outcome: InstructionResult) -> None:
         """After a planned turn: the simulated world, and where the robot stood before."""
