@@ -58,6 +58,8 @@ if TYPE_CHECKING:
     from lingua_pddl.plan import Step
     from lingua_pddl.planners.base import PLANNERS, PlanStatus, available_planners, get_planner
     from lingua_pddl.registry import CapabilityRegistry
+    from lingua_pddl.session import Session
+    from lingua_pddl.settings import PlanSettings
     from lingua_pddl.task import EncodedTask, PlanningTask, encode_task, make_task
     from lingua_pddl.validation import ValidationReason, ValidationReport, validate_plan
     from lingua_pddl.world import World, WorldObject
@@ -118,6 +120,8 @@ _WHERE = {
     "PlanningTask": "lingua_pddl.task",
     "encode_task": "lingua_pddl.task",
     "make_task": "lingua_pddl.task",
+    "Session": "lingua_pddl.session",
+    "PlanSettings": "lingua_pddl.settings",
     "ValidationReason": "lingua_pddl.validation",
     "ValidationReport": "lingua_pddl.validation",
     "validate_plan": "lingua_pddl.validation",
@@ -165,12 +169,14 @@ __all__ = [
     "Param",
     "PddlSyntaxError",
     "PlanResult",
+    "PlanSettings",
     "PlanStatus",
     "PlanningError",
     "PlanningTask",
     "Predicate",
     "RecoveryPolicy",
     "RulesInterpreter",
+    "Session",
     "SimulatedExecutor",
     "Step",
     "StepPolicy",

@@ -202,6 +202,7 @@ def _child(folder: Path, downward: Path, search: Path, optimal: bool, domain: st
     except SystemExit as e:
         code = e.code if isinstance(e.code, int) else _TRANSLATE_CRITICAL_ERROR
     except BaseException:
+        code = _TRANSLATE_CRITICAL_ERROR  # also when exec failed after a good translation
         import traceback
 
         with contextlib.suppress(Exception):
