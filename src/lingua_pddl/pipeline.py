@@ -460,11 +460,9 @@ def interpret_text(text: str, domain: Domain, world: World, *,
     if spec.status is GoalStatus.PLANNED:
         # What the model's goal names is what "it" and "there" mean next, as with the rules.
         objects = world_objects(domain, world)
-        for stage in spec.stages:
-            for lit in stage:
-                for arg in lit.atom.args:
-                    if arg in objects:
-                        context.mention(arg)
+        spec = dataclasses.replace(spec, mentioned=tuple(
+            arg for stage in spec.stages for lit in stage for arg in lit.atom.args
+            if arg in objects))
     return spec, backend
 
 
@@ -480,7 +478,8 @@ def plan_from_text(text: str, domain: Domain, world: World, *,
         text: the instruction.
         domain: the full domain (a tag filter restricts the interpreter and the planner).
         world: the world now (the context's world, in a dialogue).
-        context: dialogue context; updated with what this instruction mentioned.
+        context: dialogue context, read (the spec's `mentioned` says what to record in it:
+            a Session does).
         tags: restrict the capabilities the interpreter and the planner may use.
         match_all: require every tag rather than any.
         planner: a planner name.

@@ -100,6 +100,9 @@ class Session:
             planner=s.planner, optimal=s.optimal if optimal is None else optimal,
             timeout=s.timeout if timeout is None else timeout, optimal_first=s.optimal_first,
             backend=backend or s.backend, backend_options=s.backend_options, repairs=s.repairs)
+        if self._context is not None:
+            for name in outcome.spec.mentioned:
+                self._context.mention(name)
         self._carry_over(outcome)
         return outcome
 
@@ -148,7 +151,6 @@ class Session:
                 going, or for a domain the step-by-step re-checking cannot simulate.
         """
         from lingua_pddl.executors import execute_plan
-        from lingua_pddl.facts import parse_atom
 
         plan, task = outcome.plan, outcome.task
         if plan is None or not plan.planned or task is None:
@@ -167,7 +169,7 @@ class Session:
         finally:
             with self._lock:
                 self._running = False
-        self.observe(facts=[parse_atom(f) for f in report.final_state])
+        self.observe(facts=report.final_facts)
         return report
 
     def _carry_over(self, outcome: InstructionResult) -> None:

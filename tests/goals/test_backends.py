@@ -225,7 +225,8 @@ def test_the_model_gets_the_dialogue_context(name, humanoid_bundle, monkeypatch)
     assert "the robot holds cup" in text
     assert '"it" is cup' in text and '"there" is shelf' in text and '"back" is table' in text
     assert outcome.status == "planned"
-    assert context.mentioned[-1] in ("cup", "shelf")  # the model's goal updates the context
+    # what the model's goal names is what the session records for the next turn
+    assert outcome.spec.mentioned and outcome.spec.mentioned[-1] in ("cup", "shelf")
 
 
 # A 200 whose body is not the protocol's reply is the server's fault: a BackendError with the

@@ -171,7 +171,9 @@ def test_it_and_there_come_from_earlier_clauses_and_turns(bundles):
         ["given(hammer,dr_kim)"]]
     b = bundles["workshop"]
     context = DialogueContext(world=b.world)
-    RulesInterpreter(b.domain, b.world).interpret("go to bench 1", context)
+    first = RulesInterpreter(b.domain, b.world).interpret("go to bench 1", context)
+    for name in first.mentioned:  # what a Session records between turns
+        context.mention(name)
     spec = RulesInterpreter(b.domain, b.world).interpret("start the machine there", context)
     assert stages(spec) == [["running(lathe)"]]
 

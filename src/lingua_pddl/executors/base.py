@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from typing import Protocol
 
 from lingua_pddl.domain import ArgValue
-from lingua_pddl.facts import Literal
+from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.plan import Step
 
 
@@ -116,9 +116,14 @@ class ExecutionReport:
     status: ExecutionStatus
     events: tuple[ExecutionEvent, ...]
     replans: int
-    final_state: frozenset[str]
+    final_facts: frozenset[Atom]  # the facts observed true at the end
     reason: str = ""
     stopped_at: int | None = None  # the step that was running when the run stopped
+
+    @property
+    def final_state(self) -> frozenset[str]:
+        """The final facts as text (the contract's `final_state`)."""
+        return frozenset(str(a) for a in self.final_facts)
 
     def to_json(self) -> dict[str, object]:
         """As in DESIGN.md: status, events, replans, final_state (and reason)."""

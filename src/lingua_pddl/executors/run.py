@@ -122,7 +122,7 @@ class _Run:
                 ExecutionStatus.CANCELLED: EventKind.CANCELLED}[status]
         self.emit(kind, error=reason, step_index=stopped_at)
         return ExecutionReport(status=status, events=tuple(self.events), replans=self.replans,
-                               final_state=frozenset(str(a) for a in self.state), reason=reason,
+                               final_facts=frozenset(self.state), reason=reason,
                                stopped_at=stopped_at)
 
     def observe(self, outcome: StepOutcome) -> None:

@@ -290,13 +290,10 @@ class RulesInterpreter:
                 lines.append(f"stage {len(stages)}: {', '.join(map(str, stage.literals))} "
                              f"(from {stage.source!r})")
         explanation = (*explanation, *lines)
-        for reached in stages:
-            for lit in reached:
-                for arg in lit.atom.args:
-                    if arg in self.types:
-                        turn.context.mention(arg)
+        mentioned = tuple(arg for reached in stages for lit in reached for arg in lit.atom.args
+                          if arg in self.types)
         return GoalSpec(status=GoalStatus.PLANNED, stages=tuple(stages), bindings=turn.bindings,
-                        values=turn.values, explanation=explanation)
+                        values=turn.values, explanation=explanation, mentioned=mentioned)
 
     def _names_objects(self, clause: Clause, start: int, end: int, turn: _Turn) -> bool:
         """True when a "stop" clause is about something: "stop the saw", "then stop it"."""

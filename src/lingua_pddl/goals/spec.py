@@ -47,7 +47,9 @@ class GoalSpec:
 
     `stages` are reached in order; `bindings` map mentions to objects; `values` give parameter
     values the words fixed, per capability (`{"wave_hand": {"hand": "left"}}`); `unknown`
-    lists the words that matched nothing (for `not_understood`).
+    lists the words that matched nothing (for `not_understood`); `mentioned` lists the objects
+    the goal names, in order: what "it" and "there" mean next (the Session records them in
+    the dialogue context; interpreters only read the context).
     """
 
     status: GoalStatus
@@ -58,3 +60,4 @@ class GoalSpec:
     unknown: tuple[str, ...] = ()
     reason: str | None = None
     explanation: tuple[str, ...] = ()
+    mentioned: tuple[str, ...] = ()

@@ -97,10 +97,7 @@ class RosExecutor:
             client = self._clients.get(key)
             if client is None:
                 if is_action:
-                    from rclpy.action.client import ActionClient
-
-                    client = ActionClient(self.node, cls, inv.ros_target,
-                                          callback_group=self._group)
+                    client = _action_client(self.node, cls, inv.ros_target, self._group)
                 else:
                     client = self.node.create_client(cls, inv.ros_target,
                                                      callback_group=self._group)
@@ -251,3 +248,24 @@ class RosExecutor:
             return StepOutcome(success=False, observed=observed,
                                error=error or f"{target} answered: failed")
         return StepOutcome(success=True, observed=observed)
+
+
+def _action_client(node: Any, action_type: Any, name: str, group: Any) -> Any:
+    """An rclpy ActionClient made safe to create while its node spins in another thread.
+
+    rclpy's constructor adds the client to the node's waitables before it creates the lock its
+    `is_ready` takes, so an executor thread that reaches it in between fails with
+    "'ActionClient' object has no attribute '_lock'" (seen once in the one-command demo test).
+    The lock exists here before the constructor runs.
+    """
+    import threading
+
+    from rclpy.action.client import ActionClient
+
+    class _Client(ActionClient):  # type: ignore[type-arg]
+        def __init__(self) -> None:
+            self._lock = threading.Lock()
+            super().__init__(node, action_type, name, callback_group=group)
+
+    return _Client()
+
