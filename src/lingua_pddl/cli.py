@@ -245,10 +245,6 @@ def _load_task(args: argparse.Namespace, *, need_goal: bool = True) -> Any:
     return make_task(domain, world, stages, tags=_tags(args, domain), match_all=args.all_tags)
 
 
-def _number(x: float) -> int | float:
-    return int(x) if float(x).is_integer() else x
-
-
 def _cmd_plan(args: argparse.Namespace) -> int:
     from lingua_pddl.pipeline import InstructionResult, find_plan
     from lingua_pddl.session import time_left
@@ -515,7 +511,7 @@ def _print_plan(task: Any, result: Any) -> None:
         print("the goal already holds: nothing to do")
         return
     n = len(result.steps)
-    print(f"plan: {n} step{'s' if n != 1 else ''}, cost {_number(result.cost)}, "
+    print(f"plan: {n} step{'s' if n != 1 else ''}, cost {contract.json_number(result.cost)}, "
           f"{result.planner}{' (optimal)' if result.optimal else ''}")
     for i, step in enumerate(result.steps, start=1):
         print(f"  {i}. {format_step(step.capability, step.args, prerequisite=step.prerequisite)}")
@@ -583,13 +579,13 @@ def _cmd_validate(args: argparse.Namespace) -> int:
     task = _load_task(args)
     steps = load_plan_steps(Path(args.plan_file), task)
     report = validate_task_plan(task, steps)
+    cost = contract.json_number(plan_cost(task.domain, list(steps)))
     if args.json:
         print(json.dumps({"valid": report.valid, "reason": report.reason and report.reason.value,
                           "failed_step": report.failed_step, "fact": report.fact,
-                          "message": report.message, "steps": len(steps),
-                          "cost": _number(plan_cost(task.domain, list(steps)))}))
+                          "message": report.message, "steps": len(steps), "cost": cost}))
     elif report.valid:
-        print(f"valid: {len(steps)} steps, cost {_number(plan_cost(task.domain, list(steps)))}")
+        print(f"valid: {len(steps)} steps, cost {cost}")
     else:
         print(f"invalid: {report.message}")
     return ExitCode.OK if report.valid else ExitCode.NOT_PLANNED

@@ -29,17 +29,9 @@ ROOT_TYPE = "object"
 
 # PDDL beyond the conjunctive fragment (formulas.py) is imported where a domain uses it: a robot
 # domain read from the cache never does, and the module's classes were a tenth of a cold start.
-_FORMULA_FIELD_TYPES = ("Cost", "DerivedRule", "Effect", "Formula", "FunctionDef")
-
-
-def bind_annotation_names() -> None:
-    """Bind the lazily imported names that field annotations use.
-
-    records.py calls this before pydantic first reads the annotations.
-    """
-    from lingua_pddl import formulas
-
-    globals().update({name: getattr(formulas, name) for name in _FORMULA_FIELD_TYPES})
+# The field annotations that name its types are bound when pydantic first reads them (records).
+LAZY_ANNOTATIONS = dict.fromkeys(("Cost", "DerivedRule", "Effect", "Formula", "FunctionDef"),
+                                 "lingua_pddl.formulas")
 
 # Types of values passed to the robot; "string" is read as "text".
 VALUE_TYPES = frozenset({"text", "int", "float", "bool"})

@@ -7,8 +7,8 @@ validation with the conversions and checks the classes declare: a `_before` hook
 file shorthand, an `_after` hook that checks the whole, `Before`/`Bound` markers on fields, and
 no unknown fields. Reading them is plain attribute access, and unpickling one (the domain cache)
 needs no pydantic at all: a run that finds its domain in the cache never imports it, which is
-most of a cold start. A module whose annotations name lazily imported types defines
-`bind_annotation_names()`, called before pydantic first reads them.
+most of a cold start. A module whose annotations name lazily imported types lists them in
+`LAZY_ANNOTATIONS` (name -> module); they are bound before pydantic first reads them.
 
 The methods keep the names of pydantic's BaseModel that the code uses: `model_validate`,
 `model_construct` (no checks: for values built from checked ones), `model_copy(update=...)`
@@ -42,12 +42,16 @@ def _fields(cls: type) -> tuple[tuple[str, Any, Any], ...]:
 def _adapter(cls: type) -> Any:
     adapter = _ADAPTERS.get(cls)
     if adapter is None:
+        # Types that the class's module imports lazily are bound before pydantic reads the
+        # annotations that name them.
+        import importlib
+
         from pydantic import TypeAdapter
 
-        # A module that imports the types of some annotations lazily binds them first.
-        bind = getattr(sys.modules[cls.__module__], "bind_annotation_names", None)
-        if bind is not None:
-            bind()
+        module = sys.modules[cls.__module__]
+        for name, source in getattr(module, "LAZY_ANNOTATIONS", {}).items():
+            if name not in vars(module):
+                setattr(module, name, getattr(importlib.import_module(source), name))
         adapter = _ADAPTERS[cls] = TypeAdapter(cls)
     return adapter
 

@@ -22,18 +22,11 @@ from lingua_pddl.facts import Atom, Literal, parse_atom, parse_literal
 from lingua_pddl.names import check_name
 from lingua_pddl.records import Record
 
-if TYPE_CHECKING:  # imported where a world has a goal formula (see bind_annotation_names)
+if TYPE_CHECKING:  # imported where a world has a goal formula
     from lingua_pddl.formulas import Formula
 
-
-def bind_annotation_names() -> None:
-    """Bind the lazily imported names that field annotations use.
-
-    records.py calls this before pydantic first reads the annotations.
-    """
-    from lingua_pddl import formulas
-
-    globals()["Formula"] = formulas.Formula
+# Bound when pydantic first reads the annotations (see records.py).
+LAZY_ANNOTATIONS = {"Formula": "lingua_pddl.formulas"}
 
 
 @record
