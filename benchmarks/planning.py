@@ -57,7 +57,9 @@ def fd_driver() -> Path | None:
 def methods(domain: Path, problem: Path, work: Path) -> dict[str, list[str]]:
     lingua = str(Path(sys.executable).with_name("lingua-plan"))
     out = {
-        "lingua-plan (pyperplan)": [lingua, "solve", str(domain), str(problem)],
+        # Named: `auto` is Fast Downward when its extra is installed.
+        "lingua-plan (pyperplan)": [lingua, "solve", str(domain), str(problem),
+                                    "--planner", "pyperplan"],
         "pyperplan CLI": [python(), "-m", "pyperplan", "-s", "gbf", "-H", "hff", str(domain),
                           str(problem)],
         "UP + pyperplan": [python(), str(work / "up.py"), str(domain), str(problem),
