@@ -150,8 +150,40 @@ class Session:
             CapabilityError: when the outcome has no plan, when a run of this session is still
                 going, or for a domain the step-by-step re-checking cannot simulate.
         """
-        from lingua_pddl.executors import execute_plan
+        self._claim(outcome)
+        try:
+            return self._run(outcome, executor, policy=policy, subscribers=subscribers,
+                             cancel=cancel, confirm=confirm)
+        finally:
+            self._release()
 
+    def start(self, outcome: InstructionResult, executor: Executor, *,
+              policy: RecoveryPolicy | None = None,
+              subscribers: Iterable[Callable[[ExecutionEvent], None]] = (),
+              confirm: Callable[[Step], bool] | None = None) -> Run:
+        """Run the outcome's plan in a thread of its own (see `execute`); returns its handle.
+
+        Raises:
+            CapabilityError: as `execute` does, before the thread starts.
+        """
+        self._claim(outcome)  # before the thread: a second start is refused at once
+        run = Run()
+
+        def work() -> None:
+            try:
+                run.report = self._run(outcome, executor, policy=policy,
+                                       subscribers=subscribers, cancel=run.cancel_event,
+                                       confirm=confirm)
+            except Exception as e:  # reported on the handle; the thread must not die silently
+                run.error = e
+            finally:
+                self._release()
+                run.finished.set()
+
+        threading.Thread(target=work, name="lingua-pddl-run", daemon=True).start()
+        return run
+
+    def _claim(self, outcome: InstructionResult) -> None:
         plan, task = outcome.plan, outcome.task
         if plan is None or not plan.planned or task is None:
             raise CapabilityError("there is no plan to execute",
@@ -161,14 +193,23 @@ class Session:
                 raise CapabilityError("a plan is still running",
                                       fix="wait for it to end, or cancel it")
             self._running = True
-        try:
-            report = execute_plan(task, plan.steps, executor, policy=policy,
-                                  subscribers=subscribers, cancel=cancel, confirm=confirm,
-                                  planner=self.settings.planner,
-                                  planner_timeout=self.settings.timeout)
-        finally:
-            with self._lock:
-                self._running = False
+
+    def _release(self) -> None:
+        with self._lock:
+            self._running = False
+
+    def _run(self, outcome: InstructionResult, executor: Executor, *,
+             policy: RecoveryPolicy | None,
+             subscribers: Iterable[Callable[[ExecutionEvent], None]],
+             cancel: threading.Event | None,
+             confirm: Callable[[Step], bool] | None) -> ExecutionReport:
+        from lingua_pddl.executors import execute_plan
+
+        assert outcome.task is not None and outcome.plan is not None  # checked by _claim
+        report = execute_plan(outcome.task, outcome.plan.steps, executor, policy=policy,
+                              subscribers=subscribers, cancel=cancel, confirm=confirm,
+                              planner=self.settings.planner,
+                              planner_timeout=self.settings.timeout)
         self.observe(facts=report.final_facts)
         return report
 
@@ -186,6 +227,35 @@ class Session:
         after = reader.robot_location(context.world)
         if before is not None and after != before:
             context.previous_location = before
+
+
+class Run:
+    """A plan running in its own thread (`Session.start`): cancel it, wait for its report."""
+
+    def __init__(self) -> None:
+        self.cancel_event = threading.Event()
+        self.finished = threading.Event()
+        self.report: ExecutionReport | None = None
+        self.error: Exception | None = None
+
+    def cancel(self) -> None:
+        """Ask the run to stop (also in the middle of a step); it ends as cancelled."""
+        self.cancel_event.set()
+
+    def wait(self, timeout: float | None = None) -> ExecutionReport | None:
+        """The report once the run has ended (None if `timeout` passed first).
+
+        Raises:
+            Exception: what the run raised, if it failed with an error instead of a report.
+        """
+        # Wait on an event in short slices, not Thread.join: Ctrl-C reaches the caller at once.
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while not self.finished.wait(0.1):
+            if deadline is not None and time.monotonic() >= deadline:
+                return None
+        if self.error is not None:
+            raise self.error
+        return self.report
 
 
 def time_left(timeout: float, started: float) -> float:
