@@ -12,9 +12,10 @@ keep up to date, so that planners without negation (pyperplan) can solve it.
 from __future__ import annotations
 
 import time
-from collections import defaultdict
+from collections import OrderedDict, defaultdict
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 from lingua_pddl.domain import ROOT_TYPE, Capability, Domain
 from lingua_pddl.errors import PlanningError
@@ -183,6 +184,7 @@ def ground_task(task: EncodedTask, deadline: float | None = None,
             if deadline is not None and time.monotonic() > deadline:
                 raise GroundingTimeout("grounding ran past the time limit")
             order = [p.name for p in cap.pddl_parameters()]
+            memo = _memo(cap, static)
             for count, binding in enumerate(_bindings(cap, index, typed, typed_lists, static)):
                 if count % 4096 == 4095 and deadline is not None and time.monotonic() > deadline:
                     raise GroundingTimeout("grounding ran past the time limit")
@@ -190,7 +192,11 @@ def ground_task(task: EncodedTask, deadline: float | None = None,
                 key = (cap.name, args)
                 if key in made:
                     continue
-                action = _instantiate(cap, binding, args, init_atoms, static)
+                action = memo.get(args, _UNKNOWN) if memo is not None else _UNKNOWN
+                if action is _UNKNOWN:
+                    action = _instantiate(cap, binding, args, init_atoms, static)
+                    if memo is not None:
+                        _remember(memo, args, action)
                 if action is None:
                     continue
                 made[key] = action
@@ -201,6 +207,46 @@ def ground_task(task: EncodedTask, deadline: float | None = None,
             break
         reachable |= new_atoms
     return _strips(task, list(made.values()), init_atoms, frozenset(reachable), static, prune)
+
+
+# Ground actions already made, per capability object (a session plans many tasks over the same
+# domain: its capabilities are the same objects from task to task, and so are their actions).
+# An action depends on its capability, its arguments and which predicates are static, and on
+# nothing else for the capabilities cached here: none with a cost expression or with a negative
+# precondition on a static predicate (those also depend on the start state).
+# The capabilities a task adds for itself (stage variants) come and go: least recently used out.
+_Memo = dict[tuple[str, ...], "GroundAction | None"]
+_MEMOS: OrderedDict[int, tuple[Capability, frozenset[str], _Memo]] = OrderedDict()
+_MEMO_CAPABILITIES = 256
+_MEMO_LIMIT = 50_000  # actions kept in all (a large task's grounding is not kept whole)
+_memo_size = 0
+_UNKNOWN: Any = object()
+
+
+def _memo(cap: Capability, static: frozenset[str]) -> _Memo | None:
+    """The cache of `cap`'s ground actions under `static`, or None where it must not cache."""
+    global _memo_size
+    if cap.cost_expr is not None or any(a.predicate in static
+                                        for a in cap.negative_preconditions):
+        return None
+    entry = _MEMOS.get(id(cap))
+    if entry is not None and entry[0] is cap and entry[1] == static:
+        _MEMOS.move_to_end(id(cap))
+        return entry[2]
+    if entry is not None:
+        _memo_size -= len(entry[2])
+    while len(_MEMOS) >= _MEMO_CAPABILITIES:
+        _memo_size -= len(_MEMOS.popitem(last=False)[1][2])
+    memo: _Memo = {}
+    _MEMOS[id(cap)] = (cap, static, memo)  # the object is held, so its id is not reused
+    return memo
+
+
+def _remember(memo: _Memo, args: tuple[str, ...], action: GroundAction | None) -> None:
+    global _memo_size
+    if _memo_size < _MEMO_LIMIT:
+        memo[args] = action
+        _memo_size += 1
 
 
 def _subst(atom: Atom, binding: Mapping[str, str]) -> Atom:

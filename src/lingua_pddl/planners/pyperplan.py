@@ -10,6 +10,7 @@ heuristic call, so a timeout really stops the search.
 
 from __future__ import annotations
 
+import functools
 import heapq
 import itertools
 import threading
@@ -165,13 +166,11 @@ def _certified_quick_plan(ptask: Any, lmcut: Any, deadline: float | None,
     The calls are the heuristic evaluations spent.
 
     LM-cut is admissible: no plan from the initial state has fewer steps than its value
-    there. A greedy best-first plan (h_FF, usually a handful of evaluations) of exactly that
-    many steps is therefore optimal, and A* (dozens of LM-cut evaluations on a robot task) is
-    not needed. The greedy search exhausting the state space is a proof of unsolvability
-    like A*'s (returned as None).
+    there. A greedy plan (h_FF, usually a handful of evaluations) of exactly that many steps
+    is therefore optimal, and A* (dozens of LM-cut evaluations on a robot task) is not
+    needed. The greedy search exhausting the state space is a proof of unsolvability like
+    A*'s (returned as None).
     """
-    from pyperplan.heuristics.relaxation import hFFHeuristic
-    from pyperplan.search import greedy_best_first_search
     from pyperplan.search.searchspace import make_root_node
 
     bound = lmcut(make_root_node(ptask.initial_state))
@@ -180,9 +179,10 @@ def _certified_quick_plan(ptask: Any, lmcut: Any, deadline: float | None,
     now = time.monotonic()
     budget = QUICK_MAX_S if deadline is None else min(QUICK_MAX_S,
                                                        QUICK_SHARE * (deadline - now))
-    h = _TimedHeuristic(hFFHeuristic(ptask), now + budget, cancel)
+    ff = _helpful_ff()(ptask)
+    h = _TimedHeuristic(ff, now + budget, cancel)
     try:
-        ops = greedy_best_first_search(ptask, h)
+        ops = _lazy_greedy(ptask, h, ff)
     except _Deadline:
         if cancel is not None and cancel.is_set():
             raise
@@ -190,6 +190,66 @@ def _certified_quick_plan(ptask: Any, lmcut: Any, deadline: float | None,
     if ops is None or len(ops) == bound:
         return ops, h.calls + 1
     return _NOT_CERTIFIED, h.calls + 1
+
+
+@functools.cache
+def _helpful_ff() -> type:
+    """The h_FF class that keeps its relaxed plan (defined once pyperplan is imported)."""
+    from pyperplan.heuristics.relaxation import hFFHeuristic
+
+    class HelpfulFF(hFFHeuristic):  # type: ignore[misc]
+        """h_FF that keeps its relaxed plan: the names of the actions in it."""
+
+        relaxed_plan: set[str] | None = None
+
+        def calc_goal_h(self, return_relaxed_plan: bool = False) -> Any:
+            value, plan = super().calc_goal_h(True)
+            self.relaxed_plan = plan
+            return (value, plan) if return_relaxed_plan else value
+
+    return HelpfulFF
+
+
+def _lazy_greedy(ptask: Any, h: Callable[[Any], float], ff: Any) -> list[Any] | None:
+    """Lazy greedy best-first search with helpful actions, as Fast Downward's lazy_greedy.
+
+    A state is evaluated when it is taken from the queue, not when it is generated: its
+    successors wait with their parent's value, those by an action of the parent's relaxed plan
+    (helpful) first. On a robot task the search mostly walks the relaxed plan, one evaluation
+    a step, where an eager search evaluates every successor. Returns the operators, or None
+    when every reachable state was expanded without reaching the goal.
+    """
+    from pyperplan.search.searchspace import make_root_node
+
+    init = ptask.initial_state
+    if ptask.goal_reached(init):
+        return []
+    came: dict[Any, tuple[Any, Any] | None] = {init: None}
+    closed: set[Any] = set()
+    tie = itertools.count()
+    queue: list[tuple[float, int, int, Any]] = [(0.0, 0, next(tie), init)]
+    while queue:
+        state = heapq.heappop(queue)[3]
+        if state in closed:
+            continue
+        closed.add(state)
+        value = h(make_root_node(state))
+        if value == float("inf"):
+            continue
+        helpful = ff.relaxed_plan or ()
+        for op, successor in ptask.get_successor_states(state):
+            if successor in came:
+                continue
+            came[successor] = (state, op)
+            if ptask.goal_reached(successor):
+                plan = []
+                at: Any = successor
+                while (step := came[at]) is not None:
+                    at, action = step
+                    plan.append(action)
+                return plan[::-1]
+            heapq.heappush(queue, (value, 0 if op.name in helpful else 1, next(tie), successor))
+    return None
 
 
 def _cost_astar(ptask: Any, ground: GroundTask, deadline: float | None) -> list[str] | None:
