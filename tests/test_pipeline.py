@@ -100,3 +100,23 @@ def test_chain_handles_delete_effects_and_several_producers(humanoid):
 def test_chain_of_an_unknown_capability_is_an_error(humanoid):
     with pytest.raises(CapabilityError, match="not a capability"):
         chain(humanoid.domain, humanoid.world, "fly")
+
+
+@pytest.mark.xfail(reason="known: a later stage's goal facts are recorded as fresh by one copy "
+                   "of a capability per fact, so one step that makes two of them true at once "
+                   "counts for one: the encoded optimum is 2 steps, the real one 1", strict=True)
+def test_one_step_can_reach_two_facts_of_a_later_stage():
+    from lingua_pddl.domain import Domain
+    from lingua_pddl.facts import parse_goal
+    from lingua_pddl.world import World
+
+    domain = Domain.model_validate({
+        "name": "pair", "types": [{"name": "t"}],
+        "predicates": [{"name": "p0"}, {"name": "p1", "args": ["t", "t"]}],
+        "capabilities": [{"name": "a0", "effects": ["not p0"]},
+                         {"name": "a3", "parameters": {"x0": "t", "x1": "t"},
+                          "effects": ["p1(x0,x1)", "p1(x1,x1)"]}]})
+    world = World.model_validate({"objects": {"o1": "t", "o2": "t"}, "facts": []})
+    task = make_task(domain, world, (parse_goal("not p0"), parse_goal("p1(o1,o1), p1(o2,o1)")))
+    result = find_plan(task, planner="pyperplan", optimal=True, timeout=30)
+    assert result.planned and len(result.steps) == 1  # a3(o2,o1)
