@@ -106,3 +106,38 @@ def test_execution_runs_one_plan_at_a_time_and_leaves_the_world_it_ends_in(human
     assert Atom("item_at", ("cup", "shelf")) in session.world.facts
     with pytest.raises(CapabilityError, match="no plan"):
         session.execute(session.instruct("xyzzy"), SimulatedExecutor())
+
+
+def test_start_runs_in_a_thread_refuses_a_second_run_and_cancels(humanoid):
+    from lingua_pddl.executors import SimulatedExecutor
+
+    session = Session(humanoid.domain, humanoid.world, PlanSettings(planner="pyperplan"))
+    outcome = session.instruct("bring the cup to the shelf")
+    session.observe(humanoid.world)
+    slow = SimulatedExecutor(durations={c.name: 5.0 for c in humanoid.domain.capabilities})
+    run = session.start(outcome, slow)
+    assert session.running  # claimed before start returns: no window for a second run
+    with pytest.raises(CapabilityError, match="still running"):
+        session.start(outcome, SimulatedExecutor())
+    assert run.wait(0.2) is None  # still going
+    run.cancel()
+    report = run.wait(10)
+    assert report is not None and report.status.value == "cancelled"
+    assert not session.running
+    second = session.start(session.instruct("go to the door"), SimulatedExecutor())
+    assert second.wait(10).status.value == "completed"
+    assert robot_at(session.world) == "door"
+
+
+def test_a_run_that_raises_reports_the_error_on_its_handle(humanoid):
+    class Broken:
+        name = "broken"
+
+        def run_step(self, step, **_):
+            raise RuntimeError("the robot fell over")
+
+    session = Session(humanoid.domain, humanoid.world, PlanSettings(planner="pyperplan"))
+    run = session.start(session.instruct("go to the door"), Broken())
+    with pytest.raises(RuntimeError, match="fell over"):
+        run.wait(10)
+    assert not session.running
