@@ -141,3 +141,19 @@ def test_a_run_that_raises_reports_the_error_on_its_handle(humanoid):
     with pytest.raises(RuntimeError, match="fell over"):
         run.wait(10)
     assert not session.running
+
+
+def test_a_plan_of_a_later_turn_runs_from_the_observed_world(humanoid):
+    from lingua_pddl.executors import SimulatedExecutor
+
+    session = Session(humanoid.domain, humanoid.world, PlanSettings(planner="pyperplan"))
+    session.instruct("go to the door")  # planned, never run: the robot is still at the dock
+    second = session.instruct("pick up the box")  # planned from the door the first predicted
+    assert [s.capability for s in second.plan.steps] == ["pick_up_object"]
+    assert robot_at(session.observed_world) == "charging_dock"
+    report = session.execute(second, SimulatedExecutor())
+    assert report.status.value == "completed"
+    assert report.replans >= 1  # the pick could not start at the dock: replanned from there
+    started = [e.capability for e in report.events if e.kind.value == "step_succeeded"]
+    assert "navigate_to_location" in started
+    assert Atom("holding", ("box",)) in report.final_facts

@@ -16,6 +16,7 @@ session's world.
 
 from __future__ import annotations
 
+import dataclasses
 import threading
 import time
 from collections.abc import Callable, Iterable, Sequence
@@ -58,6 +59,11 @@ class Session:
     def world(self) -> World:
         """The world the next instruction is planned on (after the last plan, in a dialogue)."""
         return self._context.world if self._context is not None else self._world
+
+    @property
+    def observed_world(self) -> World:
+        """The world as last observed (or given): where a run starts, whatever was planned."""
+        return self._world
 
     @property
     def context(self) -> DialogueContext | None:
@@ -206,7 +212,14 @@ class Session:
         from lingua_pddl.executors import execute_plan
 
         assert outcome.task is not None and outcome.plan is not None  # checked by _claim
-        report = execute_plan(outcome.task, outcome.plan.steps, executor, policy=policy,
+        task = outcome.task
+        observed = self._world.facts
+        if set(task.world.facts) != set(observed):
+            # Planned on a world the robot is not in (a later turn of the dialogue, planned on
+            # the world the last plan predicted, not run yet): the run starts from what was
+            # observed, its first step re-checked there, and replans when it cannot start.
+            task = dataclasses.replace(task, world=task.world.with_facts(observed))
+        report = execute_plan(task, outcome.plan.steps, executor, policy=policy,
                               subscribers=subscribers, cancel=cancel, confirm=confirm,
                               planner=self.settings.planner,
                               planner_timeout=self.settings.timeout)
