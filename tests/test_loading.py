@@ -183,3 +183,22 @@ def test_the_fast_yaml_parser_reads_what_the_python_one_reads():
     text = "predicates:\n  - name: on\n  - {name: yes, args: [off, 1.5, '2']}\n"
     assert yaml.load(text, Loader=fast) == yaml.load(text, Loader=Plain)
     assert yaml.load(text, Loader=fast)["predicates"][0]["name"] == "on"
+
+
+def test_load_robot_takes_the_problem_else_the_domains_world(tmp_path):
+    from lingua_pddl.loading import load_robot
+
+    domain, world = load_robot("humanoid")
+    assert domain.name == "humanoid" and world == load_domain("humanoid").world
+    problem = tmp_path / "world.yaml"
+    problem.write_text("objects: {door: {type: location}}\nfacts: []\n")
+    assert [o.name for o in load_robot("humanoid", problem)[1].objects] == ["door"]
+
+
+def test_load_robot_refuses_a_domain_without_a_world(tmp_path):
+    from lingua_pddl.loading import load_robot
+
+    bare = tmp_path / "bare.yaml"
+    bare.write_text("name: bare\npredicates: []\ncapabilities: []\n")
+    with pytest.raises(CapabilityError, match="has no world"):
+        load_robot(bare)

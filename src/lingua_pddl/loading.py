@@ -269,3 +269,23 @@ def load_world(path: str | Path, domain: Domain) -> World:
     if "world" in data and "objects" not in data:
         data = data["world"]
     return parse_world_data(data, domain, str(path))
+
+
+def load_robot(domain_ref: str | Path, problem: str | Path | None = None
+               ) -> tuple[Domain, World]:
+    """The domain and the world to plan on: the problem file's, else the domain's own.
+
+    The domain is read through the cache folder (`cache.default_cache_dir`).
+
+    Raises:
+        CapabilityError: as `load_domain` and `load_world` do, and when no problem is given and
+            the domain has no world of its own.
+    """
+    from lingua_pddl.cache import default_cache_dir
+
+    bundle = load_domain(domain_ref, cache_dir=default_cache_dir())
+    world = load_world(problem, bundle.domain) if problem else bundle.world
+    if world is None:
+        raise CapabilityError(f"domain {bundle.domain.name!r} has no world",
+                              source=bundle.source, fix="give --problem FILE")
+    return bundle.domain, world

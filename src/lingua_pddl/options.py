@@ -3,7 +3,8 @@
 
 Most are an argparse `type=`: a bad value is argparse's usage error (exit 2, one line naming
 the option and the value), so `--timeout -1`, `--timeout nan` or `--replans -5` never reach a
-planner. `capability_counts` reads `--fail CAPABILITY[:N]`, which needs the domain.
+planner. `capability_counts` reads `--fail CAPABILITY[:N]` and `parse_tags` reads `--tags`;
+both need the domain.
 """
 
 from __future__ import annotations
@@ -78,3 +79,23 @@ def capability_counts(items: list[str], domain: Domain, option: str = "--fail"
             raise CapabilityError(f"{option} {item}: the count must be 1 or more",
                                   fix="write CAPABILITY:N with N >= 1, or leave the option out")
     return out
+
+
+def parse_tags(text: str | None, domain: Domain) -> tuple[str, ...]:
+    """Read `--tags` (a comma list) and check each tag is one of the domain's.
+
+    Returns:
+        The tags in the order given; () when `text` is None (no tag filter).
+
+    Raises:
+        CapabilityError: for a list without a tag, or a tag no capability carries.
+    """
+    tags = tuple(t.strip() for t in (text or "").split(",") if t.strip())
+    if text is not None and not tags:
+        raise CapabilityError("--tags is empty", fix="give tags such as --tags locomotion")
+    known = {t for c in domain.capabilities for t in c.tags}
+    for tag in tags:
+        if tag not in known:
+            raise CapabilityError(f"unknown tag {tag!r}",
+                                  fix=f"tags of {domain.name}: {', '.join(sorted(known))}")
+    return tags

@@ -17,7 +17,7 @@ goal over legal symbols:
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from lingua_pddl.domain import (
@@ -30,7 +30,7 @@ from lingua_pddl.domain import (
     value_label,
 )
 from lingua_pddl.errors import CapabilityError
-from lingua_pddl.facts import Atom, Equality, Literal
+from lingua_pddl.facts import Atom, Equality, Literal, parse_goal
 from lingua_pddl.names import NameMap
 from lingua_pddl.world import World, check_world, resolve_atom, resolve_goals, world_objects
 
@@ -97,6 +97,27 @@ def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], .
     allowed = domain.restricted(tags, match_all) if tags else domain
     return PlanningTask(domain=allowed, world=world, stages=resolved, full_domain=domain,
                         chain=chain)
+
+
+def parse_goal_stages(goals: Sequence[str], world: World
+                      ) -> tuple[tuple[tuple[Literal, ...], ...], World]:
+    """Goal stages given as text (one stage each, in order), else the world's own goal.
+
+    Returns:
+        The stages and the world to plan on: given stages replace the world's goal, a goal
+        formula too. The stages are () when the world's goal is a formula (`make_task` plans
+        for it).
+
+    Raises:
+        CapabilityError: for a stage that does not parse, or when there is no goal at all.
+    """
+    stages = tuple(parse_goal(g) for g in goals) or world.goals
+    if goals:  # the given goal replaces the problem's, a goal formula too
+        world = world.model_copy(update={"goal_formula": None})
+    if not stages and world.goal_formula is None:
+        raise CapabilityError("no goal given", fix='give --goal "FACT", e.g. --goal '
+                              '"holding(bottle)" (or a goal: in the world file)')
+    return stages, world
 
 
 def bind_problem(domain: Domain, world: World) -> Domain:
