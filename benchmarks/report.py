@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from common import RESULTS, ROOT
 
-ORDER = ["startup.md", "interpretation.md", "external.md", "pddl_writing.md",
+ORDER = ["startup.md", "api.md", "interpretation.md", "external.md", "pddl_writing.md",
          "ipc_suite.md", "large_worlds.md", "planner_choice.md", "planning_ratios.md",
          "planning.md"]
 

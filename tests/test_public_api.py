@@ -47,8 +47,8 @@ def test_library_modules_never_print():
     src = pathlib.Path(importlib.util.find_spec("lingua_pddl").origin).parent
     for path in src.rglob("*.py"):
         if path.name in ("cli.py", "cli_text.py") or \
-                path.relative_to(src).as_posix() == "ros/commands.py":
-            continue  # the command line (its text for people, and its `ros` part) prints
+                path.relative_to(src).as_posix() in ("ros/commands.py", "server/command.py"):
+            continue  # the command line (its text for people, `ros` and `serve`) prints
         text = path.read_text()
         assert "print(" not in text, path
         assert "sys.exit" not in text, path

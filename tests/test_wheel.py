@@ -17,9 +17,13 @@ def test_wheel_ships_domains_prompts_and_types(tmp_path):
                    "lingua_pddl/domains/blocksworld/problem.pddl",
                    "lingua_pddl/prompts/system.j2", "lingua_pddl/prompts/repair.j2",
                    "lingua_pddl/py.typed",
-                   "lingua_pddl/cli.py"]:
+                   "lingua_pddl/cli.py",
+                   "lingua_pddl/server/static/index.html",
+                   "lingua_pddl/server/static/dashboard.js",
+                   "lingua_pddl/server/static/dashboard.css"]:
         assert needed in names, needed
     metadata = next(n for n in names if n.endswith("METADATA"))
     text = zipfile.ZipFile(wheel).read(metadata).decode()
     assert "Requires-Dist: pyperplan==2.1" in text
     assert "Provides-Extra: fast-downward" in text
+    assert "Provides-Extra: web" in text

@@ -247,7 +247,11 @@ def _serve_args(p: argparse.ArgumentParser) -> None:
     _planner_args(p)
     _backend_args(p, host_option="--ollama-host")
     p.add_argument("--executor", choices=["sim", "ros"], default="sim",
-                   help="where executions run (sim: a simulated robot)")
+                   help="sim: a simulated robot in this process; ros: a ROS 2 robot's planning "
+                   "node (its session, its executor node, its status topic)")
+    p.add_argument("--namespace", default="", help="with --executor ros: the robot namespace")
+    p.add_argument("--connect-timeout", type=options.seconds, default=10.0,
+                   help="with --executor ros: seconds to wait for the planning node (10)")
     p.add_argument("--fail", action="append", default=[], metavar="CAPABILITY[:N]",
                    help="with --executor sim: the first N attempts (default 1) of this "
                    "capability fail; repeatable")

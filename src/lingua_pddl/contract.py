@@ -9,7 +9,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from lingua_pddl.facts import Literal
+    from lingua_pddl.facts import Atom, Literal
     from lingua_pddl.pipeline import InstructionResult
     from lingua_pddl.task import EncodedTask, PlanningTask
 
@@ -62,3 +62,51 @@ def name_map_json(encoded: EncodedTask) -> dict[str, Any]:
         "note": "stage actions mark ordered goal stages; fresh actions are copies of a "
                 "capability that make a goal fact true after the previous stage",
     }
+
+
+def plan_links(outcome: InstructionResult) -> list[dict[str, Any]]:
+    """Why each step is there: which step's effect makes which precondition or goal fact true.
+
+    `{"from": I, "to": J, "fact": f}`: step I (1-based; 0 = the start state) last made `f` true
+    before step J needs it; `"to": "goal"` for a goal fact. A negative fact (`not f`) counts as
+    made true by the step that deleted `f`. Conditions given as formulas are left out.
+    """
+    plan, task = outcome.plan, outcome.task
+    if plan is None or task is None or not plan.planned or plan.validation is None:
+        return []
+    states = plan.validation.states
+    bindings = plan.validation.bindings
+    if len(states) != len(plan.steps) + 1 or len(bindings) != len(plan.steps):
+        return []
+
+    def maker(atom: Atom, positive: bool, before: int) -> int:
+        """The last step < `before` after which the literal holds and did not hold before."""
+        for i in range(before - 1, 0, -1):
+            now, then = atom in states[i], atom in states[i - 1]
+            if (now and not then) if positive else (then and not now):
+                return i
+        return 0
+
+    links: list[dict[str, Any]] = []
+    for j, (step, binding) in enumerate(zip(plan.steps, bindings, strict=True), start=1):
+        cap = task.domain.capability(step.capability)
+        if cap is None:
+            continue
+        needs = [(a, True) for a in cap.preconditions]
+        needs += [(a, False) for a in cap.negative_preconditions]
+        for atom, positive in needs:
+            ground = _ground(atom, binding)
+            text = str(ground) if positive else f"not {ground}"
+            links.append({"from": maker(ground, positive, j), "to": j, "fact": text})
+    end = len(plan.steps) + 1
+    for stage in task.stages:
+        for lit in stage:
+            links.append({"from": maker(lit.atom, lit.positive, end), "to": "goal",
+                          "fact": goal_text(task, lit)})
+    return links
+
+
+def _ground(atom: Atom, binding: Any) -> Atom:
+    from lingua_pddl.facts import Atom
+
+    return Atom(atom.predicate, tuple(binding.get(a, a) for a in atom.args))

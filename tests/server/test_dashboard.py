@@ -139,7 +139,8 @@ def test_plan_shows_steps_prerequisites_cost_planner_and_why(page: Page):
 # -- b. a run with a retry and a replan --------------------------------------------------------
 
 
-def test_execution_with_failures_retries_replans_and_completes(browser: Browser):
+def test_execution_with_failures_retries_replans_and_completes(browser: Browser, tmp_path,
+                                                              update_goldens):
     with serve(*HUMANOID, "--step-duration", "0.3") as server:
         page = open_page(browser, server)
         facts = page.locator("#world-facts > li")
@@ -148,8 +149,12 @@ def test_execution_with_failures_retries_replans_and_completes(browser: Browser)
         plan(page, "bring the cup to the shelf")
         expect(page.locator("#plan-steps > li.step")).to_have_count(5)
         # Planning carries the dialogue's world over (the world the next instruction is
-        # planned on): version 1. The end of the run sends the observed world: version 2.
+        # planned on, shown apart from the observed facts): version 1. The end of the run
+        # sends the observed world: version 2.
         expect(page.locator("#world-version")).to_have_text("v1")
+        expect(facts.filter(has_text="item_at(cup,table)")).to_have_count(1)  # not run yet
+        expect(page.locator("#world-planned > li", has_text="+ item_at(cup,shelf)")
+               ).to_have_count(1)
         # Two failures: the retry fails too, so the executor replans from the observed world.
         page.fill("#fail-input", "pick_up_object:2")
         page.click("#execute")
@@ -175,8 +180,11 @@ def test_execution_with_failures_retries_replans_and_completes(browser: Browser)
         expect(page.locator("#world-version")).to_have_text("v2")
         expect(facts.filter(has_text=re.compile(r"^item_at\(cup,shelf\)$"))).to_have_count(1)
         expect(facts.filter(has_text="item_at(cup,table)")).to_have_count(0)
-        SCREENSHOT.parent.mkdir(exist_ok=True)
-        page.screenshot(path=str(SCREENSHOT))
+        # The README's picture: this run, saved with --update-goldens (else checked only).
+        shot = SCREENSHOT if update_goldens else tmp_path / "dashboard.png"
+        shot.parent.mkdir(exist_ok=True)
+        page.screenshot(path=str(shot))
+        assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert page.errors == []  # type: ignore[attr-defined]
         page.context.close()
 

@@ -18,6 +18,7 @@ import time
 from collections.abc import Callable, Mapping
 from typing import Any
 
+from lingua_pddl.contract import plan_links
 from lingua_pddl.domain import Domain
 from lingua_pddl.errors import BackendUnavailableError, CapabilityError, LinguaPddlError
 from lingua_pddl.facts import parse_literal
@@ -190,8 +191,11 @@ def make_planning_node(domain: Domain, world: World, *, namespace: str = "",
                                                   "(lingua/cancel)")
             with self.dialogue:
                 obj, outcome = plan_request(self.state, request, self.session)
+            # Why each step is there, and how the words were read (for the dashboard).
             data: dict[str, Any] = {"result": obj, "plan_id": None,
-                                    "session": self.state.session}
+                                    "session": self.state.session,
+                                    "links": plan_links(outcome),
+                                    "explanation": list(outcome.spec.explanation)}
             if obj["status"] != "planned" or not request.execute:
                 return data
             # An executor that has just started may not be discovered yet: give it a moment

@@ -270,6 +270,17 @@
       list.append(item);
     }
     if (!state.worldFacts.size) list.append(el("li", "muted", "no facts"));
+    // What the plans so far would change, before they run (the next instruction is planned on it).
+    const planned = $("world-planned");
+    planned.replaceChildren();
+    const after = new Set((world.planned_facts || world.facts).map(String));
+    for (const fact of [...after].sort()) {
+      if (!state.worldFacts.has(fact)) planned.append(el("li", "fact planned", `+ ${fact}`));
+    }
+    for (const fact of [...state.worldFacts].sort()) {
+      if (!after.has(fact)) planned.append(el("li", "fact planned", `− ${fact}`));
+    }
+    $("world-planned-title").hidden = planned.childElementCount === 0;
   }
 
   // ---- the conversation -------------------------------------------------------------------

@@ -1,0 +1,125 @@
+# SPDX-License-Identifier: MIT
+"""`lingua-plan serve`: check the options, build the session and its executor, run uvicorn."""
+
+from __future__ import annotations
+
+import argparse
+import ipaddress
+import socket
+import sys
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+from lingua_pddl.errors import BackendUnavailableError, CapabilityError
+from lingua_pddl.exit_codes import ExitCode
+
+if TYPE_CHECKING:
+    from lingua_pddl.domain import Domain
+    from lingua_pddl.executors import Executor
+    from lingua_pddl.server.hub import Hub
+
+WEB_INSTALL = "pip install 'lingua-pddl[web]'"
+
+
+def serve(args: argparse.Namespace) -> int:
+    """Serve the dashboard and the API until Ctrl-C (or SIGTERM)."""
+    from lingua_pddl import options
+
+    loopback = is_loopback(args.host)
+    if not loopback and not args.token:
+        raise CapabilityError(f"--host {args.host}: other machines could reach the robot "
+                              "without a token", fix="add --token SECRET (clients send "
+                              "'Authorization: Bearer SECRET'), or serve on 127.0.0.1")
+    try:
+        import uvicorn
+
+        from lingua_pddl.server.app import create_app
+    except ImportError as e:
+        raise BackendUnavailableError(f"the web server needs FastAPI and uvicorn ({e.name} "
+                                      "is not installed)", install=WEB_INSTALL) from None
+    from lingua_pddl.cli_args import plan_settings, recovery_policy
+    from lingua_pddl.loading import load_robot
+
+    domain, world = load_robot(args.domain, args.problem)
+    fail = options.capability_counts(args.fail, domain)
+    if fail and args.executor != "sim":
+        raise CapabilityError("--fail injects failures in simulation only",
+                              fix="leave --fail out with --executor ros (give it to the mock "
+                              "robot: lingua-plan ros mock-robot --fail ...)")
+    sock = _listen(args.host, args.port)  # a port in use is refused before anything starts
+    hub: Hub
+    if args.executor == "ros":
+        from lingua_pddl.ros import require_rclpy
+        from lingua_pddl.server.ros_hub import RosHub
+
+        require_rclpy()
+        try:
+            hub = RosHub(args.namespace, domain, timeout=args.timeout,
+                         connect_timeout=args.connect_timeout)
+        except BaseException:
+            sock.close()
+            raise
+    else:
+        from lingua_pddl.server.hub import SessionHub
+        from lingua_pddl.session import Session
+
+        session = Session(domain, world, plan_settings(args, domain), dialogue=True)
+        hub = SessionHub(session, _simulated(args, domain), policy=recovery_policy(args),
+                         fail=fail, simulated=True)
+    port = sock.getsockname()[1]
+    shown = f"[{args.host}]" if ":" in args.host else args.host
+    config = uvicorn.Config(create_app(hub, token=args.token, loopback=loopback),
+                            log_level="warning", access_log=False, timeout_graceful_shutdown=2,
+                            lifespan="off")
+    server = uvicorn.Server(config)
+    print(f"lingua-plan: serving {domain.name} on http://{shown}:{port}/ (API docs at /docs; "
+          "Ctrl-C stops)", file=sys.stderr, flush=True)
+    try:
+        server.run(sockets=[sock])
+    finally:
+        hub.close()
+        sock.close()
+    return ExitCode.OK
+
+
+def is_loopback(host: str) -> bool:
+    """True for 127.0.0.1, ::1, localhost and the rest of the loopback range."""
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host.strip("[]")).is_loopback
+    except ValueError:
+        return False
+
+
+def _listen(host: str, port: int) -> socket.socket:
+    """A listening socket on host:port (port 0: any free port, printed at start)."""
+    try:
+        infos = socket.getaddrinfo(host.strip("[]"), port, type=socket.SOCK_STREAM)
+    except socket.gaierror as e:
+        raise CapabilityError(f"--host {host}: {e.strerror}", fix="give an address or a "
+                              "name this machine resolves, e.g. 127.0.0.1") from None
+    family, kind, proto, _, address = infos[0]
+    sock = socket.socket(family, kind, proto)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        sock.bind(address)
+        sock.listen(128)
+    except OSError as e:
+        sock.close()
+        raise CapabilityError(f"--port {port}: cannot listen on {host}:{port} ({e.strerror})",
+                              fix="choose another --port, or stop what uses it") from None
+    sock.set_inheritable(True)
+    return sock
+
+
+def _simulated(args: argparse.Namespace, domain: Domain) -> Callable[[dict[str, int]], Executor]:
+    """A simulated robot per run: `--step-duration`, and the failures to inject in that run."""
+    from lingua_pddl.executors import SimulatedExecutor
+
+    durations = {c.name: args.step_duration for c in domain.capabilities}
+
+    def simulated(fail: dict[str, int]) -> Executor:
+        return SimulatedExecutor(fail_first=fail, durations=durations)
+
+    return simulated
