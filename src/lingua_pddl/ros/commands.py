@@ -75,6 +75,9 @@ def add_arguments(ros: argparse.ArgumentParser, parser_class: type[argparse.Argu
     executor(p)
     robot(p)
     p.add_argument("--backend", default="rules", help="interpreter of the planning node")
+    p.add_argument("--dashboard", action="store_true", help="also serve the web dashboard on "
+                   "the planning node (lingua-plan serve --executor ros; needs the web extra)")
+    p.add_argument("--port", type=int, default=8765, help="with --dashboard: its port (8765)")
 
     p = sub.add_parser("send", help="plan an instruction through the planning node and follow "
                        "its execution to the end")
@@ -222,11 +225,15 @@ def _demo(args: argparse.Namespace) -> int:
                        *[x for f in args.fail for x in ("--fail", f)],
                        *[x for d in args.down for x in ("--down", d)]],
     }
+    if args.dashboard:
+        commands["dashboard"] = [sys.executable, "-m", "lingua_pddl.cli", "serve", *where,
+                                 "--executor", "ros", *ns, "--port", str(args.port)]
     children = {name: subprocess.Popen(cmd) for name, cmd in commands.items()}
     domain_id = os.environ.get("ROS_DOMAIN_ID", "0")
+    shown = f" Dashboard: http://127.0.0.1:{args.port}/." if args.dashboard else ""
     print(f"lingua-plan ros demo: {', '.join(children)} running (ROS_DOMAIN_ID={domain_id}"
-          f"{', namespace ' + args.namespace if args.namespace else ''}). In another terminal:\n"
-          f"  lingua-plan ros send \"go to the table and pick up the bottle\""
+          f"{', namespace ' + args.namespace if args.namespace else ''}).{shown} In another "
+          f"terminal:\n  lingua-plan ros send \"go to the table and pick up the bottle\""
           f"{' --namespace ' + args.namespace if args.namespace else ''}\n"
           "Ctrl-C stops the demo.", file=sys.stderr, flush=True)
 
