@@ -62,3 +62,41 @@ def test_grounding_a_large_world_keeps_every_reachable_move():
     task = make_task(domain, world, ((Literal(Atom("item_at", ("thing5", "room9"))),),))
     ground = ground_task(encode_task(task))
     assert len(ground.actions) > 40000  # 200 x 200 moves, as reachability allows
+
+
+def _fresh(task):
+    """A grounding with the memo of ground actions emptied first (the reference)."""
+    import lingua_pddl.grounding as grounding
+
+    with grounding._MEMO_LOCK:
+        grounding._MEMOS.clear()
+        grounding._memo_size = 0
+    return ground_task(task)
+
+
+def _same(a, b):
+    assert sorted(a.actions, key=lambda x: x.name) == sorted(b.actions, key=lambda x: x.name)
+    assert (a.init, a.goal, a.facts, a.unreachable) == (b.init, b.goal, b.facts, b.unreachable)
+
+
+def test_remembered_ground_actions_give_the_same_task(humanoid):
+    first = encode_task(task_for("humanoid", "item_at(cup,shelf)"))
+    reference = _fresh(first)
+    _same(ground_task(first), reference)  # from the memo now
+    # Another task on the same domain objects: other goal, other start, stage variants.
+    other = encode_task(task_for("humanoid", "robot_at(door)", "holding(box)"))
+    remembered = ground_task(other)
+    _same(remembered, _fresh(other))
+
+
+def test_the_memo_is_bounded(monkeypatch):
+    import lingua_pddl.grounding as grounding
+
+    monkeypatch.setattr(grounding, "_MEMO_LIMIT", 10)
+    monkeypatch.setattr(grounding, "_MEMO_CAPABILITIES", 3)
+    task = encode_task(task_for("humanoid", "item_at(cup,shelf)"))
+    reference = _fresh(task)
+    for _ in range(3):
+        _same(ground_task(task), reference)
+    assert grounding._memo_size == sum(len(m) for _, _, m in grounding._MEMOS.values()) <= 10
+    assert len(grounding._MEMOS) <= 3

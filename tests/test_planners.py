@@ -195,3 +195,31 @@ def test_a_greedy_plan_as_short_as_the_lm_cut_bound_needs_no_a_star(humanoid, mo
     assert quick.optimal and full.optimal
     assert len(quick.steps) == len(full.steps) == 3
     assert quick.stats["evaluations"] < full.stats["evaluations"]
+
+
+def test_lazy_greedy_walks_the_relaxed_plan_and_proves_dead_ends():
+    from lingua_pddl.grounding import ground_task
+    from lingua_pddl.planners.pyperplan import _helpful_ff, _lazy_greedy, pyperplan_task
+    from lingua_pddl.task import encode_task
+
+    task = encode_task(task_for("humanoid", "item_at(cup,shelf)"))
+    ptask = pyperplan_task(ground_task(task))
+    ff = _helpful_ff()(ptask)
+    calls = []
+
+    def h(node):
+        calls.append(node)
+        return ff(node)
+
+    plan = _lazy_greedy(ptask, h, ff)
+    state = ptask.initial_state
+    for op in plan:
+        assert op.applicable(state)
+        state = op.apply(state)
+    assert ptask.goal_reached(state) and len(plan) == 5
+    assert len(calls) <= 2 * len(plan)  # about one evaluation a step (eager: every successor)
+    # A goal no action adds: a dead end at the start (h_FF infinite), so no plan: None.
+    stuck = ptask.__class__("stuck", ptask.facts | {"(never)"}, ptask.initial_state,
+                            ptask.goals | {"(never)"}, ptask.operators)
+    stuck_ff = _helpful_ff()(stuck)
+    assert _lazy_greedy(stuck, stuck_ff, stuck_ff) is None

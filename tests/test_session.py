@@ -147,13 +147,25 @@ def test_a_plan_of_a_later_turn_runs_from_the_observed_world(humanoid):
     from lingua_pddl.executors import SimulatedExecutor
 
     session = Session(humanoid.domain, humanoid.world, PlanSettings(planner="pyperplan"))
-    session.instruct("go to the door")  # planned, never run: the robot is still at the dock
-    second = session.instruct("pick up the box")  # planned from the door the first predicted
-    assert [s.capability for s in second.plan.steps] == ["pick_up_object"]
+    session.plan_goals([parse_goal("robot_at(door)")])  # planned, never run: still at the dock
+    second = session.plan_goals([parse_goal("said(hi)"), parse_goal("holding(box)")])
+    assert [s.capability for s in second.plan.steps] == ["say", "pick_up_object"]
     assert robot_at(session.observed_world) == "charging_dock"
     report = session.execute(second, SimulatedExecutor())
     assert report.status.value == "completed"
-    assert report.replans >= 1  # the pick could not start at the dock: replanned from there
-    started = [e.capability for e in report.events if e.kind.value == "step_succeeded"]
-    assert "navigate_to_location" in started
+    # Checked whole on the observed world and planned again before anything ran: no step
+    # started that could not finish (`say` first, then a pick at the dock would have).
+    kinds = [e.kind.value for e in report.events]
+    assert "step_failed" not in kinds and "replanning" not in kinds
+    ran = [e.capability for e in report.events if e.kind.value == "step_succeeded"]
+    assert "navigate_to_location" in ran and ran.index("say") < ran.index("pick_up_object")
     assert Atom("holding", ("box",)) in report.final_facts
+
+
+def test_a_plan_made_while_a_run_ended_does_not_undo_what_it_observed(humanoid):
+    session = Session(humanoid.domain, humanoid.world, PlanSettings(planner="pyperplan"))
+    stale = session._observed
+    outcome = session.plan_goals([parse_goal("robot_at(door)")])
+    session.observe(facts=[*humanoid.world.facts])  # a run ended meanwhile, say
+    session._carry_over(outcome, stale)  # the prediction from before is not kept
+    assert robot_at(session.world) == "charging_dock"

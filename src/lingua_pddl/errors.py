@@ -66,6 +66,10 @@ class InterpretationError(LinguaPddlError):
         super().__init__(message)
 
 
+class RunningError(CapabilityError):
+    """A plan is still running: a session runs one at a time (wait for it, or cancel it)."""
+
+
 class BackendUnavailableError(LinguaPddlError, ImportError):
     """A backend, planner or engine that is not installed or not reachable; says what to do."""
 

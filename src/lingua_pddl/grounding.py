@@ -11,6 +11,7 @@ keep up to date, so that planners without negation (pyperplan) can solve it.
 
 from __future__ import annotations
 
+import threading
 import time
 from collections import OrderedDict, defaultdict
 from collections.abc import Iterator, Mapping
@@ -220,6 +221,7 @@ _MEMOS: OrderedDict[int, tuple[Capability, frozenset[str], _Memo]] = OrderedDict
 _MEMO_CAPABILITIES = 256
 _MEMO_LIMIT = 50_000  # actions kept in all (a large task's grounding is not kept whole)
 _memo_size = 0
+_MEMO_LOCK = threading.Lock()  # a plan request and a run's replanning ground at once
 _UNKNOWN: Any = object()
 
 
@@ -229,24 +231,26 @@ def _memo(cap: Capability, static: frozenset[str]) -> _Memo | None:
     if cap.cost_expr is not None or any(a.predicate in static
                                         for a in cap.negative_preconditions):
         return None
-    entry = _MEMOS.get(id(cap))
-    if entry is not None and entry[0] is cap and entry[1] == static:
-        _MEMOS.move_to_end(id(cap))
-        return entry[2]
-    if entry is not None:
-        _memo_size -= len(entry[2])
-    while len(_MEMOS) >= _MEMO_CAPABILITIES:
-        _memo_size -= len(_MEMOS.popitem(last=False)[1][2])
-    memo: _Memo = {}
-    _MEMOS[id(cap)] = (cap, static, memo)  # the object is held, so its id is not reused
-    return memo
+    with _MEMO_LOCK:
+        entry = _MEMOS.get(id(cap))
+        if entry is not None and entry[0] is cap and entry[1] == static:
+            _MEMOS.move_to_end(id(cap))
+            return entry[2]
+        if entry is not None:  # another capability's id, or other static predicates
+            _memo_size -= len(_MEMOS.pop(id(cap))[2])
+        while len(_MEMOS) >= _MEMO_CAPABILITIES:
+            _memo_size -= len(_MEMOS.popitem(last=False)[1][2])
+        memo: _Memo = {}
+        _MEMOS[id(cap)] = (cap, static, memo)  # the object is held, so its id is not reused
+        return memo
 
 
 def _remember(memo: _Memo, args: tuple[str, ...], action: GroundAction | None) -> None:
     global _memo_size
-    if _memo_size < _MEMO_LIMIT:
-        memo[args] = action
-        _memo_size += 1
+    with _MEMO_LOCK:
+        if _memo_size < _MEMO_LIMIT and args not in memo:
+            memo[args] = action
+            _memo_size += 1
 
 
 def _subst(atom: Atom, binding: Mapping[str, str]) -> Atom:

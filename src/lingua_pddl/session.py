@@ -22,7 +22,7 @@ import time
 from collections.abc import Callable, Iterable, Sequence
 from typing import TYPE_CHECKING
 
-from lingua_pddl.errors import CapabilityError
+from lingua_pddl.errors import CapabilityError, RunningError
 from lingua_pddl.settings import PlanSettings
 
 if TYPE_CHECKING:
@@ -32,6 +32,7 @@ if TYPE_CHECKING:
     from lingua_pddl.goals.context import DialogueContext
     from lingua_pddl.pipeline import InstructionResult
     from lingua_pddl.plan import Step
+    from lingua_pddl.task import PlanningTask
     from lingua_pddl.world import World
 
 
@@ -54,6 +55,7 @@ class Session:
             self._context = DialogueContext(world=world)
         self._lock = threading.Lock()
         self._running = False
+        self._observed = 0  # observations so far: a plan made before the last one is stale
 
     @property
     def world(self) -> World:
@@ -81,9 +83,11 @@ class Session:
         if world is None and facts is not None:
             world = self.world.with_facts(facts)
         if world is not None:
-            self._world = world
-            if self._context is not None:
-                self._context.world = world
+            with self._lock:
+                self._observed += 1
+                self._world = world
+                if self._context is not None:
+                    self._context.world = world
 
     def instruct(self, text: str, *, timeout: float | None = None,
                  optimal: bool | None = None, tags: Sequence[str] | None = None,
@@ -100,6 +104,7 @@ class Session:
         from lingua_pddl.pipeline import plan_from_text
 
         s = self.settings
+        observed = self._observed
         outcome = plan_from_text(
             text, self.domain, self.world, context=self._context,
             tags=tuple(s.tags if tags is None else tags), match_all=s.match_all,
@@ -109,7 +114,7 @@ class Session:
         if self._context is not None:
             for name in outcome.spec.mentioned:
                 self._context.mention(name)
-        self._carry_over(outcome)
+        self._carry_over(outcome, observed)
         return outcome
 
     def plan_goals(self, stages: Sequence[Sequence[Literal]], *, timeout: float | None = None,
@@ -126,6 +131,7 @@ class Session:
         from lingua_pddl.task import make_task
 
         s = self.settings
+        observed = self._observed
         task = make_task(self.domain, self.world, tuple(tuple(stage) for stage in stages),
                          tags=tuple(s.tags if tags is None else tags), match_all=s.match_all)
         result = find_plan(task, planner=s.planner,
@@ -134,7 +140,7 @@ class Session:
                            optimal_first=s.optimal_first)
         outcome = InstructionResult(spec=GoalSpec(status=GoalStatus.PLANNED, stages=task.stages),
                                     task=task, plan=result)
-        self._carry_over(outcome)
+        self._carry_over(outcome, observed)
         return outcome
 
     @property
@@ -196,8 +202,8 @@ class Session:
                                   fix="execute an instruction or goal that was planned")
         with self._lock:
             if self._running:
-                raise CapabilityError("a plan is still running",
-                                      fix="wait for it to end, or cancel it")
+                raise RunningError("a plan is still running",
+                                   fix="wait for it to end, or cancel it")
             self._running = True
 
     def _release(self) -> None:
@@ -212,34 +218,57 @@ class Session:
         from lingua_pddl.executors import execute_plan
 
         assert outcome.task is not None and outcome.plan is not None  # checked by _claim
-        task = outcome.task
+        task, steps = outcome.task, outcome.plan.steps
         observed = self._world.facts
         if set(task.world.facts) != set(observed):
-            # Planned on a world the robot is not in (a later turn of the dialogue, planned on
-            # the world the last plan predicted, not run yet): the run starts from what was
-            # observed, its first step re-checked there, and replans when it cannot start.
-            task = dataclasses.replace(task, world=task.world.with_facts(observed))
-        report = execute_plan(task, outcome.plan.steps, executor, policy=policy,
+            task, steps = self._rebased(task, steps, observed)
+        report = execute_plan(task, steps, executor, policy=policy,
                               subscribers=subscribers, cancel=cancel, confirm=confirm,
                               planner=self.settings.planner,
                               planner_timeout=self.settings.timeout)
         self.observe(facts=report.final_facts)
         return report
 
-    def _carry_over(self, outcome: InstructionResult) -> None:
-        """After a planned turn: the simulated world, and where the robot stood before."""
+    def _rebased(self, task: PlanningTask, steps: tuple[Step, ...], observed: Iterable[Atom]
+                 ) -> tuple[PlanningTask, tuple[Step, ...]]:
+        """A plan made on a world the robot is not in, for the world it was observed in.
+
+        A later turn of a dialogue is planned on the world the last plan predicted; run before
+        (or without) that plan, it starts from what was observed. The whole plan is checked
+        there first; one that does not hold is planned again, before anything moves.
+        """
+        from lingua_pddl.pipeline import find_plan, validate_task_plan
+
+        task = dataclasses.replace(task, world=task.world.with_facts(observed))
+        if validate_task_plan(task, steps).valid:
+            return task, steps
+        s = self.settings
+        result = find_plan(task, planner=s.planner, timeout=s.timeout,
+                           optimal=s.optimal, optimal_first=s.optimal_first)
+        # No plan from here: the old one runs, refused at its first step that cannot start.
+        return task, result.steps if result.planned else steps
+
+    def _carry_over(self, outcome: InstructionResult, observed: int) -> None:
+        """After a planned turn: the simulated world, and where the robot stood before.
+
+        `observed` is the count of observations when planning began: when the robot reported
+        its world meanwhile (a run ended), the plan's prediction from before is not kept.
+        """
         context = self._context
         plan = outcome.plan
         if context is None or plan is None or not plan.planned or plan.validation is None:
             return
         from lingua_pddl.goals.rules import RulesInterpreter
 
-        reader = RulesInterpreter(self.domain, context.world)
-        before = reader.robot_location(context.world)
-        context.world = context.world.with_facts(plan.validation.states[-1])
-        after = reader.robot_location(context.world)
-        if before is not None and after != before:
-            context.previous_location = before
+        with self._lock:
+            if observed != self._observed:
+                return
+            reader = RulesInterpreter(self.domain, context.world)
+            before = reader.robot_location(context.world)
+            context.world = context.world.with_facts(plan.validation.states[-1])
+            after = reader.robot_location(context.world)
+            if before is not None and after != before:
+                context.previous_location = before
 
 
 class Run:

@@ -9,10 +9,10 @@ import pytest
 
 pytest.importorskip("fastapi", reason="the web extra is not installed")
 
-from tests.server.process import EventStream, Server, serve  # noqa: E402
+from tests.server.process import EventStream, Server, serve
 
-from .conftest import wait_for  # noqa: E402
-from .test_nodes import registered, start_all  # noqa: E402
+from .conftest import wait_for
+from .test_nodes import registered, start_all
 
 
 def finished(server: Server, execution_id: str, timeout: float = 40.0) -> dict:

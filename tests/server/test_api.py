@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import json
+import signal
 import subprocess
 import sys
 import time
@@ -204,7 +205,8 @@ def check_retries_and_replans(server: Server):
         about = [(n, d) for n, d in stream.messages
                  if d.get("execution") == execution["id"] or (n == "execution"
                                                               and d["id"] == execution["id"])]
-        assert about[0][0] == "execution" and about[0][1]["status"] == "running", [(n, d.get("status"), d.get("event")) for n, d in about]  # start first
+        assert about[0][0] == "execution" and about[0][1]["status"] == "running", [  # start first
+            (n, d.get("status") or d.get("event")) for n, d in stream.messages]
         status, world = server.request("GET", "/api/world")
         assert "holding(bottle)" in world["facts"]
         assert any(n == "world" and "holding(bottle)" in d["facts"] for n, d in stream.messages)
@@ -355,19 +357,55 @@ def test_a_plan_of_a_later_turn_runs_from_the_observed_world():
     with serve("--domain", "humanoid", "--planner", "pyperplan") as server:
         plan(server, text="go to the door")  # planned, never run
         second = plan(server, text="pick up the box")
-        status, world = server.request("GET", "/api/world")
+        _, world = server.request("GET", "/api/world")
         assert "robot_at(charging_dock)" in world["facts"]  # observed: nothing ran
         assert "robot_at(door)" in world["planned_facts"]  # what the next plan starts from
-        status, execution = server.request("POST", "/api/executions", {"plan_id": second["id"]})
+        _, execution = server.request("POST", "/api/executions", {"plan_id": second["id"]})
         done = wait_execution(server, execution["id"])
-        assert done["status"] == "completed" and done["replans"] >= 1
+        assert done["status"] == "completed"  # planned again on the observed world first
+        assert "step_failed" not in [e["event"] for e in done["events"]]
         assert {"robot_at(door)", "holding(box)"} <= set(done["final_state"])
 
 
 def test_stop_cancels_the_running_execution(slow_server):
     obj = plan(slow_server, goals=["robot_at(table)"])
-    status, execution = slow_server.request("POST", "/api/executions", {"plan_id": obj["id"]})
+    _, execution = slow_server.request("POST", "/api/executions", {"plan_id": obj["id"]})
     stop = plan(slow_server, text="stop")
     assert stop["status"] == "stop"
-    status, after = slow_server.request("GET", f"/api/executions/{execution['id']}")
+    _, after = slow_server.request("GET", f"/api/executions/{execution['id']}")
     assert after["status"] == "cancelled"
+
+
+def test_loopback_names_tokens_and_slashes():
+    with serve("--domain", "humanoid", "--host", "127.0.0.2", token="s3cret") as server:
+        assert server.url.startswith("http://127.0.0.2:")
+        status, _ = server.request("GET", "/api/world")  # Host 127.0.0.2: a loopback name
+        assert status == 200
+        status, _ = server.request("GET", "/api/world", token="",
+                                   headers={"Authorization": "bearer s3cret"})
+        assert status == 200  # the scheme is case-insensitive
+        status, schema = server.request("GET", "/openapi.json", token="")
+        assert status == 200 and "/api/plan" in schema["paths"]  # no robot data in it
+        status, obj = server.request("GET", "/api/world/")
+        assert status == 404 and set(obj) == {"error"}  # no redirect to follow
+
+
+def test_observed_facts_wait_for_a_run_to_end(slow_server):
+    obj = plan(slow_server, goals=["robot_at(table)"])
+    _, execution = slow_server.request("POST", "/api/executions", {"plan_id": obj["id"]})
+    status, answer = slow_server.request("POST", "/api/world", {"facts": ["robot_at(door)"]})
+    assert status == 409 and "running" in answer["error"]
+    slow_server.request("POST", f"/api/executions/{execution['id']}/cancel")
+
+
+def test_stopping_the_server_ends_open_streams_at_once(server):
+    with serve("--domain", "humanoid") as own:
+        stream = EventStream(own)
+        stream.wait_for(lambda ms: True, timeout=5)
+        started = time.monotonic()
+        own.process.terminate()
+        # uvicorn stops gracefully, then lets SIGTERM end the process as it would have.
+        assert own.process.wait(10) in (0, -signal.SIGTERM)
+        assert time.monotonic() - started < 1.5  # not the 2 s graceful-shutdown timeout
+        stream.close()
+    assert not any("Traceback" in line or "Exception" in line for line in own.stderr)

@@ -224,15 +224,11 @@ def _lazy_greedy(ptask: Any, h: Callable[[Any], float], ff: Any) -> list[Any] | 
     init = ptask.initial_state
     if ptask.goal_reached(init):
         return []
-    came: dict[Any, tuple[Any, Any] | None] = {init: None}
-    closed: set[Any] = set()
+    came: dict[Any, tuple[Any, Any] | None] = {init: None}  # each state is queued once
     tie = itertools.count()
     queue: list[tuple[float, int, int, Any]] = [(0.0, 0, next(tie), init)]
     while queue:
         state = heapq.heappop(queue)[3]
-        if state in closed:
-            continue
-        closed.add(state)
         value = h(make_root_node(state))
         if value == float("inf"):
             continue

@@ -24,6 +24,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from starlette.exceptions import HTTPException
 
 from lingua_pddl.errors import BackendUnavailableError, CapabilityError, LinguaPddlError
+from lingua_pddl.server.addresses import is_loopback
 from lingua_pddl.server.hub import Busy, Hub, NotFound
 
 logger = logging.getLogger(__name__)
@@ -33,7 +34,6 @@ MAX_BODY = 64 * 1024  # bytes of a request body
 MAX_TEXT = 2000  # characters of an instruction
 MAX_GOALS = 100  # goal stages of one request
 KEEP_ALIVE = 15.0  # seconds between comments on a quiet event stream
-LOOPBACK_HOSTS = frozenset({"127.0.0.1", "localhost", "::1", "[::1]"})
 # The dashboard's pages: scripts and styles from this server only, nothing inline, no frames.
 PAGE_POLICY = ("default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
                "connect-src 'self'; frame-ancestors 'none'; base-uri 'none'; form-action 'self'")
@@ -75,7 +75,8 @@ def create_app(hub: Hub, *, token: str | None = None, loopback: bool = True) -> 
     loopback host are answered (a page elsewhere cannot reach it through DNS rebinding).
     """
     app = FastAPI(title="lingua-pddl", summary="Plans a robot can run, proven against what it "
-                  "declared it can do.", version=_version(), default_response_class=_Json)
+                  "declared it can do.", version=_version(), default_response_class=_Json,
+                  redirect_slashes=False)
     _errors(app)
     _routes(app, hub)
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
@@ -261,7 +262,7 @@ class _Guard:
             status, message = refusal
             await JSONResponse({"error": message}, status_code=status)(scope, receive, send)
             return
-        page = path == "/" or path.startswith("/static/")
+        page = path == "/" or path.startswith("/static/")  # the dashboard's own files
 
         async def send_with_headers(message: MutableMapping[str, Any]) -> None:
             if message["type"] == "http.response.start":
@@ -276,11 +277,12 @@ class _Guard:
         await self.app(scope, _limited(receive), send_with_headers)
 
     def _refusal(self, method: str, path: str, headers: dict[str, str]) -> tuple[int, str] | None:
-        if self.loopback and _host_name(headers.get("host", "")) not in LOOPBACK_HOSTS:
+        if self.loopback and not is_loopback(_host_name(headers.get("host", ""))):
             return 400, "this server answers requests to 127.0.0.1 or localhost only"
-        if self.token is not None and not (path == "/" or path.startswith("/static/")):
-            given = headers.get("authorization", "")
-            if not hmac.compare_digest(given.encode(), f"Bearer {self.token}".encode()):
+        if self.token is not None and not _public(path):
+            scheme, _, given = headers.get("authorization", "").partition(" ")
+            if scheme.lower() != "bearer" or not hmac.compare_digest(
+                    given.strip().encode("latin-1"), self.token.encode("latin-1")):
                 return 401, "a token is needed: send 'Authorization: Bearer TOKEN'"
         if method in ("POST", "PUT", "PATCH"):
             length = headers.get("content-length")
@@ -312,6 +314,14 @@ def _limited(receive: Receive) -> Receive:
 class _TooLarge(HTTPException):
     def __init__(self) -> None:
         super().__init__(413, f"the body is over {MAX_BODY // 1024} KiB")
+
+
+def _public(path: str) -> bool:
+    """The page and the API's description: no robot data; a browser fetches them tokenless.
+
+    The page then asks for the token and sends it with every API request.
+    """
+    return path in ("/", "/docs", "/redoc", "/openapi.json") or path.startswith("/static/")
 
 
 def _host_name(host: str) -> str:

@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import argparse
-import ipaddress
 import socket
 import sys
 from collections.abc import Callable
@@ -14,6 +13,8 @@ from lingua_pddl.errors import BackendUnavailableError, CapabilityError
 from lingua_pddl.exit_codes import ExitCode
 
 if TYPE_CHECKING:
+    from types import FrameType
+
     from lingua_pddl.domain import Domain
     from lingua_pddl.executors import Executor
     from lingua_pddl.server.hub import Hub
@@ -24,6 +25,7 @@ WEB_INSTALL = "pip install 'lingua-pddl[web]'"
 def serve(args: argparse.Namespace) -> int:
     """Serve the dashboard and the API until Ctrl-C (or SIGTERM)."""
     from lingua_pddl import options
+    from lingua_pddl.server.addresses import is_loopback
 
     loopback = is_loopback(args.host)
     if not loopback and not args.token:
@@ -65,13 +67,18 @@ def serve(args: argparse.Namespace) -> int:
 
         session = Session(domain, world, plan_settings(args, domain), dialogue=True)
         hub = SessionHub(session, _simulated(args, domain), policy=recovery_policy(args),
-                         fail=fail, simulated=True)
+                         fail=fail)
     port = sock.getsockname()[1]
     shown = f"[{args.host}]" if ":" in args.host else args.host
     config = uvicorn.Config(create_app(hub, token=args.token, loopback=loopback),
                             log_level="warning", access_log=False, timeout_graceful_shutdown=2,
                             lifespan="off")
-    server = uvicorn.Server(config)
+    class Server(uvicorn.Server):
+        def handle_exit(self, sig: int, frame: FrameType | None) -> None:
+            hub.close()  # open event streams end now: the graceful stop has none to wait for
+            super().handle_exit(sig, frame)
+
+    server = Server(config)
     print(f"lingua-plan: serving {domain.name} on http://{shown}:{port}/ (API docs at /docs; "
           "Ctrl-C stops)", file=sys.stderr, flush=True)
     try:
@@ -80,16 +87,6 @@ def serve(args: argparse.Namespace) -> int:
         hub.close()
         sock.close()
     return ExitCode.OK
-
-
-def is_loopback(host: str) -> bool:
-    """True for 127.0.0.1, ::1, localhost and the rest of the loopback range."""
-    if host == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host.strip("[]")).is_loopback
-    except ValueError:
-        return False
 
 
 def _listen(host: str, port: int) -> socket.socket:

@@ -11,9 +11,11 @@ and their events reach every stream (`subscribe`) without waiting for slow reade
 
 from __future__ import annotations
 
+import abc
 import asyncio
 import contextlib
 import itertools
+import logging
 import threading
 import uuid
 from collections import OrderedDict
@@ -24,7 +26,7 @@ from typing import TYPE_CHECKING, Any
 from typing_extensions import override
 
 from lingua_pddl import contract, options
-from lingua_pddl.errors import CapabilityError
+from lingua_pddl.errors import CapabilityError, RunningError
 from lingua_pddl.server import views
 
 if TYPE_CHECKING:
@@ -32,6 +34,8 @@ if TYPE_CHECKING:
     from lingua_pddl.pipeline import InstructionResult
     from lingua_pddl.session import Run, Session
     from lingua_pddl.world import World
+
+logger = logging.getLogger(__name__)
 
 MAX_PLANS = 200  # plans kept for execution and history (the oldest are forgotten)
 MAX_EXECUTIONS = 50
@@ -79,19 +83,32 @@ class _Stream:
     def __init__(self, loop: asyncio.AbstractEventLoop) -> None:
         self.loop = loop
         self.queue: asyncio.Queue[Message | None] = asyncio.Queue()
+        self.closed = False  # its end (None) is queued
 
     def put(self, message: Message | None) -> None:
-        if self.queue.qsize() < QUEUE_LIMIT or message is None:
-            self.queue.put_nowait(message)
+        if self.closed:
+            return
+        if message is not None and self.queue.qsize() >= QUEUE_LIMIT:
+            # A reader this far behind has lost the thread: end its stream (it reconnects and
+            # reads the state afresh) rather than drop events it would never know it missed.
+            while not self.queue.empty():
+                self.queue.get_nowait()
+            message = None
+        if message is None:
+            self.closed = True
+        self.queue.put_nowait(message)
 
 
-class Hub:
-    """What every robot behind the API has: plans, executions, streams. See the subclasses."""
+class Hub(abc.ABC):
+    """What every robot behind the API has: plans, executions, streams. See the subclasses.
 
-    simulated = False  # `fail` in an execution request injects failures only in simulation
+    `_lock` guards the plans and executions and is held only to read or change them, never
+    across planning or I/O: a run's events, a cancel and the readers never wait for a plan.
+    """
 
     def __init__(self) -> None:
         self._lock = threading.RLock()
+        self._world_lock = threading.Lock()  # world versions go out in order
         self._plans: OrderedDict[str, tuple[dict[str, Any], InstructionResult | None]] = (
             OrderedDict())
         self._executions: OrderedDict[str, Execution] = OrderedDict()
@@ -102,33 +119,33 @@ class Hub:
 
     # -- what each robot answers (the subclasses) ------------------------------------------------
 
+    @abc.abstractmethod
     def domain_json(self) -> dict[str, Any]:
         """`GET /api/domain`."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def world_json(self) -> dict[str, Any]:
         """`GET /api/world`: the objects, the observed facts, the planned ones."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def plan_text(self, text: str) -> dict[str, Any]:
         """Interpret and plan an instruction in the robot's dialogue."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def plan_goals(self, goals: Sequence[str]) -> dict[str, Any]:
         """Plan for goal stages given as fact text (`"f1, f2"` a stage)."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def observe(self, facts: Sequence[str]) -> dict[str, Any]:
         """Facts the robot observed: they replace the world's facts; the world object."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def execute(self, plan_id: str, fail: dict[str, int] | None = None) -> dict[str, Any]:
         """Start running a plan; refused (Busy) while another run goes on."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def cancel(self, execution_id: str) -> dict[str, Any]:
         """Stop a run (in the middle of a step too); answers once it has stopped."""
-        raise NotImplementedError
 
     def plan_pddl(self, plan_id: str) -> dict[str, Any]:
         """The plan's task as PDDL: the domain, the problem and what the symbols stand for."""
@@ -144,9 +161,9 @@ class Hub:
         return {"domain": write_domain_pddl(encoded), "problem": write_problem_pddl(encoded),
                 "names": contract.name_map_json(encoded)}
 
+    @abc.abstractmethod
     def check_fail(self, fail: dict[str, int]) -> dict[str, int]:
         """Check failures to inject (`{"capability": N}`) against the domain's capabilities."""
-        raise NotImplementedError
 
     # -- plans and executions --------------------------------------------------------------------
 
@@ -231,13 +248,22 @@ class Hub:
         with self._lock:
             execution.status, execution.reason = status, reason
             execution.replans, execution.final_state = replans, sorted(final_state)
-        self._world_changed()
         execution.ended.set()
         self.publish(("execution", execution.to_json()))
+        self._world_changed()
 
     def _world_changed(self) -> None:
-        self.world_version = next(self._world_version)
-        self.publish(("world", self.world_json()))
+        """A new world version to every stream (a robot that does not answer: logged)."""
+        from lingua_pddl.errors import LinguaPddlError
+
+        with self._world_lock:
+            self.world_version = next(self._world_version)
+            try:
+                world = self.world_json()
+            except LinguaPddlError as e:
+                logger.warning("the world could not be read after a change: %s", e)
+                return
+            self.publish(("world", world))
 
     # -- streams ---------------------------------------------------------------------------------
 
@@ -276,15 +302,15 @@ class SessionHub(Hub):
     """A `Session` in this process behind the API, its runs on an executor built per run."""
 
     def __init__(self, session: Session, executor_factory: ExecutorFactory, *,
-                 policy: RecoveryPolicy | None = None, fail: dict[str, int] | None = None,
-                 simulated: bool = True) -> None:
+                 policy: RecoveryPolicy | None = None, fail: dict[str, int] | None = None
+                 ) -> None:
         super().__init__()
         self.session = session
         self._executor_factory = executor_factory
         self._policy = policy
         self._fail = dict(fail or {})
-        self.simulated = simulated
         self._domain_json: dict[str, Any] | None = None
+        self._turn = threading.Lock()  # one request at a time uses the session
 
     @override
     def domain_json(self) -> dict[str, Any]:
@@ -304,7 +330,7 @@ class SessionHub(Hub):
 
     @override
     def plan_text(self, text: str) -> dict[str, Any]:
-        with self._lock:
+        with self._turn:
             before = self.session.world
             outcome = self.session.instruct(text)
             obj = self._record(outcome, text, before)
@@ -317,7 +343,7 @@ class SessionHub(Hub):
         from lingua_pddl.world import resolve_atom
 
         stages = [parse_goal(g) for g in goals]
-        with self._lock:
+        with self._turn:
             world = self.session.world
             for stage in stages:
                 for lit in stage:
@@ -337,19 +363,15 @@ class SessionHub(Hub):
 
     @override
     def observe(self, facts: Sequence[str]) -> dict[str, Any]:
-        from lingua_pddl.facts import parse_literal
         from lingua_pddl.world import resolve_atom
 
-        with self._lock:
+        with self._turn:
+            if self.session.running:  # the run's end would replace them with its own
+                raise Busy("an execution is running: the executor observes the robot now; "
+                           "send facts once it has ended")
             world = self.session.world
-            atoms = []
-            for text in facts:
-                lit = parse_literal(text)
-                if not lit.positive:
-                    raise CapabilityError(f"observed fact {text!r} is negated",
-                                          fix="list the facts that are true; the rest are false")
-                atoms.append(resolve_atom(self.session.domain, world, lit.atom,
-                                          where="observed fact"))
+            atoms = [resolve_atom(self.session.domain, world, lit.atom, where="observed fact")
+                     for lit in views.observed_literals(facts)]
             self.session.observe(facts=atoms)
             self._world_changed()
             return self.world_json()
@@ -359,10 +381,7 @@ class SessionHub(Hub):
         self._planned(plan_id)
         outcome = self._plan(plan_id)[1]
         assert outcome is not None  # every plan of this hub keeps its outcome
-        if fail and not self.simulated:
-            raise CapabilityError("'fail' injects failures only in simulation",
-                                  fix="leave it out with --executor ros")
-        with self._lock:
+        with self._turn:
             if self.session.running:
                 running = next((e.id for e in self._running()), "?")
                 raise Busy(f"execution {running} is still running: cancel it or wait for it")
@@ -375,10 +394,8 @@ class SessionHub(Hub):
             try:
                 execution.run = self.session.start(outcome, executor, policy=self._policy,
                                                    subscribers=[on_event], confirm=_refuse)
-            except CapabilityError as e:
-                if "still running" in str(e):
-                    raise Busy(str(e)) from None
-                raise
+            except RunningError as e:
+                raise Busy(str(e)) from None
             self._add_execution(execution)
         threading.Thread(target=self._finish, args=(execution,), daemon=True,
                          name="lingua-pddl-finish").start()

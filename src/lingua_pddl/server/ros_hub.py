@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import collections
 import contextlib
+import logging
 import queue
 import threading
 from collections.abc import Sequence
@@ -27,6 +28,8 @@ from lingua_pddl.server.hub import Busy, Execution, Hub, NotFound
 if TYPE_CHECKING:
     from lingua_pddl.domain import Domain
     from lingua_pddl.ros.protocol import Message, Reply, StatusMessage
+
+logger = logging.getLogger(__name__)
 
 SEEN = 5000  # status messages remembered, to drop the repeats of a late-joining history
 
@@ -116,15 +119,10 @@ class RosHub(Hub):
 
     @override
     def observe(self, facts: Sequence[str]) -> dict[str, Any]:
-        from lingua_pddl.facts import parse_literal
         from lingua_pddl.ros.protocol import SET_FACTS, FactsRequest
 
-        for text in facts:
-            if not parse_literal(text).positive:
-                raise CapabilityError(f"observed fact {text!r} is negated",
-                                      fix="list the facts that are true; the rest are false")
+        wanted = {str(lit.atom) for lit in views.observed_literals(facts)}
         now = set(self._call_get_world()["facts"])
-        wanted = {str(parse_literal(f).atom) for f in facts}
         request = FactsRequest(set=sorted(wanted - now), clear=sorted(now - wanted),
                                source="the dashboard")
         self._checked(self.client.call(SET_FACTS, request, self.timeout))
@@ -142,7 +140,7 @@ class RosHub(Hub):
             self.check_fail(fail)
         request = PlanRequest(goals=[list(stage) for stage in obj["goals"]], execute=True)
         reply = self.client.call(PLAN, request, self.timeout)
-        if not reply.ok and "still running" in reply.error:
+        if not reply.ok and "still running" in reply.error:  # the node's word for busy
             raise Busy(reply.error)
         data = self._checked(reply)
         if data["result"]["status"] != "planned" or not data.get("plan_id"):
@@ -190,7 +188,10 @@ class RosHub(Hub):
             self._seen[key] = None
             while len(self._seen) > SEEN:
                 self._seen.popitem(last=False)
-            self._on_status(status)
+            try:
+                self._on_status(status)
+            except Exception:  # one bad message must not stop following the others
+                logger.exception("status message of plan %s not followed", status.plan_id)
 
     def _on_status(self, status: StatusMessage) -> None:
         execution = self._execution(status.plan_id, None)

@@ -3,12 +3,15 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 from lingua_pddl import contract
+from lingua_pddl.errors import CapabilityError
 
 if TYPE_CHECKING:
     from lingua_pddl.domain import Capability, Domain, Param
+    from lingua_pddl.facts import Literal
     from lingua_pddl.world import World
 
 
@@ -60,3 +63,21 @@ def world_json(observed: World, planned: World, version: int) -> dict[str, Any]:
     return {"objects": {o.name: o.type for o in observed.objects},
             "facts": sorted(str(a) for a in observed.facts),
             "planned_facts": sorted(str(a) for a in planned.facts), "version": version}
+
+
+def observed_literals(facts: Sequence[str]) -> list[Literal]:
+    """Observed facts as text, read: the facts true now (a negated one is refused).
+
+    Raises:
+        CapabilityError: for text that is not a fact, or a negated fact.
+    """
+    from lingua_pddl.facts import parse_literal
+
+    out = []
+    for text in facts:
+        lit = parse_literal(text)
+        if not lit.positive:
+            raise CapabilityError(f"observed fact {text!r} is negated",
+                                  fix="list the facts that are true; the rest are false")
+        out.append(lit)
+    return out

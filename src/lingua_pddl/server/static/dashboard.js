@@ -256,6 +256,9 @@
 
   function renderWorld(world) {
     if (!world || !Array.isArray(world.facts)) return;
+    // An answer can arrive after a newer stream message: never go back to an older world.
+    if (typeof world.version === "number" && state.worldVersion !== null &&
+        world.version < state.worldVersion) return;
     const before = state.worldFacts;
     const first = state.worldVersion === null;
     state.worldFacts = new Set(world.facts.map(String));
