@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
@@ -157,4 +158,11 @@ class EventStream:
         return [data for name, data in self.messages if name is None]
 
     def close(self) -> None:
+        import socket
+
+        # Shut the socket first: the reading thread holds the response's lock in a read that
+        # would otherwise last until the server's next keep-alive.
+        if self.connection.sock is not None:
+            with contextlib.suppress(OSError):
+                self.connection.sock.shutdown(socket.SHUT_RDWR)
         self.connection.close()

@@ -205,8 +205,7 @@ def check_retries_and_replans(server: Server):
         about = [(n, d) for n, d in stream.messages
                  if d.get("execution") == execution["id"] or (n == "execution"
                                                               and d["id"] == execution["id"])]
-        assert about[0][0] == "execution" and about[0][1]["status"] == "running", [  # start first
-            (n, d.get("status") or d.get("event")) for n, d in stream.messages]
+        assert about[0][0] == "execution" and about[0][1]["status"] == "running"  # start first
         status, world = server.request("GET", "/api/world")
         assert "holding(bottle)" in world["facts"]
         assert any(n == "world" and "holding(bottle)" in d["facts"] for n, d in stream.messages)

@@ -386,6 +386,9 @@ class SessionHub(Hub):
                 running = next((e.id for e in self._running()), "?")
                 raise Busy(f"execution {running} is still running: cancel it or wait for it")
             execution = Execution(id=uuid.uuid4().hex[:12], plan_id=plan_id)
+            # The answer is the run as it starts: a fast one may have ended by the time this
+            # request answers (GET /api/executions/{id} and the stream tell the rest).
+            started = execution.to_json()
 
             def on_event(event: ExecutionEvent) -> None:
                 self._event(execution, event.to_json())
@@ -400,7 +403,7 @@ class SessionHub(Hub):
         threading.Thread(target=self._finish, args=(execution,), daemon=True,
                          name="lingua-pddl-finish").start()
         self._announce(execution)
-        return execution.to_json()
+        return started
 
     @override
     def cancel(self, execution_id: str) -> dict[str, Any]:
