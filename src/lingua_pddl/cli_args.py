@@ -239,7 +239,8 @@ def _serve_args(p: argparse.ArgumentParser) -> None:
                    "the domain's own world")
     p.add_argument("--host", default="127.0.0.1",
                    help="the address to listen on (127.0.0.1; any other needs --token)")
-    p.add_argument("--port", type=int, default=8765, help="the port (8765; 0: any free port)")
+    p.add_argument("--port", type=options.port, default=8765,
+                   help="the port (8765; 0: any free port)")
     p.add_argument("--token", help="every /api request must send 'Authorization: Bearer TOKEN'")
     p.add_argument("--tags", help="only capabilities with any of these tags (comma list)")
     p.add_argument("--all-tags", action="store_true",

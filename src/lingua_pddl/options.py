@@ -46,6 +46,14 @@ def count(text: str) -> int:
     return value
 
 
+def port(text: str) -> int:
+    """A TCP port, 0 to 65535 (0: any free port)."""
+    value = count(text)
+    if value > 65535:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a port (give 0 to 65535)")
+    return value
+
+
 def _number(text: str) -> float:
     try:
         value = float(text)

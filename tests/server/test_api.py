@@ -408,3 +408,14 @@ def test_stopping_the_server_ends_open_streams_at_once(server):
         assert time.monotonic() - started < 1.5  # not the 2 s graceful-shutdown timeout
         stream.close()
     assert not any("Traceback" in line or "Exception" in line for line in own.stderr)
+
+
+@pytest.mark.parametrize(("option", "words"), [
+    (["--port", "70000"], "not a port"),
+    (["--host", "nosuchhost.invalid", "--token", "t"], "nosuchhost.invalid"),
+])
+def test_bad_listening_options_exit_2(option, words):
+    done = subprocess.run([sys.executable, "-m", "lingua_pddl.cli", "serve", "--domain",
+                           "humanoid", *option], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2 and words in done.stderr
+    assert done.stderr.count("\n") == 1

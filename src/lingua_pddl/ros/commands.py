@@ -77,7 +77,8 @@ def add_arguments(ros: argparse.ArgumentParser, parser_class: type[argparse.Argu
     p.add_argument("--backend", default="rules", help="interpreter of the planning node")
     p.add_argument("--dashboard", action="store_true", help="also serve the web dashboard on "
                    "the planning node (lingua-plan serve --executor ros; needs the web extra)")
-    p.add_argument("--port", type=int, default=8765, help="with --dashboard: its port (8765)")
+    p.add_argument("--port", type=options.port, default=8765,
+                   help="with --dashboard: its port (8765)")
 
     p = sub.add_parser("send", help="plan an instruction through the planning node and follow "
                        "its execution to the end")
