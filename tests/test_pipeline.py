@@ -102,9 +102,6 @@ def test_chain_of_an_unknown_capability_is_an_error(humanoid):
         chain(humanoid.domain, humanoid.world, "fly")
 
 
-@pytest.mark.xfail(reason="known: a later stage's goal facts are recorded as fresh by one copy "
-                   "of a capability per fact, so one step that makes two of them true at once "
-                   "counts for one: the encoded optimum is 2 steps, the real one 1", strict=True)
 def test_one_step_can_reach_two_facts_of_a_later_stage():
     from lingua_pddl.domain import Domain
     from lingua_pddl.facts import parse_goal
@@ -118,5 +115,8 @@ def test_one_step_can_reach_two_facts_of_a_later_stage():
                           "effects": ["p1(x0,x1)", "p1(x1,x1)"]}]})
     world = World.model_validate({"objects": {"o1": "t", "o2": "t"}, "facts": []})
     task = make_task(domain, world, (parse_goal("not p0"), parse_goal("p1(o1,o1), p1(o2,o1)")))
-    result = find_plan(task, planner="pyperplan", optimal=True, timeout=30)
-    assert result.planned and len(result.steps) == 1  # a3(o2,o1)
+    for planner in ("pyperplan", "fast-downward"):
+        result = find_plan(task, planner=planner, optimal=True, timeout=30)
+        # a3(o2,o1) makes both goal facts true at once, after the first stage: one step.
+        assert result.planned and len(result.steps) == 1, (planner, result.steps)
+        assert dict(result.steps[0].args) == {"x0": "o2", "x1": "o1"}

@@ -17,6 +17,7 @@ goal over legal symbols:
 from __future__ import annotations
 
 import dataclasses
+import itertools
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
@@ -37,6 +38,8 @@ from lingua_pddl.world import World, check_world, resolve_atom, resolve_goals, w
 STAGE_ACTION = "lingua-stage-{}"
 STAGE_FACT = "lingua-reached-{}"
 FRESH_FACT = "lingua-fresh-{}-{}"
+FRESH_SETS = 64  # copies per capability for sets of goal facts that one step makes true
+FRESH_TRIES = 4096  # candidate sets looked at per capability
 CHAIN_ACTION = "lingua-chain-target"
 CHAIN_FACT = "lingua-chain-done"
 # A problem goal that is a formula becomes this derived fact (see `bind_problem`).
@@ -256,16 +259,18 @@ def encode_task(task: PlanningTask) -> EncodedTask:
         fresh = []
         if k > 1:
             previous = Atom(STAGE_FACT.format(k - 1))
+            goals: list[tuple[Atom, Atom]] = []
             for i, lit in enumerate(stage, start=1):
                 if lit.positive and lit.atom not in init:
                     _check_fresh_goal(domain, lit.atom)
                     flag = Atom(FRESH_FACT.format(k, i))
                     extra_preds.append(Predicate.model_construct(name=flag.predicate, args=(),
                                                                  description=""))
-                    for variant in _fresh_variants(domain, lit.atom, previous, flag):
-                        variants[variant.name] = variant
-                        variant_of[variant.name] = variant.description
+                    goals.append((lit.atom, flag))
                     fresh.append(flag)
+            for variant in _fresh_variants(domain, goals, previous):
+                variants[variant.name] = variant
+                variant_of[variant.name] = variant.description
         if k == len(stages):
             goal = (*stage, *(Literal(f) for f in fresh))
             if k > 1:
@@ -337,36 +342,73 @@ def _check_fresh_goal(domain: Domain, goal: Atom) -> None:
                               fix="give the goal as one stage (one --goal with every fact)")
 
 
-def _fresh_variants(domain: Domain, goal: Atom, previous: Atom,
-                    flag: Atom) -> list[Capability]:
-    """Copies of each capability that can add `goal`, recording that it became true.
+def _fresh_variants(domain: Domain, goals: Sequence[tuple[Atom, Atom]],
+                    previous: Atom) -> list[Capability]:
+    """Copies of each capability that can add goal facts of a stage, recording which it made true.
 
-    Each copy adds `goal` while it is false, after the previous stage was reached, and then also
-    makes `flag` true.
+    `goals` are the stage's (goal fact, flag) pairs. Each copy adds one or more of the goal
+    facts while they are false, after the previous stage was reached, and then also makes their
+    flags true; one step that makes several goal facts true at once has a copy for that set, so
+    it counts for all of them (at most FRESH_SETS sets of two or more per capability).
     """
     out = []
     for cap in domain.capabilities:
         params = {p.name for p in cap.parameters}
-        for n, effect in enumerate(cap.add_effects):
-            if effect.predicate != goal.predicate:
-                continue
-            equalities = list(cap.equalities)
-            fits = True
-            for var, value in zip(effect.args, goal.args):
-                if var in params:
-                    equalities.append(Equality(var, value))
-                elif var != value:
-                    fits = False
-            if not fits:
-                continue
-            out.append(cap.model_copy(update={
-                "name": f"{flag.predicate}-{cap.name}-{n}",
-                "description": cap.name,  # the capability this copy stands for
-                "preconditions": (*cap.preconditions, previous),
-                "negative_preconditions": (*cap.negative_preconditions, effect),
-                "equalities": tuple(equalities),
-                "add_effects": (*cap.add_effects, flag)}))
+        matches: list[tuple[int, int, dict[str, str]]] = []  # (goal, effect, its binding)
+        for g, (goal, _) in enumerate(goals):
+            for n, effect in enumerate(cap.add_effects):
+                binding = _binding_for(effect, goal, params)
+                if binding is not None:
+                    matches.append((g, n, binding))
+        sets = tried = 0
+        for size in range(1, min(len(goals), len(cap.add_effects)) + 1):
+            for chosen in itertools.combinations(matches, size):
+                tried += size > 1
+                if size > 1 and (sets >= FRESH_SETS or tried > FRESH_TRIES):
+                    break
+                merged = _merged(chosen, size)
+                if merged is None:
+                    continue
+                sets += size > 1
+                effects = [cap.add_effects[n] for _, n, _ in chosen]
+                flags = [goals[g][1] for g, _, _ in chosen]
+                out.append(cap.model_copy(update={
+                    "name": "-".join([*(f.predicate for f in flags), cap.name,
+                                      *(str(n) for _, n, _ in chosen)]),
+                    "description": cap.name,  # the capability this copy stands for
+                    "preconditions": (*cap.preconditions, previous),
+                    "negative_preconditions": (*cap.negative_preconditions, *effects),
+                    "equalities": (*cap.equalities,
+                                   *(Equality(var, value) for var, value in merged.items())),
+                    "add_effects": (*cap.add_effects, *flags)}))
     return out
+
+
+def _binding_for(effect: Atom, goal: Atom, params: set[str]) -> dict[str, str] | None:
+    """The parameter values under which `effect` is `goal` (None: it never is)."""
+    if effect.predicate != goal.predicate or len(effect.args) != len(goal.args):
+        return None
+    binding: dict[str, str] = {}
+    for var, value in zip(effect.args, goal.args):
+        if var in params:
+            if binding.setdefault(var, value) != value:
+                return None
+        elif var != value:
+            return None
+    return binding
+
+
+def _merged(chosen: Sequence[tuple[int, int, dict[str, str]]], size: int
+            ) -> dict[str, str] | None:
+    """One binding for goals matched by distinct effects (None: they conflict or repeat)."""
+    if len({g for g, _, _ in chosen}) < size or len({n for _, n, _ in chosen}) < size:
+        return None
+    merged: dict[str, str] = {}
+    for _, _, binding in chosen:
+        for var, value in binding.items():
+            if merged.setdefault(var, value) != value:
+                return None
+    return merged
 
 
 def _chain_target(domain: Domain, chain: ChainTarget, objects: Mapping[str, str], names: NameMap,
