@@ -413,6 +413,7 @@ def test_stopping_the_server_ends_open_streams_at_once(server):
 @pytest.mark.parametrize(("option", "words"), [
     (["--port", "70000"], "not a port"),
     (["--host", "nosuchhost.invalid", "--token", "t"], "nosuchhost.invalid"),
+    (["--token", "sécret"], "printable ASCII"),
 ])
 def test_bad_listening_options_exit_2(option, words):
     done = subprocess.run([sys.executable, "-m", "lingua_pddl.cli", "serve", "--domain",

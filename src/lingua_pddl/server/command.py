@@ -28,6 +28,11 @@ def serve(args: argparse.Namespace) -> int:
     from lingua_pddl.server.addresses import is_loopback
 
     loopback = is_loopback(args.host)
+    if args.token is not None and not (args.token.isascii() and args.token.isprintable()
+                                       and args.token.strip() == args.token and args.token):
+        raise CapabilityError("--token: use printable ASCII without spaces at its ends",
+                              fix="e.g. --token $(python3 -c 'import secrets; "
+                              "print(secrets.token_urlsafe())')")
     if not loopback and not args.token:
         raise CapabilityError(f"--host {args.host}: other machines could reach the robot "
                               "without a token", fix="add --token SECRET (clients send "
