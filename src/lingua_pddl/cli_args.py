@@ -118,7 +118,7 @@ def build_parser(command: str | None = None, *, epilog: str = "") -> argparse.Ar
     if command in (None, "ros"):
         from lingua_pddl.ros.commands import add_arguments
 
-        add_arguments(ros, Parser, _backend_args)
+        add_arguments(ros, Parser, _backend_args, _recovery_args)
 
     _serve_args(sub.add_parser("serve", help="the HTTP API and the dashboard for one robot "
                                "(needs lingua-pddl[web])"))
@@ -173,8 +173,9 @@ def recovery_policy(args: argparse.Namespace) -> RecoveryPolicy:
                           replan_budget=args.replans, fallback=getattr(args, "fallback", None))
 
 
-def simulated_executor(args: argparse.Namespace, domain: Domain) -> SimulatedExecutor:
-    """The simulated robot of `--fail` and `--step-duration`.
+def simulated_executor(args: argparse.Namespace, domain: Domain,
+                       fail: dict[str, int] | None = None) -> SimulatedExecutor:
+    """The simulated robot of `--step-duration`, failing as `fail` (default: `--fail`) says.
 
     Raises:
         CapabilityError: for a `--fail` value `check_execution_options` refuses.
@@ -182,8 +183,9 @@ def simulated_executor(args: argparse.Namespace, domain: Domain) -> SimulatedExe
     from lingua_pddl.executors import SimulatedExecutor
 
     durations = {c.name: args.step_duration for c in domain.capabilities}
-    return SimulatedExecutor(fail_first=options.capability_counts(args.fail, domain),
-                             durations=durations)
+    if fail is None:
+        fail = options.capability_counts(args.fail, domain)
+    return SimulatedExecutor(fail_first=fail, durations=durations)
 
 
 def _task_args(p: argparse.ArgumentParser) -> None:

@@ -71,6 +71,8 @@ def plan_links(outcome: InstructionResult) -> list[dict[str, Any]]:
     before step J needs it; `"to": "goal"` for a goal fact. A negative fact (`not f`) counts as
     made true by the step that deleted `f`. Conditions given as formulas are left out.
     """
+    from lingua_pddl.validation import ground_atom
+
     plan, task = outcome.plan, outcome.task
     if plan is None or task is None or not plan.planned or plan.validation is None:
         return []
@@ -95,7 +97,7 @@ def plan_links(outcome: InstructionResult) -> list[dict[str, Any]]:
         needs = [(a, True) for a in cap.preconditions]
         needs += [(a, False) for a in cap.negative_preconditions]
         for atom, positive in needs:
-            ground = _ground(atom, binding)
+            ground = ground_atom(atom, binding)
             text = str(ground) if positive else f"not {ground}"
             links.append({"from": maker(ground, positive, j), "to": j, "fact": text})
     end = len(plan.steps) + 1
@@ -104,9 +106,3 @@ def plan_links(outcome: InstructionResult) -> list[dict[str, Any]]:
             links.append({"from": maker(lit.atom, lit.positive, end), "to": "goal",
                           "fact": goal_text(task, lit)})
     return links
-
-
-def _ground(atom: Atom, binding: Any) -> Atom:
-    from lingua_pddl.facts import Atom
-
-    return Atom(atom.predicate, tuple(binding.get(a, a) for a in atom.args))

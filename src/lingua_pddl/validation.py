@@ -120,7 +120,8 @@ def bind_step(domain: Domain, objects: Mapping[str, str], state: frozenset[Atom]
     return binding
 
 
-def _ground(atom: Atom, binding: Mapping[str, str]) -> Atom:
+def ground_atom(atom: Atom, binding: Mapping[str, str]) -> Atom:
+    """`atom` with its parameters replaced by their values in `binding`."""
     return Atom(atom.predicate, tuple(binding.get(a, a) for a in atom.args))
 
 
@@ -136,11 +137,11 @@ def violated_precondition(cap: Capability, binding: Mapping[str, str],
         CapabilityError: for a quantified precondition without a `universe`.
     """
     for atom in cap.preconditions:
-        ground = _ground(atom, binding)
+        ground = ground_atom(atom, binding)
         if ground not in state:
             return str(ground)
     for atom in cap.negative_preconditions:
-        ground = _ground(atom, binding)
+        ground = ground_atom(atom, binding)
         if ground in state:
             return f"not {ground}"
     for eq in cap.equalities:
@@ -181,8 +182,8 @@ def _effects(cap: Capability, binding: Mapping[str, str], state: AbstractSet[Ato
              universe: Universe | None = None
              ) -> tuple[set[Atom], set[Atom], frozenset[Atom]]:
     """(deleted, added, newly true) facts of `cap`'s effects in `state`."""
-    deleted = {_ground(a, binding) for a in cap.delete_effects}
-    added = {_ground(a, binding) for a in cap.add_effects}
+    deleted = {ground_atom(a, binding) for a in cap.delete_effects}
+    added = {ground_atom(a, binding) for a in cap.add_effects}
     if cap.conditional_effects:
         from lingua_pddl.formulas import effect_changes
 

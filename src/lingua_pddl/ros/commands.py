@@ -34,8 +34,9 @@ DISCOVERY_S = 5.0
 
 
 def add_arguments(ros: argparse.ArgumentParser, parser_class: type[argparse.ArgumentParser],
-                  backend_args: Callable[[argparse.ArgumentParser], None]) -> None:
-    """The `ros` sub-commands and their options."""
+                  backend_args: Callable[[argparse.ArgumentParser], None],
+                  recovery_args: Callable[[argparse.ArgumentParser], None]) -> None:
+    """The `ros` sub-commands and their options (the backend's and the recovery's given)."""
     sub = ros.add_subparsers(dest="ros_command", parser_class=parser_class, required=True)
 
     def common(p: argparse.ArgumentParser) -> None:
@@ -51,10 +52,7 @@ def add_arguments(ros: argparse.ArgumentParser, parser_class: type[argparse.Argu
                        help="planner seconds (60)")
 
     def executor(p: argparse.ArgumentParser) -> None:
-        p.add_argument("--retries", type=options.count, default=1,
-                       help="retries per failed step (1)")
-        p.add_argument("--replans", type=options.count, default=3,
-                       help="replan budget per plan (3)")
+        recovery_args(p)
         p.add_argument("--step-timeout", type=options.seconds, default=30.0,
                        help="seconds per step (30)")
         p.add_argument("--connect-timeout", type=options.seconds, default=2.0,

@@ -6,7 +6,6 @@ from __future__ import annotations
 import argparse
 import socket
 import sys
-from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from lingua_pddl.errors import BackendUnavailableError, CapabilityError
@@ -15,8 +14,6 @@ from lingua_pddl.exit_codes import ExitCode
 if TYPE_CHECKING:
     from types import FrameType
 
-    from lingua_pddl.domain import Domain
-    from lingua_pddl.executors import Executor
     from lingua_pddl.server.hub import Hub
 
 WEB_INSTALL = "pip install 'lingua-pddl[web]'"
@@ -44,7 +41,7 @@ def serve(args: argparse.Namespace) -> int:
     except ImportError as e:
         raise BackendUnavailableError(f"the web server needs FastAPI and uvicorn ({e.name} "
                                       "is not installed)", install=WEB_INSTALL) from None
-    from lingua_pddl.cli_args import plan_settings, recovery_policy
+    from lingua_pddl.cli_args import plan_settings, recovery_policy, simulated_executor
     from lingua_pddl.loading import load_robot
 
     domain, world = load_robot(args.domain, args.problem)
@@ -71,8 +68,8 @@ def serve(args: argparse.Namespace) -> int:
         from lingua_pddl.session import Session
 
         session = Session(domain, world, plan_settings(args, domain), dialogue=True)
-        hub = SessionHub(session, _simulated(args, domain), policy=recovery_policy(args),
-                         fail=fail)
+        hub = SessionHub(session, lambda run_fail: simulated_executor(args, domain, run_fail),
+                         policy=recovery_policy(args), fail=fail)
     port = sock.getsockname()[1]
     shown = f"[{args.host}]" if ":" in args.host else args.host
     config = uvicorn.Config(create_app(hub, token=args.token, loopback=loopback),
@@ -113,15 +110,3 @@ def _listen(host: str, port: int) -> socket.socket:
                               fix="choose another --port, or stop what uses it") from None
     sock.set_inheritable(True)
     return sock
-
-
-def _simulated(args: argparse.Namespace, domain: Domain) -> Callable[[dict[str, int]], Executor]:
-    """A simulated robot per run: `--step-duration`, and the failures to inject in that run."""
-    from lingua_pddl.executors import SimulatedExecutor
-
-    durations = {c.name: args.step_duration for c in domain.capabilities}
-
-    def simulated(fail: dict[str, int]) -> Executor:
-        return SimulatedExecutor(fail_first=fail, durations=durations)
-
-    return simulated

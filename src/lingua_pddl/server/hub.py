@@ -178,11 +178,16 @@ class Hub(abc.ABC):
 
     def execution_json(self, execution_id: str) -> dict[str, Any]:
         """One execution object."""
+        execution = self._find(execution_id)
+        with self._lock:
+            return execution.to_json()
+
+    def _find(self, execution_id: str) -> Execution:
         with self._lock:
             execution = self._executions.get(execution_id)
-            if execution is None:
-                raise NotFound(f"no execution {execution_id!r}")
-            return execution.to_json()
+        if execution is None:
+            raise NotFound(f"no execution {execution_id!r}")
+        return execution
 
     def _keep(self, obj: dict[str, Any], outcome: InstructionResult | None) -> dict[str, Any]:
         """Keep a plan object (with a fresh id) for execution and history; tell the streams."""
@@ -340,14 +345,10 @@ class SessionHub(Hub):
     @override
     def plan_goals(self, goals: Sequence[str]) -> dict[str, Any]:
         from lingua_pddl.facts import parse_goal
-        from lingua_pddl.world import resolve_atom
 
         stages = [parse_goal(g) for g in goals]
-        with self._turn:
+        with self._turn:  # the session checks the goals against the domain and the world
             world = self.session.world
-            for stage in stages:
-                for lit in stage:
-                    resolve_atom(self.session.domain, world, lit.atom, where="goal")
             outcome = self.session.plan_goals(stages)
             return self._record(outcome, None, world)
 
@@ -407,10 +408,7 @@ class SessionHub(Hub):
 
     @override
     def cancel(self, execution_id: str) -> dict[str, Any]:
-        with self._lock:
-            execution = self._executions.get(execution_id)
-        if execution is None:
-            raise NotFound(f"no execution {execution_id!r}")
+        execution = self._find(execution_id)
         if execution.run is not None:
             execution.run.cancel()
         execution.ended.wait(30)

@@ -23,7 +23,7 @@ from typing_extensions import override
 
 from lingua_pddl.errors import BackendUnavailableError, CapabilityError
 from lingua_pddl.server import views
-from lingua_pddl.server.hub import Busy, Execution, Hub, NotFound
+from lingua_pddl.server.hub import Busy, Execution, Hub
 
 if TYPE_CHECKING:
     from lingua_pddl.domain import Domain
@@ -153,10 +153,7 @@ class RosHub(Hub):
 
     @override
     def cancel(self, execution_id: str) -> dict[str, Any]:
-        with self._lock:
-            execution = self._executions.get(execution_id)
-        if execution is None:
-            raise NotFound(f"no execution {execution_id!r}")
+        execution = self._find(execution_id)
         if execution.status == "running":
             self._checked(self.client.cancel(execution_id, timeout=self.timeout))
             execution.ended.wait(30)
