@@ -30,6 +30,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from lingua_pddl import cli_args, cli_text, contract, options
+from lingua_pddl.constraints import check_constraints, parse_constraints
 from lingua_pddl.errors import CapabilityError, LinguaPddlError
 from lingua_pddl.exit_codes import ExitCode
 from lingua_pddl.files import write_files
@@ -110,7 +111,8 @@ def _load_task(args: argparse.Namespace) -> PlanningTask:
     domain, world = load_robot(args.domain, args.problem)
     stages, world = parse_goal_stages(args.goal, world)
     return make_task(domain, world, stages, tags=options.parse_tags(args.tags, domain),
-                     match_all=args.all_tags)
+                     match_all=args.all_tags,
+                     constraints=parse_constraints(args.avoid, args.never))
 
 
 def _cmd_plan(args: argparse.Namespace) -> int:
@@ -129,7 +131,9 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         domain, world = load_robot(args.domain, args.problem)
         if args.execute:
             cli_args.check_execution_options(args, domain)
-        session = Session(domain, world, cli_args.plan_settings(args, domain), dialogue=False)
+        settings = cli_args.plan_settings(args, domain)
+        check_constraints(domain, world, settings.constraints)  # bad input before any work
+        session = Session(domain, world, settings, dialogue=False)
         outcome = _instruct(args, session, args.text, started)
     else:
         from lingua_pddl.goals.spec import GoalSpec, GoalStatus
@@ -324,7 +328,9 @@ def _cmd_chat(args: argparse.Namespace) -> int:
     from lingua_pddl.session import Session
 
     domain, world = load_robot(args.domain, args.problem)
-    session = Session(domain, world, cli_args.plan_settings(args, domain), dialogue=True)
+    settings = cli_args.plan_settings(args, domain)
+    check_constraints(domain, world, settings.constraints)  # bad input before the first line
+    session = Session(domain, world, settings, dialogue=True)
     worst = int(ExitCode.OK)
     for line in sys.stdin:
         text = line.strip()

@@ -15,6 +15,7 @@ import argparse
 from typing import TYPE_CHECKING, NoReturn
 
 from lingua_pddl import options
+from lingua_pddl.constraints import parse_constraints
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.settings import DEFAULT_TIMEOUT, OPTIMAL_FIRST, PlanSettings, backend_options
 
@@ -104,8 +105,10 @@ def build_parser(command: str | None = None, *, epilog: str = "") -> argparse.Ar
     chat = sub.add_parser("chat", help="one instruction per line; the world carries over")
     chat.add_argument("--domain", required=True)
     chat.add_argument("--problem")
-    chat.add_argument("--tags")
-    chat.add_argument("--all-tags", action="store_true")
+    chat.add_argument("--tags", help="only capabilities with any of these tags (comma list)")
+    chat.add_argument("--all-tags", action="store_true",
+                      help="with --tags: require every tag, not any")
+    _constraint_args(chat)
     _planner_args(chat)
     _backend_args(chat)
     chat.add_argument("--json", action="store_true", help="one JSON object per input line")
@@ -139,7 +142,9 @@ def plan_settings(args: argparse.Namespace, domain: Domain) -> PlanSettings:
         backend_options=backend_options(args.backend, model=args.model,
                                         timeout=args.llm_timeout, base_url=args.base_url,
                                         host=host, replies=args.replies),
-        tags=options.parse_tags(args.tags, domain), match_all=args.all_tags)
+        tags=options.parse_tags(args.tags, domain), match_all=args.all_tags,
+        constraints=parse_constraints(getattr(args, "avoid", ()) or (),
+                                      getattr(args, "never", ()) or ()))
 
 
 def check_execution_options(args: argparse.Namespace, domain: Domain) -> None:
@@ -199,6 +204,16 @@ def _task_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--tags", help="only capabilities with any of these tags (comma list)")
     p.add_argument("--all-tags", action="store_true",
                    help="with --tags: require every tag, not any")
+    _constraint_args(p)
+
+
+def _constraint_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--avoid", action="append", default=[], metavar="CAPABILITY(ARGS)",
+                   help="no step of this capability with these arguments, e.g. "
+                   "'pick_up_object(object_name=cup)' or a bare capability; repeatable")
+    p.add_argument("--never", action="append", default=[], metavar="FACT",
+                   help="this fact never becomes true along the plan ('not FACT': it is "
+                   "never made false), e.g. 'holding(cup)'; repeatable")
 
 
 def _planner_args(p: argparse.ArgumentParser) -> None:

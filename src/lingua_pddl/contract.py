@@ -37,6 +37,7 @@ def instruction_json(outcome: InstructionResult, instruction: str | None = None
     spec, plan = outcome.spec, outcome.plan
     reason = plan.reason if plan is not None else spec.reason
     stages = outcome.task.stages if outcome.task is not None else spec.stages
+    constraints = outcome.task.constraints if outcome.task is not None else spec.constraints
     return {
         "instruction": instruction,
         "status": outcome.status,
@@ -46,10 +47,11 @@ def instruction_json(outcome: InstructionResult, instruction: str | None = None
         "ambiguous": [a.to_json() for a in spec.ambiguous],
         "steps": [s.to_json() for s in plan.steps] if plan is not None else [],
         "cost": json_number(plan.cost) if plan is not None else 0,
-        "planner": plan.planner if plan is not None else None,
+        "planner": (plan.planner or None) if plan is not None else None,
         "backend": outcome.backend if instruction else None,
         "optimal": plan.optimal if plan is not None else False,
         "optimal_scope": plan.optimal_scope if plan is not None else None,
+        "constraints": constraints.to_json(),
     }
 
 

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from lingua_pddl import relevance
+from lingua_pddl.constraints import NO_CONSTRAINTS, Constraints
 from lingua_pddl.domain import ArgValue, Capability, Domain
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Literal
@@ -187,13 +188,49 @@ def find_plan(task: PlanningTask, *, planner: str = "auto", optimal: bool = Fals
         `optimal` is True when no plan of the whole world is cheaper; `optimal_scope` says
         "subset" when the plan is only the cheapest over a sub-world's objects.
 
+    A task with prohibitions (`task.constraints`) and no goal is a plan of zero steps: doing
+    nothing keeps them. One that has no plan keeping them, but one without them, is UNSOLVABLE
+    with a reason that names what the plan would have had to do.
+
     Raises:
-        CapabilityError: when the task has no goal.
+        CapabilityError: when the task has no goal (and no prohibitions).
         BackendUnavailableError: when the planner is not installed.
     """
     if not task.stages and task.chain is None:
+        if task.constraints:
+            return PlanResult(status=PlanStatus.PLANNED, optimal=True,
+                              reason="nothing to do: "
+                                     f"{task.constraints.describe()}",
+                              validation=validate_task_plan(task, []))
         raise CapabilityError("no goal given", fix='give a goal such as --goal "holding(cup)"')
     start = time.monotonic()
+    result = _find_plan(task, planner=planner, optimal=optimal, timeout=timeout,
+                        optimal_first=optimal_first, start=start)
+    if result.status is PlanStatus.UNSOLVABLE and task.constraints:
+        return _explain_constraints(task, result, planner, timeout, start)
+    return result
+
+
+def _explain_constraints(task: PlanningTask, result: PlanResult, planner: str,
+                         timeout: float | None, start: float) -> PlanResult:
+    """An unsolvable task with prohibitions: say what a plan without them would have done."""
+    left = None if timeout is None else timeout - (time.monotonic() - start)
+    if left is not None and left <= 0.2:
+        return result
+    free = dataclasses.replace(task, constraints=NO_CONSTRAINTS)
+    other = _find_plan(free, planner=planner, optimal=False, timeout=left, optimal_first=0.0,
+                       start=time.monotonic())
+    if not other.planned or other.validation is None:
+        return result  # no plan even without them: the goal's own explanation stands
+    report = validate_task_plan(task, list(other.steps))
+    why = report.message if not report.valid else "the plan breaks them"
+    reason = f"no plan keeps to {task.constraints.describe()}; without that, {why}"
+    return dataclasses.replace(result, reason=reason)
+
+
+def _find_plan(task: PlanningTask, *, planner: str, optimal: bool, timeout: float | None,
+               optimal_first: float, start: float) -> PlanResult:
+    """`find_plan` for a task with a goal."""
     total = len(task.world.objects)
     if total < relevance.SUBSET_MIN_OBJECTS or not relevance.is_subset_sound(task.domain):
         # Small worlds ground in milliseconds; outside the conjunctive fragment a sub-world's
@@ -343,7 +380,8 @@ def validate_task_plan(task: PlanningTask, steps: list[Step] | tuple[Step, ...],
                        keep_states: bool = True) -> ValidationReport:
     """Validate steps against a task's domain, world and goal stages (and chain target)."""
     report = validate_plan(task.domain, world_objects(task.domain, task.world), task.world.facts,
-                           steps, task.stages, keep_states=keep_states)
+                           steps, task.stages, keep_states=keep_states,
+                           constraints=task.constraints)
     if report.valid and task.chain is not None and (
             not steps or steps[-1].capability != task.chain.capability):
         from lingua_pddl.validation import ValidationReason
@@ -471,7 +509,8 @@ def plan_from_text(text: str, domain: Domain, world: World, *,
                    match_all: bool = False, planner: str = "auto", optimal: bool = False,
                    timeout: float | None = None, optimal_first: float = 0.0,
                    backend: str = "rules", backend_options: Mapping[str, object] | None = None,
-                   repairs: int = 2) -> InstructionResult:
+                   repairs: int = 2, constraints: Constraints | None = None
+                   ) -> InstructionResult:
     """Interpret an instruction and plan for it.
 
     Args:
@@ -489,9 +528,11 @@ def plan_from_text(text: str, domain: Domain, world: World, *,
         backend: see interpret_text.
         backend_options: model, base_url, host, timeout, replies (scripted).
         repairs: repair turns for an invalid model reply.
+        constraints: prohibitions given besides the words' own (`--avoid`, `--never`).
 
     Returns:
-        InstructionResult; `plan` is None unless the interpretation has goals.
+        InstructionResult; `plan` is None unless the interpretation has goals (or only
+        prohibitions: then a plan of zero steps).
 
     Raises:
         BackendUnavailableError: when the planner or backend is not installed or reachable.
@@ -507,10 +548,19 @@ def plan_from_text(text: str, domain: Domain, world: World, *,
                                 deadline=deadline)
     if spec.status is not GoalStatus.PLANNED:
         return InstructionResult(spec=spec, backend=used)
-    task = make_task(domain, world, spec.stages, tags=tags, match_all=match_all)
+    forbidden = spec.constraints.merged(constraints) if constraints else spec.constraints
+    task = make_task(domain, world, spec.stages, tags=tags, match_all=match_all,
+                     constraints=forbidden)
     left = None if deadline is None else max(0.1, deadline - time.monotonic())
     result = find_plan(task, planner=planner, optimal=optimal, timeout=left,
                        optimal_first=optimal_first)
     if result.planned:
         result = dataclasses.replace(result, steps=apply_values(domain, result.steps, spec.values))
+        if task.constraints and result.steps:
+            # A value the words fixed ("with the left hand") is set after planning.
+            report = validate_task_plan(task, result.steps, keep_states=False)
+            if not report.valid:
+                result = PlanResult(status=PlanStatus.UNSOLVABLE, planner=result.planner,
+                                    reason=f"the words break their own prohibitions: "
+                                           f"{report.message}")
     return InstructionResult(spec=spec, task=task, plan=result, backend=used)

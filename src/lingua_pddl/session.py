@@ -26,6 +26,7 @@ from lingua_pddl.errors import CapabilityError, RunningError
 from lingua_pddl.settings import PlanSettings
 
 if TYPE_CHECKING:
+    from lingua_pddl.constraints import Constraints
     from lingua_pddl.domain import Domain
     from lingua_pddl.executors import ExecutionEvent, ExecutionReport, Executor, RecoveryPolicy
     from lingua_pddl.facts import Atom, Literal
@@ -91,10 +92,12 @@ class Session:
 
     def instruct(self, text: str, *, timeout: float | None = None,
                  optimal: bool | None = None, tags: Sequence[str] | None = None,
-                 backend: str | None = None) -> InstructionResult:
+                 backend: str | None = None,
+                 constraints: Constraints | None = None) -> InstructionResult:
         """Interpret `text`, plan for it and validate the plan; carry the dialogue over.
 
-        `timeout`, `optimal`, `tags` and `backend` override the settings for this instruction.
+        `timeout`, `optimal`, `tags` and `backend` override the settings for this instruction;
+        `constraints` are prohibitions for it besides the settings' and the words' own.
 
         Raises:
             CapabilityError: for bad options (a tag filter that leaves nothing, ...).
@@ -110,7 +113,8 @@ class Session:
             tags=tuple(s.tags if tags is None else tags), match_all=s.match_all,
             planner=s.planner, optimal=s.optimal if optimal is None else optimal,
             timeout=s.timeout if timeout is None else timeout, optimal_first=s.optimal_first,
-            backend=backend or s.backend, backend_options=s.backend_options, repairs=s.repairs)
+            backend=backend or s.backend, backend_options=s.backend_options, repairs=s.repairs,
+            constraints=s.constraints.merged(constraints) if constraints else s.constraints)
         if self._context is not None:
             for name in outcome.spec.mentioned:
                 self._context.mention(name)
@@ -118,9 +122,12 @@ class Session:
         return outcome
 
     def plan_goals(self, stages: Sequence[Sequence[Literal]], *, timeout: float | None = None,
-                   optimal: bool | None = None,
-                   tags: Sequence[str] | None = None) -> InstructionResult:
+                   optimal: bool | None = None, tags: Sequence[str] | None = None,
+                   constraints: Constraints | None = None) -> InstructionResult:
         """Plan for goal stages (facts, in order) and validate the plan; carry the world over.
+
+        `constraints` are prohibitions besides the settings' (no stages and some prohibitions:
+        a plan of zero steps).
 
         Raises:
             CapabilityError: for a goal the domain cannot state, or bad options.
@@ -133,12 +140,15 @@ class Session:
         s = self.settings
         observed = self._observed
         task = make_task(self.domain, self.world, tuple(tuple(stage) for stage in stages),
-                         tags=tuple(s.tags if tags is None else tags), match_all=s.match_all)
+                         tags=tuple(s.tags if tags is None else tags), match_all=s.match_all,
+                         constraints=s.constraints.merged(constraints) if constraints
+                         else s.constraints)
         result = find_plan(task, planner=s.planner,
                            optimal=s.optimal if optimal is None else optimal,
                            timeout=s.timeout if timeout is None else timeout,
                            optimal_first=s.optimal_first)
-        outcome = InstructionResult(spec=GoalSpec(status=GoalStatus.PLANNED, stages=task.stages),
+        outcome = InstructionResult(spec=GoalSpec(status=GoalStatus.PLANNED, stages=task.stages,
+                                                  constraints=task.constraints),
                                     task=task, plan=result)
         self._carry_over(outcome, observed)
         return outcome

@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
+from lingua_pddl.constraints import NO_CONSTRAINTS, Constraints
 from lingua_pddl.errors import CapabilityError
 
 # `plan`, `chat`, the planning node and replanning after a failed step try an optimal search
@@ -26,7 +27,8 @@ class PlanSettings:
 
     `timeout` bounds one instruction (the model's answer and the planner); `tags` restrict
     the capabilities the interpreter and the planner may use (any of them, or all with
-    `match_all`).
+    `match_all`); `constraints` are prohibitions every plan keeps, besides those the words of
+    an instruction give (`--avoid`, `--never`).
     """
 
     planner: str = "auto"
@@ -38,6 +40,7 @@ class PlanSettings:
     repairs: int = 2
     tags: tuple[str, ...] = ()
     match_all: bool = False
+    constraints: Constraints = NO_CONSTRAINTS
 
 
 def backend_options(backend: str, *, model: str | None = None, timeout: float | None = None,

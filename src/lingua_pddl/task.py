@@ -11,7 +11,11 @@ goal over legal symbols:
   `lingua-reached-(n-1)`. Every plan has exactly n-1 checkpoints, so the shortest plan stays
   shortest; with action costs they cost 0;
 - a chain target (`chain`) becomes a copy of one capability with some arguments fixed, whose extra
-  effect `lingua-chain-done` is the goal.
+  effect `lingua-chain-done` is the goal;
+- prohibitions (`constraints`, see constraints.py) become preconditions: a capability with a step
+  pattern to avoid (or an effect that would break a `never` fact) gets the negative precondition
+  `(not (lingua-avoid-k ?p ...))`, with the forbidden arguments as `lingua-avoid-k` facts of the
+  initial state; a pattern that names no argument removes the capability.
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ import itertools
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
+from lingua_pddl.constraints import NO_CONSTRAINTS, Constraints, StepPattern, check_constraints
 from lingua_pddl.domain import (
     VALUE_TYPES,
     ArgValue,
@@ -42,6 +47,7 @@ FRESH_SETS = 64  # copies per capability for sets of goal facts that one step ma
 FRESH_TRIES = 4096  # candidate sets looked at per capability
 CHAIN_ACTION = "lingua-chain-target"
 CHAIN_FACT = "lingua-chain-done"
+AVOID_FACT = "lingua-avoid-{}"
 # A problem goal that is a formula becomes this derived fact (see `bind_problem`).
 GOAL_FACT = "lingua-goal"
 
@@ -59,7 +65,7 @@ class PlanningTask:
     """What to plan: a domain (maybe restricted by tags), a world and ordered goal stages.
 
     `full_domain` is the domain before any tag filter; explanations use it to say which
-    excluded capability would have helped.
+    excluded capability would have helped. `constraints` are prohibitions every plan keeps.
     """
 
     domain: Domain
@@ -67,11 +73,13 @@ class PlanningTask:
     stages: tuple[tuple[Literal, ...], ...] = ()
     full_domain: Domain | None = None
     chain: ChainTarget | None = None
+    constraints: Constraints = NO_CONSTRAINTS
 
 
 def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], ...] = (), *,
               tags: tuple[str, ...] = (), match_all: bool = False,
-              chain: ChainTarget | None = None) -> PlanningTask:
+              chain: ChainTarget | None = None,
+              constraints: Constraints | None = None) -> PlanningTask:
     """Check the world and goals against the domain and build a PlanningTask.
 
     Args:
@@ -82,9 +90,10 @@ def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], .
             may be used.
         match_all: require every tag rather than any.
         chain: plan to make this capability applicable and end with it.
+        constraints: steps to avoid and facts never to change (checked here).
 
     Raises:
-        CapabilityError: for a bad world, goal or chain target.
+        CapabilityError: for a bad world, goal, chain target or constraint.
     """
     check_world(domain, world)
     if world.goal_formula is not None:
@@ -98,8 +107,9 @@ def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], .
     world = world.with_facts(resolve_atom(domain, world, a, where="world fact", objects=objects)
                              for a in world.facts)
     allowed = domain.restricted(tags, match_all) if tags else domain
+    checked = check_constraints(domain, world, constraints or NO_CONSTRAINTS)
     return PlanningTask(domain=allowed, world=world, stages=resolved, full_domain=domain,
-                        chain=chain)
+                        chain=chain, constraints=checked)
 
 
 def parse_goal_stages(goals: Sequence[str], world: World
@@ -200,9 +210,9 @@ def encode_task(task: PlanningTask) -> EncodedTask:
         CapabilityError: when the chain target is not a capability of the domain or its
             arguments are wrong.
     """
-    domain = task.domain
     world = task.world
-    objects = world_objects(domain, world)
+    objects = world_objects(task.domain, world)
+    domain, forbidden = _constrained(task.domain, task.constraints, objects)
     # A constant of a value type (read from PDDL, such as our own export) is that value.
     value_constants = [c.name for c in domain.constants if c.type in VALUE_TYPES]
     names = NameMap(taken=set(objects) - set(value_constants))
@@ -222,7 +232,7 @@ def encode_task(task: PlanningTask) -> EncodedTask:
             value_objects[args[i]] = pred_types[atom.predicate][i]
         return Atom(atom.predicate, tuple(args))
 
-    init = frozenset(encode_atom(a) for a in world.facts)
+    init = frozenset(encode_atom(a) for a in (*world.facts, *forbidden))
     # Values a step can take without a fact naming them: a parameter's default and choices
     # ("refuel the generator" fills 20 litres into refuelled(generator, litres)).
     for cap in domain.capabilities:
@@ -293,7 +303,7 @@ def encode_task(task: PlanningTask) -> EncodedTask:
             requires_confirmation=False))
     checkpoint_names = [c.name for c in extra_caps if c.name != CHAIN_ACTION]
     extra_caps.extend(variants.values())
-    check_added_names(domain, [p.name for p in extra_preds], [c.name for c in extra_caps])
+    check_added_names(task.domain, [p.name for p in extra_preds], [c.name for c in extra_caps])
 
     all_objects = {**objects, **value_objects}
     for name in list(constants):
@@ -321,6 +331,111 @@ def encode_task(task: PlanningTask) -> EncodedTask:
                        goal=goal, names=names, checkpoints=frozenset(checkpoint_names),
                        variants=variant_of,
                        unit_cost=unit_cost)
+
+
+def _constrained(domain: Domain, constraints: Constraints, objects: Mapping[str, str]
+                 ) -> tuple[Domain, list[Atom]]:
+    """The domain with its prohibitions compiled into preconditions, and the facts they need.
+
+    Every `never` literal becomes the step patterns of the capabilities whose effects could
+    break it (with the arguments under which they would); patterns of one capability over the
+    same parameters share one `lingua-avoid-k` predicate, whose facts list the forbidden
+    arguments. A parameter sent to the robot but unknown to the planner matches by its
+    default (the value a planned step carries). Facts naming objects outside `objects` (a
+    sub-world) are left out: such steps cannot be planned there anyway.
+    """
+    if not constraints:
+        return domain, []
+    patterns = list(constraints.avoid)
+    for lit in constraints.never:
+        patterns += _breaking_steps(domain, lit, objects)
+    removed: set[str] = set()
+    groups: dict[tuple[str, tuple[str, ...]], list[tuple[str, ...]]] = {}
+    for pattern in patterns:
+        cap = domain.capability(pattern.capability)
+        if cap is None:
+            continue
+        used = {p.name for p in cap.pddl_parameters()}
+        args: list[tuple[str, str]] = []
+        applies = True
+        for name, value in pattern.args:
+            param = cap.param(name)
+            if param is None:
+                applies = False
+            elif name in used:
+                args.append((name, value))
+            elif param.default is None or value_label(param.check_value(param.default),
+                                                      param.type) != value:
+                applies = False  # a planned step carries the default, never this value
+        if not applies:
+            continue
+        if not args:
+            removed.add(cap.name)
+            continue
+        names = tuple(name for name, _ in args)
+        groups.setdefault((cap.name, names), []).append(tuple(value for _, value in args))
+    predicates: list[Predicate] = []
+    facts: list[Atom] = []
+    guards: dict[str, list[Atom]] = {}
+    for k, ((cap_name, names), rows) in enumerate(sorted(groups.items()), start=1):
+        if cap_name in removed:
+            continue
+        cap = domain.capability(cap_name)
+        assert cap is not None
+        types = tuple(p.type for n in names for p in cap.parameters if p.name == n)
+        name = AVOID_FACT.format(k)
+        predicates.append(Predicate.model_construct(name=name, args=types, description=""))
+        guards.setdefault(cap_name, []).append(Atom(name, names))
+        for row in dict.fromkeys(rows):
+            if all(t in VALUE_TYPES or v in objects for v, t in zip(row, types)):
+                facts.append(Atom(name, row))
+    check_added_names(domain, [p.name for p in predicates], [])
+    capabilities = tuple(
+        c.model_copy(update={"negative_preconditions": (*c.negative_preconditions,
+                                                        *guards[c.name])})
+        if c.name in guards else c
+        for c in domain.capabilities if c.name not in removed)
+    return domain.model_copy(update={"capabilities": capabilities,
+                                     "predicates": (*domain.predicates, *predicates)}), facts
+
+
+def _breaking_steps(domain: Domain, lit: Literal, objects: Mapping[str, str]
+                    ) -> list[StepPattern]:
+    """Step patterns of the capabilities whose effects could break `never lit`.
+
+    For a positive literal, the effects that could make the fact true; for `not FACT`, those
+    that could make it false. A variable of a universal effect may be anything.
+    """
+    out = []
+    for cap in domain.capabilities:
+        params = {p.name for p in cap.parameters}
+        plain = cap.add_effects if lit.positive else cap.delete_effects
+        found: list[tuple[Atom, frozenset[str]]] = [(a, frozenset()) for a in plain]
+        for effect in cap.conditional_effects:
+            free = frozenset(v for v, _ in effect.variables)
+            found += [(a, free) for a in (effect.add if lit.positive else effect.delete)]
+        for atom, free in found:
+            binding = _unify(atom, lit.atom, params, free, objects)
+            if binding is not None:
+                out.append(StepPattern(cap.name, tuple(sorted(binding.items()))))
+    return out
+
+
+def _unify(effect: Atom, fact: Atom, params: set[str], free: frozenset[str],
+           objects: Mapping[str, str]) -> dict[str, str] | None:
+    """The parameter values under which `effect` may be `fact` (None: never)."""
+    if effect.predicate != fact.predicate or len(effect.args) != len(fact.args):
+        return None
+    binding: dict[str, str] = {}
+    for var, value in zip(effect.args, fact.args):
+        if var in params:
+            if binding.setdefault(var, value) != value:
+                return None
+        elif var in free or (var.startswith("?") and var not in objects):
+            continue
+        elif var != value:
+            return None
+    return binding
 
 
 def _check_fresh_goal(domain: Domain, goal: Atom) -> None:

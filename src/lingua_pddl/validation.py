@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from itertools import product
 from typing import TYPE_CHECKING, Any
 
+from lingua_pddl.constraints import NO_CONSTRAINTS, Constraints
 from lingua_pddl.domain import Capability, Domain, value_label
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Literal
@@ -32,6 +33,7 @@ class ValidationReason(enum.Enum):
     BAD_ARGUMENT = "bad_argument"
     INAPPLICABLE_STEP = "inapplicable_step"
     GOAL_NOT_REACHED = "goal_not_reached"
+    CONSTRAINT_VIOLATED = "constraint_violated"  # a step the prohibitions rule out
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -281,7 +283,8 @@ class StageTracker:
 
 def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
                   steps: Sequence[Step], stages: Sequence[Sequence[Literal]] = (), *,
-                  keep_states: bool = True) -> ValidationReport:
+                  keep_states: bool = True,
+                  constraints: Constraints | None = None) -> ValidationReport:
     """Simulate `steps` from `init` and check that the goal stages are reached in order.
 
     Args:
@@ -292,6 +295,7 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
         stages: goal stages; stage k counts once every literal holds after stage k-1.
         keep_states: keep the state after every step in the report; without them (when only
             the verdict is needed) a long plan is checked in time linear in its effects.
+        constraints: prohibitions no step may break (a step that does is CONSTRAINT_VIOLATED).
 
     Returns:
         A ValidationReport naming the first failing step and the violated fact, if any.
@@ -302,17 +306,43 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
     collecting = gc.isenabled()
     gc.disable()
     try:
-        return _simulate(domain, objects, init, steps, stages, keep_states)
+        return _simulate(domain, objects, init, steps, stages, keep_states,
+                         constraints or NO_CONSTRAINTS)
     finally:
         if collecting:
             gc.enable()
 
 
+def broken_constraint(constraints: Constraints, cap: Capability, binding: Mapping[str, str],
+                      args: Mapping[str, object], state: AbstractSet[Atom],
+                      universe: Universe | None = None) -> str | None:
+    """Why a step breaks the prohibitions, or None when it keeps them.
+
+    The step is `cap` under `binding`, with the robot's `args`, in `state`.
+    """
+    if not constraints:
+        return None
+    deleted, added, _ = _effects(cap, binding, state, universe)
+    return constraints.violation(cap.name, {**binding, **args}, state, added, deleted)
+
+
+def _broken(constraints: Constraints, i: int, step: Step, cap: Capability,
+            binding: Mapping[str, str], state: AbstractSet[Atom],
+            universe: Universe | None = None) -> ValidationReport | None:
+    """The report of a step that breaks the prohibitions, or None when it keeps them."""
+    why = broken_constraint(constraints, cap, binding, step.args, state, universe)
+    if why is None:
+        return None
+    return ValidationReport(valid=False, reason=ValidationReason.CONSTRAINT_VIOLATED,
+                            failed_step=i, message=f"step {i} {_describe(cap, binding)}: {why}")
+
+
 def _simulate(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
               steps: Sequence[Step], stages: Sequence[Sequence[Literal]],
-              keep_states: bool) -> ValidationReport:
+              keep_states: bool, constraints: Constraints) -> ValidationReport:
     if not domain.is_conjunctive:
-        return _simulate_general(domain, objects, init, steps, stages, keep_states)
+        return _simulate_general(domain, objects, init, steps, stages, keep_states,
+                                 constraints)
     # Kept states are immutable snapshots; without them one mutable set is updated in place.
     start = frozenset(init)
     state: Any = start if keep_states else set(start)
@@ -339,6 +369,10 @@ def _simulate(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
             return report(valid=False, reason=ValidationReason.INAPPLICABLE_STEP, failed_step=i,
                           fact=violated, message=f"step {i} {_describe(cap, binding)}: "
                           f"precondition {violated} does not hold")
+        broken = _broken(constraints, i, step, cap, binding, state)
+        if broken is not None:
+            return report(valid=False, reason=broken.reason, failed_step=i,
+                          message=broken.message)
         before = state
         if keep_states:
             state, newly = apply_effects(cap, binding, state)
@@ -358,7 +392,7 @@ def _simulate(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
 
 def _simulate_general(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
                       steps: Sequence[Step], stages: Sequence[Sequence[Literal]],
-                      keep_states: bool) -> ValidationReport:
+                      keep_states: bool, constraints: Constraints) -> ValidationReport:
     """`_simulate` for ADL domains.
 
     Formulas are evaluated over typed objects, conditional effects in the state before the
@@ -406,6 +440,10 @@ def _simulate_general(domain: Domain, objects: Mapping[str, str], init: Iterable
             return report(valid=False, reason=ValidationReason.INAPPLICABLE_STEP, failed_step=i,
                           fact=violated, message=f"step {i} {_describe(cap, binding)}: "
                           f"precondition {violated} does not hold")
+        broken = _broken(constraints, i, step, cap, binding, state, universe)
+        if broken is not None:
+            return report(valid=False, reason=broken.reason, failed_step=i,
+                          message=broken.message)
         deleted, added, newly = _effects(cap, binding, state, universe)
         before = state
         if derivation is None and not keep_states:

@@ -116,6 +116,21 @@ def test_plan_from_goal_stages(server):
     assert obj["instruction"] is None
 
 
+def test_plan_with_prohibitions(server):
+    obj = plan(server, goals=["item_at(cup,shelf)"], never=["robot_at(door)"],
+               avoid=["pick_up_object(object_name=bottle)"])
+    assert obj["status"] == "planned"
+    assert obj["constraints"] == {"avoid": ["pick_up_object(object_name=bottle)"],
+                                  "never": ["robot_at(door)"]}
+    obj = plan(server, goals=["holding(cup)"], avoid=["pick_up_object(object_name=cup)"])
+    assert obj["status"] == "unsolvable" and "avoid pick_up_object" in obj["reason"]
+    obj = plan(server, goals=[], never=["holding(cup)"])  # prohibitions alone: do nothing
+    assert obj["status"] == "planned" and obj["steps"] == []
+    status, err = server.request("POST", "/api/plan", {"goals": ["holding(cup)"],
+                                                       "avoid": ["pick_up(cup)"]})
+    assert status == 400 and "did you mean 'pick_up_object'" in err["error"]
+
+
 def test_ambiguous_answer_lists_the_candidates():
     with serve("--domain", "household") as server:
         obj = plan(server, text="bring me the cup")

@@ -29,7 +29,13 @@ from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.plan import Step
 from lingua_pddl.settings import OPTIMAL_FIRST
 from lingua_pddl.task import PlanningTask
-from lingua_pddl.validation import StageTracker, apply_step, bind_step, violated_precondition
+from lingua_pddl.validation import (
+    StageTracker,
+    apply_step,
+    bind_step,
+    broken_constraint,
+    violated_precondition,
+)
 from lingua_pddl.world import resolve_atom, world_objects
 
 logger = logging.getLogger(__name__)
@@ -144,7 +150,8 @@ class _Run:
         self.replans += 1
         world = self.task.world.with_facts(self.state)
         task = PlanningTask(domain=self.domain, world=world, stages=self.tracker.remaining(),
-                            full_domain=self.task.full_domain)
+                            full_domain=self.task.full_domain,
+                            constraints=self.task.constraints)
         steps = self.replan(task)
         self.plan_id = next(self.ids)
         if isinstance(steps, str):
@@ -186,6 +193,12 @@ class _Run:
                 violated = violated_precondition(cap, binding, self.state)
                 if violated is not None:
                     error = f"precondition {violated} does not hold in the observed state"
+                else:
+                    # A prohibition holds for every step, a fallback's and a replan's too.
+                    broken = broken_constraint(self.task.constraints, cap, binding, step.args,
+                                               self.state)
+                    if broken is not None:
+                        error = f"not started: {broken}"
             if error or cap is None:
                 self.emit(EventKind.STEP_FAILED, step_index=i + 1, capability=step.capability,
                           args=step.args, error=error or "unknown capability")

@@ -7,6 +7,7 @@ import enum
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
+from lingua_pddl.constraints import NO_CONSTRAINTS, Constraints
 from lingua_pddl.domain import ArgValue
 from lingua_pddl.facts import Literal
 
@@ -49,7 +50,9 @@ class GoalSpec:
     values the words fixed, per capability (`{"wave_hand": {"hand": "left"}}`); `unknown`
     lists the words that matched nothing (for `not_understood`); `mentioned` lists the objects
     the goal names, in order: what "it" and "there" mean next (the Session records them in
-    the dialogue context; interpreters only read the context).
+    the dialogue context; interpreters only read the context). `constraints` are what the
+    words forbid ("don't touch the cup"); a planned spec may have them and no stages (a
+    prohibition alone: nothing to do).
     """
 
     status: GoalStatus
@@ -61,3 +64,4 @@ class GoalSpec:
     reason: str | None = None
     explanation: tuple[str, ...] = ()
     mentioned: tuple[str, ...] = ()
+    constraints: Constraints = NO_CONSTRAINTS

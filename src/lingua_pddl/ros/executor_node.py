@@ -17,6 +17,7 @@ import queue
 import threading
 from typing import Any
 
+from lingua_pddl.constraints import parse_constraints
 from lingua_pddl.domain import Domain, first_error_message
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.executors.base import EventKind, ExecutionEvent
@@ -76,7 +77,8 @@ def check_plan(domain: Domain | None,
         world = World.model_validate(message.world)
         check_world(domain, world)
         stages = tuple(tuple(parse_literal(f) for f in stage) for stage in message.stages)
-        task = make_task(domain, world, stages, tags=tuple(message.tags))
+        task = make_task(domain, world, stages, tags=tuple(message.tags),
+                         constraints=parse_constraints(message.avoid, message.never))
     except CapabilityError as e:
         raise CapabilityError(f"{where}: {e.detail}", fix=e.fix) from None
     except ValueError as e:

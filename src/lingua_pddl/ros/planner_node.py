@@ -18,6 +18,7 @@ import time
 from collections.abc import Callable, Mapping
 from typing import Any
 
+from lingua_pddl.constraints import parse_constraints
 from lingua_pddl.contract import plan_links
 from lingua_pddl.domain import Domain
 from lingua_pddl.errors import BackendUnavailableError, CapabilityError, LinguaPddlError
@@ -66,12 +67,14 @@ def plan_request(state: PlannerState, request: PlanRequest,
     domain, world = state.snapshot()
     session.observe(world, domain=domain)
     tags = tuple(request.tags)
+    constraints = parse_constraints(request.avoid, request.never)
     if request.text:
         outcome = session.instruct(request.text, optimal=request.optimal, tags=tags,
-                                   backend=request.backend or None)
-    elif request.goals:
+                                   backend=request.backend or None, constraints=constraints)
+    elif request.goals or constraints:
         stages = tuple(tuple(parse_literal(f) for f in stage) for stage in request.goals)
-        outcome = session.plan_goals(stages, optimal=request.optimal, tags=tags)
+        outcome = session.plan_goals(stages, optimal=request.optimal, tags=tags,
+                                     constraints=constraints)
     else:
         raise CapabilityError("plan request: neither text nor goals",
                               fix='send {"text": "..."} or {"goals": [["fact"]]}')
@@ -213,7 +216,7 @@ def make_planning_node(domain: Domain, world: World, *, namespace: str = "",
                                   steps=obj["steps"],
                                   stages=[[str(lit) for lit in stage] for stage in task.stages],
                                   world=task.world.model_dump(mode="json"),
-                                  tags=list(request.tags))
+                                  tags=list(request.tags), **task.constraints.to_json())
             with self.lock:
                 self.running = plan_id
                 self.sent.add(plan_id)

@@ -76,6 +76,8 @@ class PlanRequest(Message):
     tags: list[str] = []
     backend: str | None = None
     optimal: bool = False
+    avoid: list[str] = []  # steps no plan may take: "pick_up(object=cup)"
+    never: list[str] = []  # facts never to change: "holding(cup)", "not fan_off"
 
 
 class FactsRequest(Message):
@@ -114,6 +116,8 @@ class PlanMessage(Message):
     stages: list[list[str]]
     world: dict[str, Any]
     tags: list[str] = []
+    avoid: list[str] = []  # the prohibitions the plan keeps (the executor checks them too)
+    never: list[str] = []
 
 
 class CapabilitiesMessage(Message):

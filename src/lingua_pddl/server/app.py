@@ -23,6 +23,7 @@ from fastapi.staticfiles import StaticFiles
 from pydantic import BaseModel, ConfigDict, Field
 from starlette.exceptions import HTTPException
 
+from lingua_pddl.constraints import parse_constraints
 from lingua_pddl.errors import BackendUnavailableError, CapabilityError, LinguaPddlError
 from lingua_pddl.server.addresses import is_loopback
 from lingua_pddl.server.hub import Busy, Hub, NotFound
@@ -33,6 +34,7 @@ STATIC = Path(__file__).parent / "static"
 MAX_BODY = 64 * 1024  # bytes of a request body
 MAX_TEXT = 2000  # characters of an instruction
 MAX_GOALS = 100  # goal stages of one request
+MAX_CONSTRAINTS = 100  # steps to avoid, and facts never to change, of one request
 KEEP_ALIVE = 15.0  # seconds between comments on a quiet event stream
 # The dashboard's pages: scripts and styles from this server only, nothing inline, no frames.
 PAGE_POLICY = ("default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
@@ -51,6 +53,10 @@ class PlanRequest(BaseModel):
     text: str | None = Field(default=None, examples=["go to the table and pick up the bottle"])
     goals: list[str] | None = Field(default=None, examples=[["robot_at(table)",
                                                              "holding(bottle)"]])
+    avoid: list[str] = Field(default_factory=list, max_length=MAX_CONSTRAINTS,
+                             examples=[["pick_up_object(object_name=cup)"]])
+    never: list[str] = Field(default_factory=list, max_length=MAX_CONSTRAINTS,
+                             examples=[["robot_at(kitchen)"]])
 
 
 class ExecutionRequest(BaseModel):
@@ -106,6 +112,7 @@ def _routes(app: FastAPI, hub: Hub) -> None:
         if (body.text is None) == (body.goals is None):
             raise CapabilityError("give 'text' or 'goals', not both or neither",
                                   fix='send {"text": "go to the table"}')
+        constraints = parse_constraints(body.avoid, body.never)  # checked by the session
         if body.text is not None:
             text = body.text.strip()
             if not text:
@@ -113,13 +120,13 @@ def _routes(app: FastAPI, hub: Hub) -> None:
             if len(text) > MAX_TEXT:
                 raise CapabilityError(f"the instruction has {len(text)} characters, more than "
                                       f"{MAX_TEXT}", fix="send a shorter instruction")
-            obj = hub.plan_text(text)
+            obj = hub.plan_text(text, constraints)
         else:
             assert body.goals is not None
-            if not body.goals or len(body.goals) > MAX_GOALS:
+            if (not body.goals and not constraints) or len(body.goals) > MAX_GOALS:
                 raise CapabilityError(f"'goals' must have 1 to {MAX_GOALS} stages",
                                       fix='send {"goals": ["holding(bottle)"]}')
-            obj = hub.plan_goals(body.goals)
+            obj = hub.plan_goals(body.goals, constraints)
         if obj["status"] == "error":
             raise BackendUnavailableError(obj["reason"] or "the planner failed")
         return _json(obj)

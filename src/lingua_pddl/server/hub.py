@@ -30,6 +30,7 @@ from lingua_pddl.errors import CapabilityError, RunningError
 from lingua_pddl.server import views
 
 if TYPE_CHECKING:
+    from lingua_pddl.constraints import Constraints
     from lingua_pddl.executors import ExecutionEvent, Executor, RecoveryPolicy
     from lingua_pddl.pipeline import InstructionResult
     from lingua_pddl.session import Run, Session
@@ -128,12 +129,16 @@ class Hub(abc.ABC):
         """`GET /api/world`: the objects, the observed facts, the planned ones."""
 
     @abc.abstractmethod
-    def plan_text(self, text: str) -> dict[str, Any]:
-        """Interpret and plan an instruction in the robot's dialogue."""
+    def plan_text(self, text: str, constraints: Constraints | None = None) -> dict[str, Any]:
+        """Interpret and plan an instruction in the robot's dialogue (with prohibitions)."""
 
     @abc.abstractmethod
-    def plan_goals(self, goals: Sequence[str]) -> dict[str, Any]:
-        """Plan for goal stages given as fact text (`"f1, f2"` a stage)."""
+    def plan_goals(self, goals: Sequence[str], constraints: Constraints | None = None
+                   ) -> dict[str, Any]:
+        """Plan for goal stages given as fact text (`"f1, f2"` a stage), with prohibitions.
+
+        No stages and some prohibitions: a plan of zero steps.
+        """
 
     @abc.abstractmethod
     def observe(self, facts: Sequence[str]) -> dict[str, Any]:
@@ -334,22 +339,23 @@ class SessionHub(Hub):
                                          self.session.domain, option="fail")
 
     @override
-    def plan_text(self, text: str) -> dict[str, Any]:
+    def plan_text(self, text: str, constraints: Constraints | None = None) -> dict[str, Any]:
         with self._turn:
             before = self.session.world
-            outcome = self.session.instruct(text)
+            outcome = self.session.instruct(text, constraints=constraints)
             obj = self._record(outcome, text, before)
         self._stop_if_asked(obj)
         return obj
 
     @override
-    def plan_goals(self, goals: Sequence[str]) -> dict[str, Any]:
+    def plan_goals(self, goals: Sequence[str], constraints: Constraints | None = None
+                   ) -> dict[str, Any]:
         from lingua_pddl.facts import parse_goal
 
         stages = [parse_goal(g) for g in goals]
         with self._turn:  # the session checks the goals against the domain and the world
             world = self.session.world
-            outcome = self.session.plan_goals(stages)
+            outcome = self.session.plan_goals(stages, constraints=constraints)
             return self._record(outcome, None, world)
 
     def _record(self, outcome: InstructionResult, text: str | None, before: World

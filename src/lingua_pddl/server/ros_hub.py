@@ -26,6 +26,7 @@ from lingua_pddl.server import views
 from lingua_pddl.server.hub import Busy, Execution, Hub
 
 if TYPE_CHECKING:
+    from lingua_pddl.constraints import Constraints
     from lingua_pddl.domain import Domain
     from lingua_pddl.ros.protocol import Message, Reply, StatusMessage
 
@@ -91,20 +92,23 @@ class RosHub(Hub):
     # -- planning --------------------------------------------------------------------------------
 
     @override
-    def plan_text(self, text: str) -> dict[str, Any]:
+    def plan_text(self, text: str, constraints: Constraints | None = None) -> dict[str, Any]:
         from lingua_pddl.ros.protocol import PlanRequest
 
-        obj = self._plan_request(PlanRequest(text=text, execute=False))
+        obj = self._plan_request(PlanRequest(text=text, execute=False,
+                                             **_constraint_fields(constraints)))
         self._stop_if_asked(obj)
         return obj
 
     @override
-    def plan_goals(self, goals: Sequence[str]) -> dict[str, Any]:
+    def plan_goals(self, goals: Sequence[str], constraints: Constraints | None = None
+                   ) -> dict[str, Any]:
         from lingua_pddl.facts import parse_goal
         from lingua_pddl.ros.protocol import PlanRequest
 
         stages = [[str(lit) for lit in parse_goal(g)] for g in goals]
-        return self._plan_request(PlanRequest(goals=stages, execute=False))
+        return self._plan_request(PlanRequest(goals=stages, execute=False,
+                                              **_constraint_fields(constraints)))
 
     def _plan_request(self, request: Message) -> dict[str, Any]:
         from lingua_pddl.ros.protocol import PLAN
@@ -228,3 +232,8 @@ class RosHub(Hub):
         self._stopping.set()
         super().close()
         self.client.close()
+
+
+def _constraint_fields(constraints: Constraints | None) -> dict[str, list[str]]:
+    """The prohibitions as a plan request's `avoid` and `never` fields."""
+    return constraints.to_json() if constraints else {}
