@@ -147,14 +147,16 @@ def interpreter_ms(cases: list[dict], data: Path) -> dict[str, float]:
     out = {}
     for name, lines in texts.items():
         bundle = load_domain(sources[name])
-        interpreter = RulesInterpreter(bundle.domain, bundle.world)
+        interpreter = RulesInterpreter()  # keeps its scene of the domain and world, as a session
         for text in lines:
-            interpreter.interpret(text, DialogueContext(world=bundle.world))
+            interpreter.interpret(text, bundle.domain, bundle.world,
+                                  DialogueContext(world=bundle.world))
         times = []
         for _ in range(5):
             for text in lines:
                 start = time.perf_counter()
-                interpreter.interpret(text, DialogueContext(world=bundle.world))
+                interpreter.interpret(text, bundle.domain, bundle.world,
+                                      DialogueContext(world=bundle.world))
                 times.append(1000 * (time.perf_counter() - start))
         out[name] = statistics.median(times)
     return out

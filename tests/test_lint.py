@@ -82,7 +82,7 @@ def _reference_findings(domain, world) -> list:
     from lingua_pddl.domain import VALUE_TYPES
     from lingua_pddl.goals.context import DialogueContext
     from lingua_pddl.goals.lexicon import SYNSETS
-    from lingua_pddl.goals.rules import RulesInterpreter
+    from lingua_pddl.goals.rules import RulesReader
     from lingua_pddl.goals.samples import phrase_samples
     from lingua_pddl.goals.words import base_forms
     from lingua_pddl.lint import Finding, _indistinct_objects
@@ -111,7 +111,7 @@ def _reference_findings(domain, world) -> list:
                          f"{c.name} can never apply in this world, even ignoring what steps "
                          "undo: check its preconditions and parameter types")
                  for c in domain.capabilities if c.name not in applies]
-    reader = RulesInterpreter(domain, world)
+    reader = RulesReader(domain, world)
     for sample in phrase_samples(domain, world):
         context = DialogueContext(world=world)
         if sample.referent:
@@ -126,9 +126,9 @@ def _reference_findings(domain, world) -> list:
     for cap in domain.capabilities:
         if cap.phrases:
             continue
-        said = [t.verb[0] for t in reader.vocab.templates if t.capability == cap.name
+        said = [t.verb[0] for t in reader.scene.vocab.templates if t.capability == cap.name
                 and t.source in ("name", "description")]
-        roles = reader.vocab.roles.get(cap.name)
+        roles = reader.scene.vocab.roles.get(cap.name)
         if not (any(base_forms(w) & verbs for w in said) or (
                 roles is not None and bool(roles.move or roles.take or roles.put))):
             findings.append(Finding(
@@ -136,7 +136,7 @@ def _reference_findings(domain, world) -> list:
                 f"nothing in {cap.name}'s name or description is a verb users say, and it "
                 "has no phrases: add phrases such as \"verb the {param}\"", "warning"))
     seen: dict[tuple, list] = {}
-    for template in reader.vocab.templates:
+    for template in reader.scene.vocab.templates:
         if template.source != "phrase":
             continue
         cap = next(c for c in domain.capabilities if c.name == template.capability)

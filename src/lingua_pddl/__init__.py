@@ -11,6 +11,7 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
+    from lingua_pddl.constraints import Constraints, StepPattern, parse_constraints
     from lingua_pddl.domain import (
         Capability,
         Constant,
@@ -40,6 +41,12 @@ if TYPE_CHECKING:
     )
     from lingua_pddl.facts import Atom, Equality, Literal, parse_goal, parse_literal
     from lingua_pddl.goals import DialogueContext, GoalSpec, GoalStatus, RulesInterpreter
+    from lingua_pddl.goals.interpreter import (
+        FallbackInterpreter,
+        Interpreter,
+        ModelInterpreter,
+        make_interpreter,
+    )
     from lingua_pddl.loading import DomainBundle, bundled_domains, load_domain, load_world
     from lingua_pddl.pddl_text import (
         read_domain_pddl,
@@ -66,6 +73,9 @@ if TYPE_CHECKING:
 
 # name -> the module that defines it
 _WHERE = {
+    "Constraints": "lingua_pddl.constraints",
+    "StepPattern": "lingua_pddl.constraints",
+    "parse_constraints": "lingua_pddl.constraints",
     "Capability": "lingua_pddl.domain",
     "Constant": "lingua_pddl.domain",
     "Domain": "lingua_pddl.domain",
@@ -96,6 +106,10 @@ _WHERE = {
     "GoalSpec": "lingua_pddl.goals",
     "GoalStatus": "lingua_pddl.goals",
     "RulesInterpreter": "lingua_pddl.goals",
+    "FallbackInterpreter": "lingua_pddl.goals.interpreter",
+    "Interpreter": "lingua_pddl.goals.interpreter",
+    "ModelInterpreter": "lingua_pddl.goals.interpreter",
+    "make_interpreter": "lingua_pddl.goals.interpreter",
     "DomainBundle": "lingua_pddl.loading",
     "bundled_domains": "lingua_pddl.loading",
     "load_domain": "lingua_pddl.loading",
@@ -152,6 +166,7 @@ __all__ = [
     "CapabilityError",
     "CapabilityRegistry",
     "Constant",
+    "Constraints",
     "DialogueContext",
     "Domain",
     "DomainBundle",
@@ -159,13 +174,16 @@ __all__ = [
     "Equality",
     "ExecutionError",
     "ExecutionReport",
+    "FallbackInterpreter",
     "GoalSpec",
     "GoalStatus",
     "InstructionResult",
     "InterpretationError",
+    "Interpreter",
     "Invocation",
     "LinguaPddlError",
     "Literal",
+    "ModelInterpreter",
     "Param",
     "PddlSyntaxError",
     "PlanResult",
@@ -179,6 +197,7 @@ __all__ = [
     "Session",
     "SimulatedExecutor",
     "Step",
+    "StepPattern",
     "StepPolicy",
     "TypeDef",
     "ValidationReason",
@@ -195,7 +214,9 @@ __all__ = [
     "get_planner",
     "load_domain",
     "load_world",
+    "make_interpreter",
     "make_task",
+    "parse_constraints",
     "parse_goal",
     "parse_literal",
     "plan_from_text",

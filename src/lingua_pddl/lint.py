@@ -124,13 +124,13 @@ def vocabulary_findings(domain: Domain, world: World, *,
     """
     from lingua_pddl.goals.context import DialogueContext
     from lingua_pddl.goals.lexicon import SYNSETS
-    from lingua_pddl.goals.rules import RulesInterpreter
+    from lingua_pddl.goals.rules import RulesReader
     from lingua_pddl.goals.samples import phrase_samples
     from lingua_pddl.goals.words import base_forms
 
     out: list[Finding] = []
     start = time.perf_counter()
-    reader = RulesInterpreter(domain, world)
+    reader = RulesReader(domain, world)
     samples = phrase_samples(domain, world)
     logger.info("vocabulary and %d phrase samples (%.2f s)", len(samples),
                 time.perf_counter() - start)
@@ -159,14 +159,14 @@ def vocabulary_findings(domain: Domain, world: World, *,
     verbs = {m.split()[0] for members in SYNSETS.values() for m in members}
     # capability -> the first verb words of its name and description templates, in order
     spoken: dict[str, list[str]] = {}
-    for t in reader.vocab.templates:
+    for t in reader.scene.vocab.templates:
         if t.source in ("name", "description"):
             spoken.setdefault(t.capability, []).append(t.verb[0])
     for cap in domain.capabilities:
         if cap.name in reached or cap.phrases:
             continue
         said = spoken.get(cap.name, [])
-        roles = reader.vocab.roles.get(cap.name)
+        roles = reader.scene.vocab.roles.get(cap.name)
         known = any(base_forms(w) & verbs for w in said) or (
             roles is not None and bool(roles.move or roles.take or roles.put))
         if not known:
@@ -180,11 +180,11 @@ def vocabulary_findings(domain: Domain, world: World, *,
 
 
 def _same_triggers(domain: Domain, reader: object) -> list[Finding]:
-    from lingua_pddl.goals.rules import RulesInterpreter
+    from lingua_pddl.goals.rules import RulesReader
 
-    assert isinstance(reader, RulesInterpreter)
+    assert isinstance(reader, RulesReader)
     seen: dict[tuple[tuple[str, ...], tuple[str, ...]], list[tuple[str, tuple[str, ...]]]] = {}
-    for template in reader.vocab.templates:
+    for template in reader.scene.vocab.templates:
         if template.source != "phrase":
             continue
         cap = domain.capability(template.capability)

@@ -40,6 +40,7 @@ from lingua_pddl.world import World, world_objects
 
 if TYPE_CHECKING:
     from lingua_pddl.goals.context import DialogueContext
+    from lingua_pddl.goals.interpreter import Interpreter
     from lingua_pddl.goals.spec import GoalSpec
 
 logger = logging.getLogger(__name__)
@@ -452,65 +453,13 @@ def apply_values(domain: Domain, steps: tuple[Step, ...],
     return tuple(out)
 
 
-def interpret_text(text: str, domain: Domain, world: World, *,
-                   context: DialogueContext | None = None, backend: str = "rules",
-                   backend_options: Mapping[str, object] | None = None,
-                   repairs: int = 2, deadline: float | None = None) -> tuple[GoalSpec, str]:
-    """Interpret an instruction with the named backend; return the spec and who read it.
-
-    `backend` is `rules`, `auto` (Ollama when a server answers with the model, else rules), a
-    model backend (`ollama`, `openai`, `anthropic`, `llamacpp`, `scripted`), or `rules+NAME`
-    (the rules first; the model only when they do not understand). A model is not asked
-    after `deadline` (a `time.monotonic()` value), and no model call is given longer than what
-    is left of it.
-
-    Raises:
-        BackendUnavailableError: for a backend that is missing, unreachable or lacks the model.
-        BackendError: when a model backend keeps failing after retries.
-    """
-    from lingua_pddl.goals.backend import get_backend, interpret_with_model
-    from lingua_pddl.goals.context import DialogueContext
-    from lingua_pddl.goals.rules import RulesInterpreter
-    from lingua_pddl.goals.spec import GoalStatus
-
-    options = dict(backend_options or {})
-    context = context or DialogueContext(world=world)
-    if backend == "auto":
-        from lingua_pddl.goals.ollama import DEFAULT_MODEL, has_model
-
-        model = str(options.get("model") or DEFAULT_MODEL)
-        host = options.get("host")
-        backend = "ollama" if has_model(str(host) if host else None, model) else "rules"
-        logger.warning("backend auto: using %s", backend if backend == "rules"
-                       else f"ollama ({model})")
-    first, _, then = backend.partition("+")
-    if first == "rules":
-        spec = RulesInterpreter(domain, world).interpret(text, context)
-        if not then or spec.status is not GoalStatus.NOT_UNDERSTOOD:
-            return spec, "rules"
-        backend = then
-    if deadline is not None and "timeout" in options:
-        left = max(0.1, deadline - time.monotonic())
-        options["timeout"] = min(float(options["timeout"] or left), left)  # type: ignore[arg-type]
-    engine = get_backend(backend, **options)
-    spec = interpret_with_model(engine, text, domain, world, repairs=repairs, context=context,
-                                deadline=deadline)
-    if spec.status is GoalStatus.PLANNED:
-        # What the model's goal names is what "it" and "there" mean next, as with the rules.
-        objects = world_objects(domain, world)
-        spec = dataclasses.replace(spec, mentioned=tuple(
-            arg for stage in spec.stages for lit in stage for arg in lit.atom.args
-            if arg in objects))
-    return spec, backend
-
-
 def plan_from_text(text: str, domain: Domain, world: World, *,
                    context: DialogueContext | None = None, tags: tuple[str, ...] = (),
                    match_all: bool = False, planner: str = "auto", optimal: bool = False,
                    timeout: float | None = None, optimal_first: float = 0.0,
                    backend: str = "rules", backend_options: Mapping[str, object] | None = None,
-                   repairs: int = 2, constraints: Constraints | None = None
-                   ) -> InstructionResult:
+                   repairs: int = 2, constraints: Constraints | None = None,
+                   interpreter: Interpreter | None = None) -> InstructionResult:
     """Interpret an instruction and plan for it.
 
     Args:
@@ -525,9 +474,11 @@ def plan_from_text(text: str, domain: Domain, world: World, *,
         optimal: return a cheapest plan.
         timeout: seconds for the whole instruction: the model's answer and the planner.
         optimal_first: see find_plan.
-        backend: see interpret_text.
+        backend: `rules`, `auto`, a model backend or `rules+NAME` (see make_interpreter),
+            when no `interpreter` is given.
         backend_options: model, base_url, host, timeout, replies (scripted).
         repairs: repair turns for an invalid model reply.
+        interpreter: the interpreter to read the words with (a Session keeps one).
         constraints: prohibitions given besides the words' own (`--avoid`, `--never`).
 
     Returns:
@@ -543,9 +494,12 @@ def plan_from_text(text: str, domain: Domain, world: World, *,
 
     deadline = None if timeout is None else time.monotonic() + timeout
     allowed = domain.restricted(tags, match_all) if tags else domain
-    spec, used = interpret_text(text, allowed, world, context=context, backend=backend,
-                                backend_options=backend_options, repairs=repairs,
-                                deadline=deadline)
+    if interpreter is None:
+        from lingua_pddl.goals.interpreter import make_interpreter
+
+        interpreter = make_interpreter(backend, backend_options, repairs=repairs)
+    spec = interpreter.interpret(text, allowed, world, context, deadline=deadline)
+    used = spec.interpreter or interpreter.name
     if spec.status is not GoalStatus.PLANNED:
         return InstructionResult(spec=spec, backend=used)
     forbidden = spec.constraints.merged(constraints) if constraints else spec.constraints

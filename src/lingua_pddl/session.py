@@ -31,6 +31,7 @@ if TYPE_CHECKING:
     from lingua_pddl.executors import ExecutionEvent, ExecutionReport, Executor, RecoveryPolicy
     from lingua_pddl.facts import Atom, Literal
     from lingua_pddl.goals.context import DialogueContext
+    from lingua_pddl.goals.interpreter import Interpreter
     from lingua_pddl.pipeline import InstructionResult
     from lingua_pddl.plan import Step
     from lingua_pddl.task import PlanningTask
@@ -57,6 +58,26 @@ class Session:
         self._lock = threading.Lock()
         self._running = False
         self._observed = 0  # observations so far: a plan made before the last one is stale
+        # The interpreters of this conversation by backend name, built on first use and kept:
+        # what they build per domain and world (the rules' object index, a loaded model) is
+        # built once, not per instruction.
+        self._interpreters: dict[str, Interpreter] = {}
+
+    def interpreter(self, backend: str | None = None) -> Interpreter:
+        """The interpreter of the settings' backend (or of `backend`), kept by the session.
+
+        Raises:
+            BackendUnavailableError: for an unknown backend name.
+        """
+        from lingua_pddl.goals.interpreter import make_interpreter
+
+        name = backend or self.settings.backend
+        found = self._interpreters.get(name)
+        if found is None:
+            s = self.settings
+            found = self._interpreters[name] = make_interpreter(name, s.backend_options,
+                                                                repairs=s.repairs)
+        return found
 
     @property
     def world(self) -> World:
@@ -113,8 +134,8 @@ class Session:
             tags=tuple(s.tags if tags is None else tags), match_all=s.match_all,
             planner=s.planner, optimal=s.optimal if optimal is None else optimal,
             timeout=s.timeout if timeout is None else timeout, optimal_first=s.optimal_first,
-            backend=backend or s.backend, backend_options=s.backend_options, repairs=s.repairs,
-            constraints=s.constraints.merged(constraints) if constraints else s.constraints)
+            constraints=s.constraints.merged(constraints) if constraints else s.constraints,
+            interpreter=self.interpreter(backend))
         if self._context is not None:
             for name in outcome.spec.mentioned:
                 self._context.mention(name)
@@ -268,15 +289,16 @@ class Session:
         plan = outcome.plan
         if context is None or plan is None or not plan.planned or plan.validation is None:
             return
-        from lingua_pddl.goals.rules import RulesInterpreter
+        from lingua_pddl.goals.scene import vocabulary_of
+        from lingua_pddl.goals.vocabulary import robot_location
 
+        vocab = vocabulary_of(self.domain)
         with self._lock:
             if observed != self._observed:
                 return
-            reader = RulesInterpreter(self.domain, context.world)
-            before = reader.robot_location(context.world)
+            before = robot_location(vocab, context.world.facts)
             context.world = context.world.with_facts(plan.validation.states[-1])
-            after = reader.robot_location(context.world)
+            after = robot_location(vocab, context.world.facts)
             if before is not None and after != before:
                 context.previous_location = before
 

@@ -13,7 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from lingua_pddl.errors import CapabilityError
-from lingua_pddl.goals.rules import RulesInterpreter
+from lingua_pddl.goals.rules import RulesReader
 from lingua_pddl.goals.spec import GoalSpec, GoalStatus
 from lingua_pddl.loading import bundled_domains, load_domain
 from lingua_pddl.pipeline import InstructionResult, plan_from_text
@@ -94,7 +94,7 @@ domain_and_text = st.sampled_from(sorted(BUNDLES)).flatmap(
 
 def interpret(name, text, context=None):
     bundle = BUNDLES[name]
-    spec = answer(lambda: RulesInterpreter(bundle.domain, bundle.world).interpret(text, context))
+    spec = answer(lambda: RulesReader(bundle.domain, bundle.world).read(text, context))
     assert isinstance(spec, (GoalSpec, CapabilityError))
     if isinstance(spec, GoalSpec):
         assert spec.status in GoalStatus

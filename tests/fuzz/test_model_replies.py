@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 
 from lingua_pddl.errors import BackendUnavailableError, CapabilityError, InterpretationError
 from lingua_pddl.goals.backend import interpret_with_model
-from lingua_pddl.goals.rules import RulesInterpreter
+from lingua_pddl.goals.rules import RulesReader
 from lingua_pddl.goals.schema import parse_goal_json, spec_to_json
 from lingua_pddl.goals.scripted import ScriptedGoalBackend
 from lingua_pddl.goals.spec import GoalSpec, GoalStatus
@@ -31,7 +31,7 @@ SAMPLES = {"household": ["bring me the red cup", "pick up the cup",
            "humanoid": ["wave with your left hand", "go to the table and pick up the bottle"]}
 BUNDLES = {name: load_domain(name) for name in SAMPLES}
 # Replies a model could give: what the rules read for the samples, as reply JSON.
-REPLIES = [(name, spec_to_json(RulesInterpreter(b.domain, b.world).interpret(text)))
+REPLIES = [(name, spec_to_json(RulesReader(b.domain, b.world).read(text)))
            for name, b in BUNDLES.items() for text in SAMPLES[name]]
 
 

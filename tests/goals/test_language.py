@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from lingua_pddl.facts import Atom
-from lingua_pddl.goals import DialogueContext, GoalStatus, RulesInterpreter
+from lingua_pddl.goals import DialogueContext, GoalStatus, RulesReader
 from lingua_pddl.loading import load_domain
 
 WORKSHOP = Path(__file__).with_name("workshop.yaml")
@@ -23,7 +23,7 @@ def bundles():
 
 def read(bundles, domain, text, context=None):
     b = bundles[domain]
-    return RulesInterpreter(b.domain, b.world).interpret(
+    return RulesReader(b.domain, b.world).read(
         text, context or DialogueContext(world=b.world))
 
 
@@ -156,11 +156,11 @@ def test_state_words_describe_objects_by_the_facts(bundles):
     b = bundles["workshop"]
     world = b.world.with_facts([*b.world.facts, Atom("running", ("lathe",))])
     context = DialogueContext(world=world)
-    spec = RulesInterpreter(b.domain, world).interpret("stop all the running machines", context)
+    spec = RulesReader(b.domain, world).read("stop all the running machines", context)
     assert stages(spec) == [["not running(lathe)", "not running(saw)"]]
     # "the dusty benches" are both; once one is clean, only the other
     world = b.world.with_facts([f for f in b.world.facts if f != Atom("dusty", ("bench_1",))])
-    spec = RulesInterpreter(b.domain, world).interpret("vacuum the dusty bench",
+    spec = RulesReader(b.domain, world).read("vacuum the dusty bench",
                                                        DialogueContext(world=world))
     assert stages(spec) == [["not dusty(bench_2)"]]
 
@@ -171,10 +171,10 @@ def test_it_and_there_come_from_earlier_clauses_and_turns(bundles):
         ["given(hammer,dr_kim)"]]
     b = bundles["workshop"]
     context = DialogueContext(world=b.world)
-    first = RulesInterpreter(b.domain, b.world).interpret("go to bench 1", context)
+    first = RulesReader(b.domain, b.world).read("go to bench 1", context)
     for name in first.mentioned:  # what a Session records between turns
         context.mention(name)
-    spec = RulesInterpreter(b.domain, b.world).interpret("start the machine there", context)
+    spec = RulesReader(b.domain, b.world).read("start the machine there", context)
     assert stages(spec) == [["running(lathe)"]]
 
 

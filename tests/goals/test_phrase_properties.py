@@ -9,7 +9,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from lingua_pddl.goals import DialogueContext, GoalStatus, RulesInterpreter
+from lingua_pddl.goals import DialogueContext, GoalStatus, RulesReader
 from lingua_pddl.goals.words import words_of
 from lingua_pddl.loading import load_domain
 from lingua_pddl.pipeline import find_plan
@@ -69,7 +69,7 @@ def test_a_capability_phrase_asks_for_that_capability(name, capability, phrase, 
     it = referent(b, cap, phrase)
     if it:
         context.mention(it)
-    spec = RulesInterpreter(b.domain, b.world).interpret(text, context)
+    spec = RulesReader(b.domain, b.world).read(text, context)
     assert spec.status is GoalStatus.PLANNED, (text, spec.reason)
     # It reads as that capability, and the goal is what the capability makes true or false...
     assert any(f"-> {capability}(" in line for line in spec.explanation), (text, spec.explanation)
@@ -91,6 +91,6 @@ def test_word_salad_never_plans(name, data):
     object_words = sorted({w for o in b.world.objects for w in words_of(o.name)
                            if not w.isdigit()})
     text = data.draw(word_salad(object_words))
-    spec = RulesInterpreter(b.domain, b.world).interpret(text, DialogueContext(world=b.world))
+    spec = RulesReader(b.domain, b.world).read(text, DialogueContext(world=b.world))
     assert spec.status is not GoalStatus.PLANNED, (text, [[str(x) for x in s]
                                                          for s in spec.stages])

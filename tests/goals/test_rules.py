@@ -3,7 +3,7 @@
 import pytest
 
 from lingua_pddl.facts import Atom
-from lingua_pddl.goals import DialogueContext, GoalStatus, RulesInterpreter
+from lingua_pddl.goals import DialogueContext, GoalStatus, RulesReader
 from lingua_pddl.loading import load_domain
 
 
@@ -14,7 +14,7 @@ def bundles():
 
 def interpret(bundles, domain, text, context=None):
     b = bundles[domain]
-    return RulesInterpreter(b.domain, b.world).interpret(text, context or
+    return RulesReader(b.domain, b.world).read(text, context or
                                                          DialogueContext(world=b.world))
 
 
@@ -157,7 +157,7 @@ def test_there_and_it_within_one_instruction(bundles):
 
 def test_a_tag_filter_also_restricts_interpretation(bundles):
     b = bundles["humanoid"]
-    spec = RulesInterpreter(b.domain.restricted(["speech"]), b.world).interpret(
+    spec = RulesReader(b.domain.restricted(["speech"]), b.world).read(
         "wave hello", DialogueContext(world=b.world))
     assert spec.status is GoalStatus.NOT_UNDERSTOOD
 
@@ -166,9 +166,9 @@ def test_interpretation_is_fast(bundles):
     import time
 
     b = bundles["household"]
-    interpreter = RulesInterpreter(b.domain, b.world)
+    interpreter = RulesReader(b.domain, b.world)
     start = time.perf_counter()
     for _ in range(50):
-        interpreter.interpret("take the blue book to the kitchen, then come back to the living "
+        interpreter.read("take the blue book to the kitchen, then come back to the living "
                               "room", DialogueContext(world=b.world))
     assert (time.perf_counter() - start) / 50 < 0.05  # generous; the benchmark reports ~1 ms

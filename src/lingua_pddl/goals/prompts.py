@@ -46,19 +46,19 @@ def render(template: str, **values: Any) -> str:
 
 def few_shot_examples(domain: Domain, world: World) -> list[tuple[str, str]]:
     """(instruction, reply JSON) pairs made from the first phrase of each capability."""
-    from lingua_pddl.goals.rules import RulesInterpreter
+    from lingua_pddl.goals.rules import RulesReader
     from lingua_pddl.goals.samples import phrase_samples
     from lingua_pddl.goals.schema import spec_to_json
     from lingua_pddl.goals.spec import GoalStatus
 
-    interpreter = RulesInterpreter(domain, world)
+    reader = RulesReader(domain, world)
     out: list[tuple[str, str]] = []
     seen: set[str] = set()
     for sample in phrase_samples(domain, world):
         if sample.capability in seen or sample.referent:
             continue  # a phrase saying "it" needs a context the example does not show
         seen.add(sample.capability)
-        spec = interpreter.interpret(sample.text, DialogueContext(world=world))
+        spec = reader.read(sample.text, DialogueContext(world=world))
         if spec.status is GoalStatus.PLANNED:
             out.append((sample.text, json.dumps(spec_to_json(spec), separators=(",", ":"))))
     return out[:MAX_EXAMPLES]
@@ -92,7 +92,7 @@ def context_lines(domain: Domain, context: DialogueContext | None) -> list[str]:
     """
     if context is None:
         return []
-    from lingua_pddl.goals.rules import vocabulary_of
+    from lingua_pddl.goals.scene import vocabulary_of
     from lingua_pddl.goals.vocabulary import robot_location
 
     vocab = vocabulary_of(domain)

@@ -65,3 +65,4 @@ class GoalSpec:
     explanation: tuple[str, ...] = ()
     mentioned: tuple[str, ...] = ()
     constraints: Constraints = NO_CONSTRAINTS
+    interpreter: str = ""  # who read the words: "rules", a model backend's name

@@ -1,0 +1,78 @@
+# SPDX-License-Identifier: MIT
+"""References: which objects a mention means, given what the turn and the dialogue say.
+
+A name, an alias or a description gives its candidates (mentions.py); "it", "him", "them",
+"there", "here" and "back" are resolved from the turn: what was named or held last, the place
+named last, where the robot is or was. Several candidates are narrowed by context (the one
+held, the one named last) before anything is asked.
+"""
+
+from __future__ import annotations
+
+from lingua_pddl.goals.lexicon import PREPOSITIONS_GOAL
+from lingua_pddl.goals.mentions import Mention
+from lingua_pddl.goals.scene import Scene
+from lingua_pddl.goals.turn import TurnState
+
+
+def resolve(scene: Scene, mention: Mention, type_name: str, turn: TurnState
+            ) -> tuple[str, ...]:
+    """The objects of `type_name` a mention can mean (pronouns from context; () for none)."""
+    if mention.pronoun in ("it", "person"):
+        held = scene.held(turn.facts)
+        for name in [*turn.nearby, *reversed(turn.recent), *held]:
+            if scene.is_type(name, type_name) and not (
+                    mention.pronoun == "person" and scene.is_thing_or_place(name)):
+                return (name,)
+        return ()
+    if mention.pronoun == "them":
+        if turn.recent_set and all(scene.is_type(n, type_name) for n in turn.recent_set):
+            return turn.recent_set
+        held = [h for h in scene.held(turn.facts) if scene.is_type(h, type_name)]
+        if held:
+            return tuple(held)
+        # "lead the seniors ... give them the tour": one group named before.
+        for name in reversed(turn.recent):
+            if scene.is_type(name, type_name):
+                return (name,)
+        return ()
+    if mention.pronoun == "there":
+        for place in (turn.place, turn.location):
+            if place is not None and scene.is_type(place, type_name):
+                return (place,)
+        return ()
+    if mention.pronoun == "here":
+        for place in (scene.user if mention.prep == "" else None, turn.location):
+            if place is not None and scene.is_type(place, type_name):
+                return (place,)
+        return ()
+    if mention.pronoun == "back":
+        moved = turn.start is not None and turn.location != turn.start
+        target = turn.start if moved else turn.context.previous_location or scene.home()
+        if target is not None and scene.is_type(target, type_name):
+            return (target,)
+        return ()
+    if mention.pronoun:
+        return ()
+    objects = tuple(c for c in mention.candidates if scene.is_type(c, type_name))
+    if not objects and mention.prep in PREPOSITIONS_GOAL and len(mention.candidates) == 1 \
+            and type_name == scene.place_type and not scene.is_type(mention.candidates[0],
+                                                                    type_name):
+        # "go to the cup", "fly to the tower": the place a fact relates it to.
+        related = {a for f in turn.facts if len(f.args) == 2 and mention.candidates[0] in
+                   f.args for a in f.args if a != mention.candidates[0]
+                   and scene.is_type(a, type_name)}
+        if len(related) == 1:
+            return (related.pop(),)
+    return objects
+
+
+def narrow(scene: Scene, objects: tuple[str, ...], turn: TurnState) -> tuple[str, ...]:
+    """One of several candidates when context says which: held, then last mentioned."""
+    held = [h for h in scene.held(turn.facts) if h in objects]
+    if len(held) == 1:
+        return (held[0],)
+    recent = [m for m in reversed(turn.recent) if m in objects]
+    if recent:
+        return (recent[0],)
+    return objects
