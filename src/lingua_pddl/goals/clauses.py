@@ -15,8 +15,8 @@ import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from lingua_pddl.goals.lexicon import POLITE_CLOSERS, POLITE_OPENERS
-from lingua_pddl.goals.words import Token, normalise, tokenize
+from lingua_pddl.goals.lexicon import POLITE_CLOSERS, POLITE_OPENERS, PROHIBITION_OPENERS
+from lingua_pddl.goals.words import Token, tokenize
 
 # Words that always start a new clause, longest first.
 _SEQUENCE = tuple(tuple(p.split()) for p in (
@@ -44,6 +44,8 @@ class Clause:
     span: tuple[int, int] | None = None
     # "once the tank is filled, spray row 3": a state to reach first, said as a fact
     subordinate: bool = False
+    # "... without raising the tray": what the clause asks for is not to be done
+    prohibition: bool = False
 
     @property
     def words(self) -> list[str]:
@@ -60,7 +62,7 @@ class Clause:
         return self.text[first.start:last.end]
 
 
-def _starts(words: list[str], i: int, phrases: tuple[tuple[str, ...], ...]) -> int:
+def starts_with(words: list[str], i: int, phrases: tuple[tuple[str, ...], ...]) -> int:
     """Length of the longest phrase at words[i:], or 0."""
     best = 0
     for phrase in phrases:
@@ -74,7 +76,7 @@ def strip_edges(words: list[str], start: int, end: int) -> tuple[int, int]:
     changed = True
     while changed and start < end:
         changed = False
-        n = _starts(words, start, POLITE_OPENERS)
+        n = starts_with(words, start, POLITE_OPENERS)
         if n and start + n <= end:
             start, changed = start + n, True
         elif words[start] in (",", ":", "you") and start + 1 < end:
@@ -99,19 +101,17 @@ def split_instruction(text: str, is_verb: Callable[[str], bool],
 
     `is_verb` says whether a word can start a request (the domain's and the lexicon's verbs);
     `joined(words, i)` whether the "and" at words[i] is inside a name ("lost and found").
+    Token offsets, and `Clause.text`, are those of `text` as typed.
     """
-    normal, quotes = normalise(text)
     out: list[Clause] = []
-    for line in normal.splitlines():
-        tokens = tokenize(line, quotes)
-        sentence: list[Token] = []
-        for token in [*tokens, None]:
-            if token is None or (token.kind == "punct" and token.word in ".;!?"):
-                if sentence:
-                    out += _split_sentence(sentence, line, is_verb, joined)
-                sentence = []
-            else:
-                sentence.append(token)
+    sentence: list[Token] = []
+    for token in [*tokenize(text), None]:
+        if token is None or (token.kind == "punct" and token.word in ".;!?\n"):
+            if sentence:
+                out += _split_sentence(sentence, text, is_verb, joined)
+            sentence = []
+        else:
+            sentence.append(token)
     return [c for c in out if c.tokens]
 
 
@@ -120,7 +120,7 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
     words = [t.word for t in tokens]
     # "after you open the vent, mist the zone": the part before the comma comes first;
     # "before you leave, close the door": it comes last.
-    lead = _starts(words, 0, _SUBORDINATE) if not _starts(words, 0, _SEQUENCE) else 0
+    lead = starts_with(words, 0, _SUBORDINATE) if not starts_with(words, 0, _SEQUENCE) else 0
     if lead and "," in words[lead:]:
         comma = words.index(",", lead)
         sub = [dataclasses.replace(c, subordinate=True)
@@ -128,29 +128,37 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
         main = _split_sentence(tokens[comma + 1:], text, is_verb, joined)
         if words[0] == "before":
             return [*main, *sub]
-        return [*sub, *(Clause(c.tokens, c.text, True) for c in main)]
-    # Cut points: (index where the next clause starts, words of the connective, hard?)
-    pieces: list[tuple[int, int, bool]] = []  # (start, end, sequenced)
+        return [*sub, *(Clause(c.tokens, c.text, True, prohibition=c.prohibition)
+                        for c in main)]
+    # (start, end, sequenced, prohibition) of each clause
+    pieces: list[tuple[int, int, bool, bool]] = []
     start = 0
-    sequenced = False
+    sequenced = prohibited = False
     i = 0
     while i < len(words):
-        n = _starts(words, i, _SEQUENCE)
+        if words[i] == "without" and i > start and i + 1 < len(words) and \
+                words[i + 1].endswith("ing") and is_verb(words[i + 1]):
+            # "serve the soup without raising the tray": what follows is not to be done.
+            pieces.append((start, i, sequenced, prohibited))
+            start, sequenced, prohibited = i + 1, False, True
+            i += 1
+            continue
+        n = starts_with(words, i, _SEQUENCE)
         if n and words[i + n - 1] == "next" and i + n < len(words) and words[i + n] == "to":
             n = 0  # "next to the table"
         if n and i > start:
-            pieces.append((start, i, sequenced))
-            start, sequenced = i + n, True
+            pieces.append((start, i, sequenced, prohibited))
+            start, sequenced, prohibited = i + n, True, False
             i += n
             continue
         if n and i == start:
             start, sequenced, i = i + n, True, i + n
             continue
-        if words[i] in ("and", ",", "or") and i > start:
+        if words[i] in ("and", ",", "or", "but") and i > start:
             j = i + 1
-            while j < len(words) and words[j] in (",", "and", "please", "also", "then"):
+            while j < len(words) and words[j] in (",", "and", "please", "also", "then", "but"):
                 j += 1
-            k = j + _starts(words, j, POLITE_OPENERS)
+            k = j + starts_with(words, j, POLITE_OPENERS)
             if joined is not None and joined(words, i):
                 i += 1
                 continue  # "the lost and found": a name
@@ -158,18 +166,19 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
             if lone in (["go"], ["come"], ["run"], ["hurry"], ["try"]):
                 i += 1
                 continue  # "go and get the cup" is one request
-            if k < len(words) and (is_verb(words[k]) or _starts(words, j, _SEQUENCE)) and \
-                    not _in_list(words, i):
-                pieces.append((start, i, sequenced))
-                start, sequenced = j, False
+            negated = starts_with(words, j, PROHIBITION_OPENERS) and words[j] != "not"
+            if k < len(words) and (is_verb(words[k]) or starts_with(words, j, _SEQUENCE) or
+                                   negated) and not _in_list(words, i):
+                pieces.append((start, i, sequenced, prohibited))
+                start, sequenced, prohibited = j, False, False
                 i = j
                 continue
         i += 1
     if start < len(words):
-        pieces.append((start, len(words), sequenced))
+        pieces.append((start, len(words), sequenced, prohibited))
     sentence = tuple(tokens)
-    clauses = [Clause(tuple(tokens[a:b]), text, seq, sentence, (a, b))
-               for a, b, seq in pieces if b > a]
+    clauses = [Clause(tuple(tokens[a:b]), text, seq, sentence, (a, b), prohibition=banned)
+               for a, b, seq, banned in pieces if b > a]
     return _reorder(clauses, is_verb)
 
 
@@ -182,7 +191,8 @@ def merge(first: Clause, second: Clause) -> Clause | None:
             first.sentence is not second.sentence or first.span[1] > second.span[0]:
         return None
     a, b = first.span[0], second.span[1]
-    return Clause(first.sentence[a:b], first.text, first.sequenced, first.sentence, (a, b))
+    return Clause(first.sentence[a:b], first.text, first.sequenced, first.sentence, (a, b),
+                  prohibition=first.prohibition)
 
 
 def split_at(clause: Clause, i: int) -> tuple[Clause, Clause]:
@@ -226,7 +236,8 @@ def _reorder(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Clau
             continue
         for part, seq in ((first, clause.sequenced), (second, True)):
             if part:
-                out += _reorder([Clause(tuple(part), clause.text, seq)], is_verb)
+                out += _reorder([Clause(tuple(part), clause.text, seq,
+                                        prohibition=clause.prohibition)], is_verb)
     return out
 
 

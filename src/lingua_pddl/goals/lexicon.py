@@ -18,6 +18,7 @@ SYNSETS: dict[str, tuple[str, ...]] = {
            "return", "go back", "come back", "get back", "head back", "drive back",
            "walk back", "move back", "reach", "enter", "step"),
     "take": ("take", "pick up", "pick", "grab", "get", "lift", "collect", "grasp", "hold",
+             "touch", "handle",
              "retrieve", "fetch", "take out", "pull out", "get out", "pick out", "seize",
              "take hold", "lift up", "obtain", "gather", "remove"),
     "put": ("put", "place", "set", "set down", "put down", "lay", "lay down", "leave", "drop",
@@ -221,6 +222,28 @@ POLITE_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "let us", "be sure to", "remember to", "try to", "i need", "quickly", "carefully",
     "immediately", "right away",
 ))
+# Words that open a prohibition: what follows is not to be done ("don't touch the cup"). The
+# contractions are already two words ("don't" is "do not").
+PROHIBITION_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
+    "make sure you do not", "make sure that you do not", "make sure you never",
+    "make sure not to", "be sure not to", "be careful not to", "take care not to",
+    "remember not to", "try not to", "please do not", "do not ever", "do not", "dont",
+    "never ever", "never", "must not", "should not", "shall not", "can not", "cannot",
+    "may not", "will not", "are not to", "is not to", "not to", "no need to",
+    "there is no need to", "refrain from", "avoid", "stay away from", "keep away from",
+    "keep clear of", "steer clear of", "stay out of", "keep out of", "not",
+))
+# Openers whose object is a place to keep away from ("stay away from stack A", "avoid the
+# kitchen"): the prohibited act is going there.
+PROHIBITED_PLACES = frozenset({("avoid",), ("stay", "away", "from"), ("keep", "away", "from"),
+                               ("keep", "clear", "of"), ("steer", "clear", "of"),
+                               ("stay", "out", "of"), ("keep", "out", "of")})
+# Words before a noun phrase that take objects out of a set ("every shelf except shelf 3").
+EXCEPTIONS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
+    "except for", "except", "but not", "other than", "apart from", "aside from", "excluding",
+    "not including", "save for", "leaving out", "leave out", "besides", "but",
+))
+
 POLITE_CLOSERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "please", "thanks", "thank you", "thank you very much", "if you can", "if you could",
     "afterwards", "after that", "afterward", "at the end", "at the same time", "first",
@@ -248,8 +271,8 @@ FUNCTION_WORDS = frozenset({
     "thanks", "thank", "okay", "ok", "hey", "kindly", "let", "lets", "want", "need", "like",
     "robot", "all", "every", "each", "both", "whole", "entire", "same", "other", "another",
     "how", "what", "which", "where", "whether", "if", "way",
-    "still", "already", "yet", "not", "no", "never", "longer",
-    "nothing", "none", "either", "neither", "nor", "or", "but", "than", "about", "lot", "bit",
+    "still", "already", "yet", "longer",
+    "nothing", "none", "either", "or", "but", "than", "about", "lot", "bit",
     "little", "more", "less", "enough", "own",
     "please,", "anything", "something", "everything", "thing", "things", "stuff", "item",
     "items", "object", "objects", "place", "spot", "location", "e", "g",
@@ -346,7 +369,8 @@ UNITS: dict[str, tuple[str, float]] = {
 
 # Irregular inflections: form -> base forms.
 IRREGULAR: dict[str, tuple[str, ...]] = {
-    "went": ("go",), "gone": ("go",), "goes": ("go",), "took": ("take",), "taken": ("take",),
+    "went": ("go",), "gone": ("go",), "goes": ("go",), "going": ("go",), "doing": ("do",),
+    "took": ("take",), "taken": ("take",),
     "brought": ("bring",), "gave": ("give",), "given": ("give",), "left": ("leave",),
     "held": ("hold",), "kept": ("keep",), "fed": ("feed",), "lit": ("light",),
     "ran": ("run",), "came": ("come",), "got": ("get",), "gotten": ("get",),

@@ -261,7 +261,8 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
     _fill_objects(parse, cap, template, vocab, reading, resolve, entry.synonym)
     # A message is what is left after the verb and the objects: "tell Nurse Omar that Noah is
     # awake" pages Nurse Omar with "Noah is awake"; objects inside a message are its words.
-    _fill_values(parse, cap, template, reading, text=True, inherited=inherited)
+    _fill_values(parse, cap, template, reading, text=True, inherited=inherited,
+                 synonym=entry.synonym)
     message = [p.name for p in cap.parameters if p.type == "text" and not p.choices
                and p.name in reading.values]
     if message:
@@ -337,8 +338,14 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
 
 
 def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Reading,
-                 text: bool, inherited: Mapping[str, ArgValue] | None = None) -> None:
-    """Fill value parameters: messages (`text`) after the objects, the others before."""
+                 text: bool, inherited: Mapping[str, ArgValue] | None = None,
+                 synonym: bool = False) -> None:
+    """Fill value parameters: messages (`text`) after the objects, the others before.
+
+    A message that is the rest of the clause (not a quote, not after a colon) needs a verb of
+    saying, or the capability's own verb (not a synonym of another sense: "take the burger
+    to table 4" is no message to show).
+    """
     words = parse.words
     explained = reading.explained
     used_quantities: set[int] = set()
@@ -372,12 +379,22 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
             if _fill_number(parse, param, reading, used_quantities):
                 continue
         elif param.type == "text":
+            before = set(reading.explained)
             message = _text_value(parse, template, reading)
+            saying = bool(reading.verb) and bool(
+                base_forms(parse.words[reading.verb[0]]) & (_SAY_VERBS | _TELLING))
+            writing = saying or (bool(reading.verb) and bool(
+                base_forms(parse.words[reading.verb[0]]) & _WRITING))
+            if message and reading.text_from_rest and not writing and synonym:
+                # A verb of another sense: its words are no message, and stay to be read.
+                message = ""
+                reading.text_from_rest = False
+                reading.text_start = 1 << 30
+                reading.explained.clear()
+                reading.explained.update(before)
             if message:
                 reading.values[param.name] = message
                 reading.score += FILLED
-                saying = bool(reading.verb) and parse.words[reading.verb[0]] in (
-                    _SAY_VERBS | _TELLING)
                 if reading.text_from_rest and not saying and template.source != "phrase":
                     # The rest of a clause is a message only after a verb of saying or a
                     # phrase's {slot}: "get Dr. Patel a latte" is no reminder "a latte".
@@ -506,6 +523,10 @@ def _fill_number(parse: Parse, param: Param, reading: Reading, used: set[int]) -
 _MESSAGE_LEAD = re.compile(r"^(?:that|out loud|aloud|the words?|the message|the following|"
                            r"this|something like|as|saying|reading|with the text)\s+", re.I)
 _SAY_VERBS = frozenset(m for m in SYNSETS["say"] if " " not in m)
+# Verbs of writing a text down: their object can be the rest of the clause too.
+_WRITING = frozenset({"write", "log", "record", "note", "enter", "display", "show", "print",
+                      "type", "post", "label", "mark", "tag", "sign", "spell", "message", "text",
+                      "email", "page", "read"})
 _HEARERS = frozenset({"him", "her", "them", "me", "us", "you", "everyone", "everybody"})
 # Verbs whose object can be who hears the message.
 _TELLING = frozenset({"tell", "inform", "remind", "notify", "ask", "warn", "greet", "call",

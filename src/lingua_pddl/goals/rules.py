@@ -24,7 +24,14 @@ from collections import OrderedDict
 from lingua_pddl.domain import VALUE_TYPES, Domain
 from lingua_pddl.facts import Literal
 from lingua_pddl.goals import references
-from lingua_pddl.goals.clauses import Clause, merge, split_at, split_instruction, strip_edges
+from lingua_pddl.goals.clauses import (
+    Clause,
+    merge,
+    split_at,
+    split_instruction,
+    starts_with,
+    strip_edges,
+)
 from lingua_pddl.goals.conditions import (
     condition_literals,
     find_condition,
@@ -32,7 +39,14 @@ from lingua_pddl.goals.conditions import (
     unexplained,
 )
 from lingua_pddl.goals.context import DialogueContext
-from lingua_pddl.goals.lexicon import FUNCTION_WORDS, PARTICLES, PREPOSITIONS_GOAL, STOP_WORDS
+from lingua_pddl.goals.lexicon import (
+    FUNCTION_WORDS,
+    PARTICLES,
+    PREPOSITIONS_GOAL,
+    PROHIBITED_PLACES,
+    PROHIBITION_OPENERS,
+    STOP_WORDS,
+)
 from lingua_pddl.goals.mentions import Mention, Relations, find_mentions
 from lingua_pddl.goals.quantities import find_quantities
 from lingua_pddl.goals.readings import (
@@ -138,6 +152,10 @@ class RulesReader:
                     clause, start, end, turn):
                 return GoalSpec(status=GoalStatus.STOP, reason="stop requested",
                                 explanation=(f"{clause.source(start, end)!r}: stop",))
+            banned = self._prohibition(clause, start, end, turn)
+            if banned is not None:
+                turn = banned
+                continue
             read = self.read_clause(clause, start, end, turn)
             if read.failed_since(turn) and k < len(clauses):
                 # "phone Mr. Okafor and tell him ...": the clause was half of one request.
@@ -164,6 +182,66 @@ class RulesReader:
         draft = turn.draft()
         self._clause(clause, start, end, draft)
         return draft.done()
+
+    def _prohibition(self, clause: Clause, start: int, end: int, turn: Turn) -> Turn | None:
+        """The turn after a clause that says what not to do; None when it says no such thing.
+
+        "don't pick up the bottle", "never unplug the reefers", "... without raising the
+        tray", "stay away from stack A": the clause is read as a request, and what it would
+        make true (or false) becomes a `never` constraint instead of a goal stage. A mention
+        that fits several objects forbids every one of them; words it leaves unread make the
+        instruction `not_understood`, never a plan that drops the prohibition.
+        """
+        words = clause.words
+        n = starts_with(words, start, PROHIBITION_OPENERS)
+        if not n and not clause.prohibition:
+            return None
+        opener = tuple(words[start:start + n])
+        body = start + n
+        while body < end and words[body] in ("ever", "please", "to", "you", ","):
+            body += 1
+        if body >= end:
+            return None
+        is_verb = self.scene.vocab.is_verb
+        if opener == ("not",) and not is_verb(words[body]):
+            return None  # "not the red one": a correction, read with the rest of the clause
+        draft = turn.draft()
+        draft.forbidding = True
+        if opener in PROHIBITED_PLACES and not (words[body].endswith("ing") and
+                                                is_verb(words[body])):
+            self._keep_away(clause, body, end, draft)
+        else:
+            self._clause(clause, body, end, draft)
+        draft.forbidding = False
+        return draft.done()
+
+    def _keep_away(self, clause: Clause, start: int, end: int, turn: Draft) -> None:
+        """Never go to the places named ("stay away from stack A")."""
+        parse = self._parse(clause, start, end, turn)
+        text = clause.source(start, end)
+
+        def resolve(mention: Mention, type_name: str) -> tuple[str, ...]:
+            return references.resolve(self.scene, mention, type_name, turn)
+
+        readings = []
+        for template in self.scene.vocab.templates:
+            if template.role != MOVE:
+                continue
+            entry = VerbEntry((), template, template.weight, True)
+            reading = read_capability(parse, entry, (), self.scene.domain, self.scene.vocab,
+                                      resolve)
+            if reading is not None and reading.objects and reading.valid:
+                readings.append(reading)
+        if not readings:
+            turn.problems.append(f"nothing takes the robot to {text!r}")
+            return
+        best = rank(readings)[0]
+        best.every.update(best.objects)
+        choose_objects(best, lambda objects: objects)
+        best.ambiguous.clear()
+        stages = goal_stages(self.scene, best, turn)
+        if stages:
+            turn.forbid([lit for stage in stages for lit in stage], text)
 
     def _split_in_two(self, clause: Clause, start: int, end: int, turn: Turn) -> Turn | None:
         """A failed clause read as two requests said without "and", cut before a verb.
@@ -229,16 +307,17 @@ class RulesReader:
     def _result(self, turn: Turn) -> GoalSpec:
         explanation = tuple(turn.explanation)
         if turn.ambiguous:
-            return GoalSpec(status=GoalStatus.AMBIGUOUS, bindings=turn.bindings,
+            return GoalSpec(status=GoalStatus.AMBIGUOUS, bindings=dict(turn.bindings),
                             ambiguous=tuple(turn.ambiguous), explanation=explanation,
                             reason=" ".join(a.question() for a in turn.ambiguous))
-        if turn.unknown or turn.problems or not turn.stages:
+        if turn.unknown or turn.problems or not (turn.stages or turn.constraints):
             words = list(dict.fromkeys(turn.unknown))
             reason = f"no capability or object matches: {', '.join(words)}" if words else ""
             problems = "; ".join(dict.fromkeys(turn.problems))
             reason = "; ".join(r for r in (reason, problems) if r) or "nothing to do"
             return GoalSpec(status=GoalStatus.NOT_UNDERSTOOD, unknown=tuple(words),
-                            reason=reason, bindings=turn.bindings, explanation=explanation)
+                            reason=reason, bindings=dict(turn.bindings),
+                            explanation=explanation)
         stages: list[tuple[Literal, ...]] = []
         lines = []
         for stage in turn.stages:
@@ -251,8 +330,14 @@ class RulesReader:
         explanation = (*explanation, *lines)
         mentioned = tuple(arg for reached in stages for lit in reached for arg in lit.atom.args
                           if arg in self.scene.types)
-        return GoalSpec(status=GoalStatus.PLANNED, stages=tuple(stages), bindings=turn.bindings,
-                        values=turn.values, explanation=explanation, mentioned=mentioned)
+        said: str | None = None
+        if not stages:  # a prohibition alone: the answer is to do nothing
+            said = f"nothing to do: {turn.constraints.describe()}"
+        return GoalSpec(status=GoalStatus.PLANNED, stages=tuple(stages),
+                        bindings=dict(turn.bindings),
+                        values={k: dict(v) for k, v in turn.values.items()},
+                        explanation=explanation, mentioned=mentioned,
+                        constraints=turn.constraints, reason=said)
 
     def _names_objects(self, clause: Clause, start: int, end: int, turn: Turn) -> bool:
         """True when a "stop" clause is about something: "stop the saw", "then stop it"."""
@@ -405,7 +490,13 @@ class RulesReader:
             return
         ranked = rank(readings)
         best = ranked[0]
-        choose_objects(best, lambda objects: references.narrow(self.scene, objects, turn))
+        if turn.forbidding:
+            # A prohibition about "the cup" holds for every cup it may mean.
+            best.every.update(best.objects)
+            choose_objects(best, lambda objects: objects)
+            best.ambiguous.clear()
+        else:
+            choose_objects(best, lambda objects: references.narrow(self.scene, objects, turn))
         explain_reading(best, text, parse, turn)
         if best.ambiguous:
             turn.ambiguous += best.ambiguous
@@ -425,6 +516,11 @@ class RulesReader:
         stages = goal_stages(self.scene, best, turn)
         if stages is None:
             return
+        if turn.forbidding:
+            for mention in best.mentions.values():
+                note_bindings(mention, turn)
+            turn.forbid([lit for stage in stages for lit in stage], text)
+            return
         record_stages(self.scene, best, stages, parse, turn)
 
     def _condition(self, parse: Parse, condition: object, text: str, turn: Draft,
@@ -438,10 +534,13 @@ class RulesReader:
             literals, explained = found
             left = unexplained(condition, explained)
             if not left and literals:
+                note_bindings(condition.subject, turn)
+                if turn.forbidding:
+                    turn.forbid(literals, text)
+                    return True
                 turn.stages.append(Stage(tuple(dict.fromkeys(literals)), text))
                 turn.explanation.append(f"{text!r}: condition -> "
                                         f"{', '.join(str(x) for x in literals)}")
-                note_bindings(condition.subject, turn)
                 return True
         # A participle of a capability's verb: "the vent is closed" is what close_vent does.
         subject = condition.subject
@@ -471,10 +570,13 @@ class RulesReader:
             literals = [lit for stage in stages for lit in stage]
             if condition.negated:
                 literals = negate(literals)
+            note_bindings(subject, turn)
+            if turn.forbidding:
+                turn.forbid(literals, text)
+                return True
             turn.stages.append(Stage(tuple(dict.fromkeys(literals)), text))
             turn.explanation.append(f"{text!r}: condition {word!r} is what {best.capability} "
                                     f"makes true -> {', '.join(str(x) for x in literals)}")
-            note_bindings(subject, turn)
             return True
         return False
 

@@ -107,6 +107,8 @@ class Draft:
     explanation: list[str]
     previous: Reading | None
     constraints: Constraints
+    # Set while a prohibition is read: what the clause asks for becomes a constraint.
+    forbidding: bool = False
 
     def done(self) -> Turn:
         """The changes as a new Turn."""
@@ -119,6 +121,13 @@ class Draft:
                     ambiguous=tuple(self.ambiguous), unknown=tuple(self.unknown),
                     problems=tuple(self.problems), explanation=tuple(self.explanation),
                     previous=self.previous, constraints=self.constraints)
+
+    def forbid(self, literals: tuple[Literal, ...] | list[Literal], source: str) -> None:
+        """What `literals` make happen must not happen: each becomes a `never` constraint."""
+        found = tuple(dict.fromkeys(literals))
+        self.constraints = self.constraints.merged(Constraints(never=found))
+        self.explanation.append(f"{source!r}: not to be done -> never "
+                                f"{', never '.join(str(x) for x in found)}")
 
     def remember(self, name: str) -> None:
         """`name` was mentioned now: it is what "it" means next."""

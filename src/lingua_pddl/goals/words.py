@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-"""Words of an instruction: normalised text, tokens, and the base forms a word may have.
+"""Words of an instruction: tokens with their place in the text, and the base forms of words.
 
 Base forms are candidates, not a dictionary lemma: "shelves" may be "shelf" or "shelve",
 "closed" may be "close" or "clos". They are only ever compared with words the domain or the
@@ -15,35 +15,43 @@ from functools import lru_cache
 from lingua_pddl.goals.lexicon import IRREGULAR, SPELLINGS
 
 # Abbreviations whose period does not end a sentence: "Mr. Patel", "3 min. and then".
-_ABBREVIATIONS = ("mr", "mrs", "ms", "mx", "dr", "st", "prof", "sr", "jr", "mt", "ft", "no",
-                  "nr", "approx", "min", "mins", "sec", "secs", "hr", "hrs", "sgt", "capt",
-                  "lt", "rev", "gen", "col", "ave", "rd", "dept", "bldg", "fl", "rm", "vs",
-                  "etc", "ca", "deg", "temp", "max", "esp", "fig", "lb", "lbs", "oz", "pt",
-                  "qt", "tbsp", "tsp", "sq", "cm", "mm", "km", "kg")
-_ABBREVIATION = re.compile(r"\b(" + "|".join(_ABBREVIATIONS) + r")\.(?=\s|$|,)", re.I)
-_INITIALISM = re.compile(r"\b(e)\.(g)\.|\b(i)\.(e)\.", re.I)
-# Quotes: "...", \u201c...\u201d, '...' between spaces, \u2018...\u2019.
-_QUOTE = re.compile("\"([^\"]*)\"|\u201c([^\u201d]*)\u201d|(?:(?<=\\s)|^)'([^']*)'"
-                    "(?=[\\s,.;:!?]|$)|\u2018([^\u2019]*)\u2019")
-_CONTRACTIONS = (
-    (r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"\bshan't\b", "shall not"),
-    (r"\b(\w+)n't\b", r"\1 not"), (r"\b(i)'m\b", r"\1 am"), (r"\blet's\b", "let us"),
-    (r"\b(you|we|they)'re\b", r"\1 are"), (r"\b(i|you|we|they)'ve\b", r"\1 have"),
-    (r"\b(i|you|we|they|he|she|it)'ll\b", r"\1 will"), (r"\b(i|you|we|they|he|she)'d\b",
-                                                       r"\1 would"),
-    (r"\b(it|that|there|here|what|where|he|she)'s\b", r"\1 is"),
-)
-_TOKEN = re.compile(r"\x00(\d+)\x00|(?<=\s)'s\b|\d{1,2}:\d{2}|(?:(?<=\s)|^)-\d+(?:\.\d+)?"
-                    r"|\d+(?:\.\d+)?|[A-Za-z]+(?:'[A-Za-z]+)?|%|:|,|[.;!?]")
+_ABBREVIATIONS = frozenset({
+    "mr", "mrs", "ms", "mx", "dr", "st", "prof", "sr", "jr", "mt", "ft", "no", "nr", "approx",
+    "min", "mins", "sec", "secs", "hr", "hrs", "sgt", "capt", "lt", "rev", "gen", "col", "ave",
+    "rd", "dept", "bldg", "fl", "rm", "vs", "etc", "ca", "deg", "temp", "max", "esp", "fig",
+    "lb", "lbs", "oz", "pt", "qt", "tbsp", "tsp", "sq", "cm", "mm", "km", "kg"})
+# Initialisms with periods: "e.g.", "a.m." read as one word.
+_INITIALISMS = {"e.g.": "eg", "i.e.": "ie", "a.m.": "am", "p.m.": "pm"}
+# Quoted text. Double quotes and curly quotes pair up as they are; a single quote opens at the
+# start or after a space or bracket and closes before a space, punctuation or the end, so
+# that apostrophes inside ("'I'm OK.'") and outside ("the Lees' table") are not quotes.
+_QUOTE = re.compile("\"([^\"]*)\"|\u201c([^\u201d]*)\u201d|\u2018([^\u2019]*)\u2019"
+                    "|(?:(?<=[\\s(\\[{:])|^)'((?:[^']|(?<=\\w)'(?=\\w))*)'(?=[\\s,.;:!?)\\]}]|$)")
+# A word is a run of letters of any script, with apostrophes inside ("don't", "Patel's").
+_WORD = r"[^\W\d_]+(?:['\u2019][^\W\d_]+)*"
+_TOKEN = re.compile(r"(?P<time>\d{1,2}:\d{2})"
+                    r"|(?P<number>(?:(?<=\s)|(?<=^)|(?<=\())-?\d+(?:\.\d+)?|\d+(?:\.\d+)?)"
+                    rf"|(?P<word>{_WORD})"
+                    r"|(?P<percent>%)"
+                    r"|(?P<punct>[:,.;!?]|\n)")
+# Contractions: the words they stand for. "don't" keeps its span (and its text, in a
+# message); the words are what is read.
+_CONTRACTED = {"can't": ("can", "not"), "won't": ("will", "not"), "shan't": ("shall", "not"),
+               "let's": ("let", "us"), "i'm": ("i", "am"), "ain't": ("is", "not")}
+_SUFFIXES = (("n't", ("not",)), ("'re", ("are",)), ("'ve", ("have",)), ("'ll", ("will",)),
+             ("'d", ("would",)), ("'m", ("am",)))
+# "it's" is "it is"; any other "X's" is a possessive ("Patel's"), read as X and the mark 's.
+_IS = frozenset({"it", "that", "there", "here", "what", "where", "he", "she", "who", "how",
+                 "this", "everything", "nothing", "something"})
 
 
 @dataclass(frozen=True, slots=True)
 class Token:
-    r"""One token of a sentence.
+    r"""One token of an instruction.
 
     `word` is the lowercase normal form ("%" reads "percent", quotes are "\"" with the quoted
-    text in `text`); `start`/`end` are offsets in the sentence's text, so that messages keep
-    what the user typed.
+    text in `text`, "don't" is two tokens "do" and "not"); `start`/`end` are offsets in the
+    text as typed, so that a message keeps what the user wrote ("won't" stays "won't").
     """
 
     text: str
@@ -58,53 +66,98 @@ class Token:
         return self.kind == "word"
 
 
-def normalise(text: str) -> tuple[str, list[str]]:
-    """Normalise an instruction; return it with the quoted texts, in order.
+def tokenize(text: str) -> list[Token]:
+    r"""The tokens of an instruction, with offsets in `text` (see Token).
 
-    Quotes become placeholders, abbreviation periods are dropped, contractions expanded.
+    Quotes are one token each; hyphens and underscores split words ("gift-wrap"); a period
+    after an abbreviation ("Mr.", "3 min.") is dropped; a line break is a "\n" punctuation
+    token (it ends a sentence, as "." does). Symbols other than "%" are skipped ("°C" is "C").
     """
-    quotes: list[str] = []
-
-    def keep(m: re.Match[str]) -> str:
-        quotes.append(next(g for g in m.groups() if g is not None))
-        return f" \x00{len(quotes) - 1}\x00 "
-
-    text = _QUOTE.sub(keep, text)
-    text = text.replace("\u2019", "'").replace("\u2018", "'").replace("\u2013", "-")
-    text = text.replace("\u2014", " - ")
-    text = re.sub(r"\b([ap])\.\s?m\.(?=\s|$|[,?!:;\"'\x00])", r"\1m", text, flags=re.I)
-    text = re.sub(r"[µμ]\s?([lL])\b", r"ul", text).replace("°", " ")
-    text = _INITIALISM.sub(lambda m: "".join(g for g in m.groups() if g), text)
-    text = _ABBREVIATION.sub(r"\1", text)
-    for pattern, replacement in _CONTRACTIONS:
-        text = re.sub(pattern, replacement, text, flags=re.I)
-    # Possessives: "Mr. Patel's book" keeps a mark the mention finder reads; "nurses' station"
-    # loses the apostrophe.
-    text = re.sub(r"(\w)'s\b", r"\1 's", text)
-    text = re.sub(r"(\w)s'(?=\s)", r"\1s", text)
-    return text, quotes
-
-
-def tokenize(text: str, quotes: list[str] | None = None) -> list[Token]:
-    """Split a normalised sentence into tokens; hyphenated words become separate words."""
     out: list[Token] = []
-    for m in _TOKEN.finditer(text):
-        raw = m.group(0)
-        if m.group(1) is not None:
-            quoted = (quotes or [])[int(m.group(1))] if quotes else ""
-            out.append(Token(text=quoted, word='"', start=m.start(), end=m.end(), kind="quote"))
-        elif raw == "'s":
-            out.append(Token(text=raw, word="'s", start=m.start(), end=m.end(), kind="punct"))
-        elif raw[0].isdigit() or raw[0] == "-":
-            out.append(Token(text=raw, word=raw, start=m.start(),
-                             end=m.end(), kind="number"))
-        elif raw == "%":
-            out.append(Token(text=raw, word="percent", start=m.start(), end=m.end()))
-        elif raw in ":,.;!?":
-            out.append(Token(text=raw, word=raw, start=m.start(), end=m.end(), kind="punct"))
-        else:
-            out.append(Token(text=raw, word=raw.lower(), start=m.start(), end=m.end()))
+    pos = 0
+    for quote in _QUOTE.finditer(text):
+        out += _tokens(text, pos, quote.start())
+        inner = next(g for g in quote.groups() if g is not None)
+        out.append(Token(text=inner, word='"', start=quote.start(), end=quote.end(),
+                         kind="quote"))
+        pos = quote.end()
+    out += _tokens(text, pos, len(text))
     return out
+
+
+def _tokens(text: str, start: int, end: int) -> list[Token]:
+    out: list[Token] = []
+    part = text[start:end]
+    for m in _TOKEN.finditer(part):
+        a, b = start + m.start(), start + m.end()
+        raw = m.group(0)
+        kind = m.lastgroup
+        if kind == "word":
+            out += _word_tokens(text, raw, a, b)
+        elif kind in ("time", "number"):
+            out.append(Token(text=raw, word=raw, start=a, end=b, kind="number"))
+        elif kind == "percent":
+            out.append(Token(text=raw, word="percent", start=a, end=b))
+        elif raw == "." and out and _abbreviated(text, out[-1], b):
+            continue  # "Mr. Patel": the period belongs to the word
+        else:
+            out.append(Token(text=raw, word=raw, start=a, end=b, kind="punct"))
+    return _initialisms(text, out)
+
+
+def _abbreviated(text: str, last: Token, after: int) -> bool:
+    """True when the period ending at `after` closes an abbreviation ("Mr.", "min.")."""
+    if last.kind != "word" or last.end != after - 1 or last.word not in _ABBREVIATIONS:
+        return False
+    return after >= len(text) or text[after] in " \t,)\n"
+
+
+def _initialisms(text: str, tokens: list[Token]) -> list[Token]:
+    """"e.g.", "a.m." as one word each."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        if t.kind == "word" and len(t.word) == 1 and i + 2 < len(tokens):
+            span = text[t.start:tokens[i + 2].end + 1].lower()
+            word = _INITIALISMS.get(span)
+            if word and tokens[i + 2].kind == "word" and text[tokens[i + 2].end:
+                                                              tokens[i + 2].end + 1] == ".":
+                out.append(Token(text=text[t.start:tokens[i + 2].end + 1], word=word,
+                                 start=t.start, end=tokens[i + 2].end + 1))
+                i += 3
+                if i < len(tokens) and tokens[i].word == "." and tokens[i].end == out[-1].end:
+                    i += 1  # the period of "a.m." is not also a sentence's end
+                continue
+        out.append(t)
+        i += 1
+    return out
+
+
+def _word_tokens(text: str, raw: str, start: int, end: int) -> list[Token]:
+    """A word as the words it stands for: "don't" -> do, not; "Patel's" -> patel, 's."""
+    low = raw.lower().replace("\u2019", "'")
+    if low[:1] in "\u00b5\u03bc":
+        low = "u" + low[1:]  # the micro sign: "\u00b5l" is ul, microlitres
+    if "'" not in low:
+        return [Token(text=raw, word=low, start=start, end=end)]
+    words: tuple[str, ...] | None = _CONTRACTED.get(low)
+    if words is None:
+        for suffix, rest in _SUFFIXES:
+            if low.endswith(suffix) and len(low) > len(suffix):
+                stem = low[: -len(suffix)]
+                words = (stem if stem != "ca" else "can", *rest)
+                break
+    if words is None and low.endswith("'s"):
+        stem = low[:-2]
+        if stem in _IS:
+            words = (stem, "is")
+        else:
+            return [Token(text=raw[:-2], word=stem, start=start, end=end - 2),
+                    Token(text="'s", word="'s", start=end - 2, end=end, kind="punct")]
+    if words is None:
+        return [Token(text=raw, word=low, start=start, end=end)]
+    return [Token(text=raw, word=w, start=start, end=end) for w in words]
 
 
 # A name of only letters, digits, spaces, _ and - (most object names): its words are its runs
@@ -122,8 +175,6 @@ def words_of(text: str) -> tuple[str, ...]:
     """
     if _PLAIN.fullmatch(text):  # letters, digits, _ and -: what tokenize would give, faster
         return tuple(w.lower() for w in _PLAIN_WORD.findall(text))
-    text = re.sub(r"(\w)'s\b", r"\1 's", text.replace("\u2019", "'"))
-    text = re.sub(r"(\w)s'(?=\s|$)", r"\1s", text)
     return tuple(t.word for t in tokenize(text.replace("_", " ").replace("-", " "))
                  if t.kind in ("word", "number") or t.word == "'s")
 
