@@ -121,8 +121,16 @@ def _decode_step(encoded: EncodedTask, cap: Capability, args: tuple[str, ...],
 
 
 def mark_prerequisites(steps: list[Step], report: ValidationReport,
-                       stages: tuple[tuple[Literal, ...], ...], chain: bool) -> list[Step]:
-    """Mark steps that do not directly make a goal fact true (at its stage) as prerequisites."""
+                       stages: tuple[tuple[Literal, ...], ...], chain: bool,
+                       domain: Domain | None = None,
+                       repeated: frozenset[int] = frozenset()) -> list[Step]:
+    """Mark steps that do not directly make a goal fact true (at its stage) as prerequisites.
+
+    In a `repeated` stage the step that makes its fact true again counts, also when the fact
+    held before it (the second wave of "wave, and wave again").
+    """
+    from lingua_pddl.validation import ground_atom
+
     main: set[int] = set()
     for k, stage in enumerate(stages):
         if k >= len(report.stage_steps):
@@ -133,6 +141,12 @@ def mark_prerequisites(steps: list[Step], report: ValidationReport,
                 before, after = report.states[j - 1], report.states[j]
                 if (lit.positive and lit.atom in after and lit.atom not in before) or (
                         not lit.positive and lit.atom in before and lit.atom not in after):
+                    main.add(j)
+                    break
+                cap = domain.capability(steps[j - 1].capability) if domain else None
+                if k in repeated and lit.positive and cap is not None and any(
+                        ground_atom(a, report.bindings[j - 1]) == lit.atom
+                        for a in cap.add_effects):
                     main.add(j)
                     break
     if chain and steps:
@@ -371,7 +385,8 @@ def checked_plan(task: PlanningTask, steps: list[Step], result: SearchResult, st
                           reason=f"the planner returned an invalid plan: {report.message}",
                           seconds=time.monotonic() - start, stats=result.stats)
     if keep_states:
-        steps = mark_prerequisites(steps, report, task.stages, chain=task.chain is not None)
+        steps = mark_prerequisites(steps, report, task.stages, chain=task.chain is not None,
+                                   domain=task.domain, repeated=task.repeated)
     return PlanResult(status=PlanStatus.PLANNED, steps=tuple(steps), planner=result.planner,
                       cost=plan_cost(task.domain, steps), optimal=result.optimal,
                       validation=report, seconds=time.monotonic() - start, stats=result.stats)
@@ -382,7 +397,7 @@ def validate_task_plan(task: PlanningTask, steps: list[Step] | tuple[Step, ...],
     """Validate steps against a task's domain, world and goal stages (and chain target)."""
     report = validate_plan(task.domain, world_objects(task.domain, task.world), task.world.facts,
                            steps, task.stages, keep_states=keep_states,
-                           constraints=task.constraints)
+                           constraints=task.constraints, repeated=task.repeated)
     if report.valid and task.chain is not None and (
             not steps or steps[-1].capability != task.chain.capability):
         from lingua_pddl.validation import ValidationReason
@@ -504,7 +519,7 @@ def plan_from_text(text: str, domain: Domain, world: World, *,
         return InstructionResult(spec=spec, backend=used)
     forbidden = spec.constraints.merged(constraints) if constraints else spec.constraints
     task = make_task(domain, world, spec.stages, tags=tags, match_all=match_all,
-                     constraints=forbidden)
+                     constraints=forbidden, repeated=spec.repeated)
     left = None if deadline is None else max(0.1, deadline - time.monotonic())
     result = find_plan(task, planner=planner, optimal=optimal, timeout=left,
                        optimal_first=optimal_first)

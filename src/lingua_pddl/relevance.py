@@ -189,4 +189,4 @@ def sub_task(task: PlanningTask, keep: Iterable[str]) -> PlanningTask:
     """The task on the sub-world of the objects in `keep` (see `sub_world`)."""
     return PlanningTask(domain=task.domain, world=sub_world(task.world, task.domain, keep),
                         stages=task.stages, full_domain=task.full_domain, chain=task.chain,
-                        constraints=task.constraints)
+                        constraints=task.constraints, repeated=task.repeated)

@@ -38,6 +38,7 @@ from lingua_pddl.domain import (
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Equality, Literal, parse_goal
 from lingua_pddl.names import NameMap
+from lingua_pddl.validation import never_deleted
 from lingua_pddl.world import World, check_world, resolve_atom, resolve_goals, world_objects
 
 STAGE_ACTION = "lingua-stage-{}"
@@ -66,6 +67,9 @@ class PlanningTask:
 
     `full_domain` is the domain before any tag filter; explanations use it to say which
     excluded capability would have helped. `constraints` are prohibitions every plan keeps.
+    `repeated` holds the (0-based) stages that do an act again ("wave, and wave again"): a
+    fact of such a stage counts when a step makes it true again after the stage before, even
+    if it already held.
     """
 
     domain: Domain
@@ -74,12 +78,14 @@ class PlanningTask:
     full_domain: Domain | None = None
     chain: ChainTarget | None = None
     constraints: Constraints = NO_CONSTRAINTS
+    repeated: frozenset[int] = frozenset()
 
 
 def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], ...] = (), *,
               tags: tuple[str, ...] = (), match_all: bool = False,
               chain: ChainTarget | None = None,
-              constraints: Constraints | None = None) -> PlanningTask:
+              constraints: Constraints | None = None,
+              repeated: Iterable[int] = ()) -> PlanningTask:
     """Check the world and goals against the domain and build a PlanningTask.
 
     Args:
@@ -91,6 +97,7 @@ def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], .
         match_all: require every tag rather than any.
         chain: plan to make this capability applicable and end with it.
         constraints: steps to avoid and facts never to change (checked here).
+        repeated: stages that do an act again (see PlanningTask).
 
     Raises:
         CapabilityError: for a bad world, goal, chain target or constraint.
@@ -108,8 +115,9 @@ def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], .
                              for a in world.facts)
     allowed = domain.restricted(tags, match_all) if tags else domain
     checked = check_constraints(domain, world, constraints or NO_CONSTRAINTS)
+    again = frozenset(k for k in repeated if 0 < k < len(resolved))
     return PlanningTask(domain=allowed, world=world, stages=resolved, full_domain=domain,
-                        chain=chain, constraints=checked)
+                        chain=chain, constraints=checked, repeated=again)
 
 
 def parse_goal_stages(goals: Sequence[str], world: World
@@ -278,7 +286,8 @@ def encode_task(task: PlanningTask) -> EncodedTask:
                                                                  description=""))
                     goals.append((lit.atom, flag))
                     fresh.append(flag)
-            for variant in _fresh_variants(domain, goals, previous):
+            acts = never_deleted(domain) if k - 1 in task.repeated else frozenset()
+            for variant in _fresh_variants(domain, goals, previous, acts):
                 variants[variant.name] = variant
                 variant_of[variant.name] = variant.description
         if k == len(stages):
@@ -458,13 +467,15 @@ def _check_fresh_goal(domain: Domain, goal: Atom) -> None:
 
 
 def _fresh_variants(domain: Domain, goals: Sequence[tuple[Atom, Atom]],
-                    previous: Atom) -> list[Capability]:
+                    previous: Atom, acts: frozenset[str] = frozenset()) -> list[Capability]:
     """Copies of each capability that can add goal facts of a stage, recording which it made true.
 
     `goals` are the stage's (goal fact, flag) pairs. Each copy adds one or more of the goal
-    facts while they are false, after the previous stage was reached, and then also makes their
-    flags true; one step that makes several goal facts true at once has a copy for that set, so
-    it counts for all of them (at most FRESH_SETS sets of two or more per capability).
+    facts while they are false (a fact of `acts`, predicates no capability makes false, also
+    while it is true: an act done again), after the previous stage was reached, and then also
+    makes their flags true; one step that makes several goal facts true at once has a copy for
+    that set, so it counts for all of them (at most FRESH_SETS sets of two or more per
+    capability).
     """
     out = []
     for cap in domain.capabilities:
@@ -492,7 +503,8 @@ def _fresh_variants(domain: Domain, goals: Sequence[tuple[Atom, Atom]],
                                       *(str(n) for _, n, _ in chosen)]),
                     "description": cap.name,  # the capability this copy stands for
                     "preconditions": (*cap.preconditions, previous),
-                    "negative_preconditions": (*cap.negative_preconditions, *effects),
+                    "negative_preconditions": (*cap.negative_preconditions, *(
+                        e for e in effects if e.predicate not in acts)),
                     "equalities": (*cap.equalities,
                                    *(Equality(var, value) for var, value in merged.items())),
                     "add_effects": (*cap.add_effects, *flags)}))

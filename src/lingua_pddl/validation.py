@@ -210,6 +210,19 @@ def apply_effects(cap: Capability, binding: Mapping[str, str], state: frozenset[
     return frozenset((state - deleted) | added), newly
 
 
+def never_deleted(domain: Domain) -> frozenset[str]:
+    """Predicates no capability makes false: records of acts (`waved`, `said(text)`).
+
+    Such a fact of a repeated stage ("wave, and wave again") counts when a step makes it true
+    again; any other must become true again (a light switched on again was off between).
+    """
+    deleted = {a.predicate for c in domain.capabilities for a in c.delete_effects}
+    deleted |= {a.predicate for c in domain.capabilities for e in c.conditional_effects
+                for a in e.delete}
+    deleted |= {r.head.predicate for r in domain.derived}
+    return frozenset(p.name for p in domain.predicates if p.name not in deleted)
+
+
 class StageTracker:
     """Which goal stages a sequence of states has reached, in order.
 
@@ -218,13 +231,20 @@ class StageTracker:
     satisfy "go to the door and say hello". Executors use the same tracker on observed states.
     """
 
-    def __init__(self, stages: Sequence[Sequence[Literal]], initial: frozenset[Atom]) -> None:
+    def __init__(self, stages: Sequence[Sequence[Literal]], initial: frozenset[Atom],
+                 repeated: frozenset[int] = frozenset(),
+                 acts: frozenset[str] = frozenset()) -> None:
         self.stages = stages
         self.initial = initial
         # Step index at which each stage was reached (0: before any step).
         self.reached: list[int] = []
         # Step at which each fact last became true (was false before it, true after).
         self.last_added: dict[Atom, int] = {}
+        # Stages that do an act again, the predicates of acts (see never_deleted), and the
+        # step that last made each fact true, whether it held before or not.
+        self.repeated = repeated
+        self.acts = acts
+        self.last_made: dict[Atom, int] = {}
         # The literal of the next stage that failed last time: checked first, since it usually
         # still fails (a long stage is then one look per step, not one per literal).
         self._watch = 0
@@ -239,21 +259,41 @@ class StageTracker:
         """The stages not reached yet."""
         return tuple(tuple(stage) for stage in self.stages[len(self.reached):])
 
+    def remaining_repeated(self) -> frozenset[int]:
+        """The repeated stages among `remaining()`, numbered as they are there."""
+        done = len(self.reached)
+        return frozenset(k - done for k in self.repeated if k > done)
+
     def step(self, before: frozenset[Atom], after: frozenset[Atom], index: int,
-             newly: frozenset[Atom] | None = None) -> None:
+             newly: frozenset[Atom] | None = None,
+             added: AbstractSet[Atom] | None = None) -> None:
         """Record step `index` (1-based) that turned `before` into `after`.
 
-        `newly` (the facts that became true) saves computing `after - before`.
+        `newly` (the facts that became true) saves computing `after - before`; `added` (what
+        the step's effects add, true before or not) is what a repeated stage counts.
         """
         for atom in (after - before) if newly is None else newly:
             self.last_added[atom] = index
+            self.last_made[atom] = index
+        for atom in added or ():
+            self.last_made[atom] = index
         self._advance(after, index)
 
     def _counts(self, k: int, lit: Literal, state: frozenset[Atom]) -> bool:
         if not _holds(lit, state):
             return False
+        made = self._made(k, lit)
         return not (k > 0 and lit.positive and lit.atom not in self.initial
-                    and self.last_added.get(lit.atom, -1) <= self.reached[k - 1])
+                    and made.get(lit.atom, -1) <= self.reached[k - 1])
+
+    def _made(self, k: int, lit: Literal) -> dict[Atom, int]:
+        """When each fact last counted as made for stage k's literal.
+
+        Done again (an act of a repeated stage), else became true.
+        """
+        if k in self.repeated and lit.atom.predicate in self.acts:
+            return self.last_made
+        return self.last_added
 
     def _holds(self, k: int, state: frozenset[Atom]) -> bool:
         stage = self.stages[k]
@@ -277,14 +317,15 @@ class StageTracker:
             if not _holds(lit, state):
                 return lit, f"{lit} does not hold"
         lit = next(lit for lit in self.stages[k] if lit.positive and lit.atom not in
-                   self.initial and self.last_added.get(lit.atom, -1) <= self.reached[k - 1])
+                   self.initial and self._made(k, lit).get(lit.atom, -1) <= self.reached[k - 1])
         return lit, f"{lit} did not become true after goal stage {k} was reached"
 
 
 def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
                   steps: Sequence[Step], stages: Sequence[Sequence[Literal]] = (), *,
                   keep_states: bool = True,
-                  constraints: Constraints | None = None) -> ValidationReport:
+                  constraints: Constraints | None = None,
+                  repeated: frozenset[int] = frozenset()) -> ValidationReport:
     """Simulate `steps` from `init` and check that the goal stages are reached in order.
 
     Args:
@@ -296,6 +337,7 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
         keep_states: keep the state after every step in the report; without them (when only
             the verdict is needed) a long plan is checked in time linear in its effects.
         constraints: prohibitions no step may break (a step that does is CONSTRAINT_VIOLATED).
+        repeated: stages that do an act again (see StageTracker).
 
     Returns:
         A ValidationReport naming the first failing step and the violated fact, if any.
@@ -307,7 +349,7 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
     gc.disable()
     try:
         return _simulate(domain, objects, init, steps, stages, keep_states,
-                         constraints or NO_CONSTRAINTS)
+                         constraints or NO_CONSTRAINTS, repeated)
     finally:
         if collecting:
             gc.enable()
@@ -339,16 +381,18 @@ def _broken(constraints: Constraints, i: int, step: Step, cap: Capability,
 
 def _simulate(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
               steps: Sequence[Step], stages: Sequence[Sequence[Literal]],
-              keep_states: bool, constraints: Constraints) -> ValidationReport:
+              keep_states: bool, constraints: Constraints,
+              repeated: frozenset[int] = frozenset()) -> ValidationReport:
     if not domain.is_conjunctive:
         return _simulate_general(domain, objects, init, steps, stages, keep_states,
-                                 constraints)
+                                 constraints, repeated)
     # Kept states are immutable snapshots; without them one mutable set is updated in place.
     start = frozenset(init)
     state: Any = start if keep_states else set(start)
     states = [start] if keep_states else []
     bindings: list[Mapping[str, str]] = []
-    tracker = StageTracker(stages, start)
+    tracker = StageTracker(stages, start, repeated, never_deleted(domain) if repeated
+                           else frozenset())
 
     def report(**fields: Any) -> ValidationReport:
         return ValidationReport(states=tuple(states), stage_steps=tuple(tracker.reached),
@@ -374,14 +418,17 @@ def _simulate(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
             return report(valid=False, reason=broken.reason, failed_step=i,
                           message=broken.message)
         before = state
+        made: set[Atom] | None = None
         if keep_states:
             state, newly = apply_effects(cap, binding, state)
             states.append(state)
+            if repeated:
+                made = {ground_atom(a, binding) for a in cap.add_effects}
         else:
-            deleted, added, newly = _effects(cap, binding, state)
+            deleted, made, newly = _effects(cap, binding, state)
             state -= deleted
-            state |= added
-        tracker.step(before, state, i, newly)
+            state |= made
+        tracker.step(before, state, i, newly, made if repeated else None)
         bindings.append(binding)
     if not tracker.done:
         missing, why = tracker.missing(state)
@@ -392,7 +439,8 @@ def _simulate(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
 
 def _simulate_general(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
                       steps: Sequence[Step], stages: Sequence[Sequence[Literal]],
-                      keep_states: bool, constraints: Constraints) -> ValidationReport:
+                      keep_states: bool, constraints: Constraints,
+                      repeated: frozenset[int] = frozenset()) -> ValidationReport:
     """`_simulate` for ADL domains.
 
     Formulas are evaluated over typed objects, conditional effects in the state before the
@@ -416,7 +464,8 @@ def _simulate_general(domain: Domain, objects: Mapping[str, str], init: Iterable
     state: Any = closure(basic)
     states = [state] if keep_states else []
     bindings: list[Mapping[str, str]] = []
-    tracker = StageTracker(stages, state)
+    tracker = StageTracker(stages, state, repeated, never_deleted(domain) if repeated
+                           else frozenset())
 
     def report(**fields: Any) -> ValidationReport:
         return ValidationReport(states=tuple(states), stage_steps=tuple(tracker.reached),
@@ -453,14 +502,14 @@ def _simulate_general(domain: Domain, objects: Mapping[str, str], init: Iterable
                 state = set(basic)
             state -= deleted
             state |= added
-            tracker.step(before, state, i, newly)
+            tracker.step(before, state, i, newly, added)
             bindings.append(binding)
             continue
         basic = frozenset((basic - deleted) | added)
         state = closure(basic)
         if keep_states:
             states.append(state)
-        tracker.step(before, state, i)
+        tracker.step(before, state, i, added=added)
         bindings.append(binding)
     if not tracker.done:
         missing, why = tracker.missing(state)

@@ -34,6 +34,8 @@ from lingua_pddl.validation import (
     apply_step,
     bind_step,
     broken_constraint,
+    ground_atom,
+    never_deleted,
     violated_precondition,
 )
 from lingua_pddl.world import resolve_atom, world_objects
@@ -108,7 +110,8 @@ class _Run:
         self.sleep = sleep
         self.objects = world_objects(task.domain, task.world)
         self.state = frozenset(task.world.facts)
-        self.tracker = StageTracker(task.stages, self.state)
+        self.tracker = StageTracker(task.stages, self.state, task.repeated,
+                                    never_deleted(task.domain) if task.repeated else frozenset())
         self.events: list[ExecutionEvent] = []
         self.replans = 0
         self.ids = (f"p{n}" for n in itertools.count(1))
@@ -151,7 +154,8 @@ class _Run:
         world = self.task.world.with_facts(self.state)
         task = PlanningTask(domain=self.domain, world=world, stages=self.tracker.remaining(),
                             full_domain=self.task.full_domain,
-                            constraints=self.task.constraints)
+                            constraints=self.task.constraints,
+                            repeated=self.tracker.remaining_repeated())
         steps = self.replan(task)
         self.plan_id = next(self.ids)
         if isinstance(steps, str):
@@ -228,7 +232,8 @@ class _Run:
                     self.state = apply_step(cap, binding, self.state)
                     self.observe(outcome)
                     self.applied += 1
-                    self.tracker.step(before, self.state, self.applied)
+                    self.tracker.step(before, self.state, self.applied, added={
+                        ground_atom(a, binding) for a in cap.add_effects})
                     self.emit(EventKind.STEP_SUCCEEDED, step_index=i + 1, capability=cap.name,
                               args=step.args)
                     i, attempts = i + 1, 0

@@ -15,7 +15,12 @@ import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from lingua_pddl.goals.lexicon import POLITE_CLOSERS, POLITE_OPENERS, PROHIBITION_OPENERS
+from lingua_pddl.goals.lexicon import (
+    PARTICLES,
+    POLITE_CLOSERS,
+    POLITE_OPENERS,
+    PROHIBITION_OPENERS,
+)
 from lingua_pddl.goals.words import Token, tokenize
 
 # Words that always start a new clause, longest first.
@@ -179,7 +184,42 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
     sentence = tuple(tokens)
     clauses = [Clause(tuple(tokens[a:b]), text, seq, sentence, (a, b), prohibition=banned)
                for a, b, seq, banned in pieces if b > a]
-    return _reorder(clauses, is_verb)
+    return _reorder(_shared(clauses, is_verb), is_verb)
+
+
+def _shared(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Clause]:
+    """Clauses that share their object.
+
+    "open and close the hatch" is "open the hatch" and "close the hatch"; "switch the lights
+    on and off" is "switch the lights on" and "switch the lights off".
+    """
+    out: list[Clause] = []
+    for k, clause in enumerate(clauses):
+        tokens = clause.tokens
+        while tokens and tokens[-1].kind == "punct":
+            tokens = tokens[:-1]  # "..., and then": the comma before the connective
+        clause = dataclasses.replace(clause, tokens=tokens)
+        words = clause.words
+        nxt = clauses[k + 1] if k + 1 < len(clauses) else None
+        if nxt is not None and not nxt.sequenced and 1 <= len(words) <= 2 and is_verb(
+                words[0]) and all(w in PARTICLES for w in words[1:]) and len(nxt.words) > 1 \
+                and is_verb(nxt.words[0]):
+            # "open" of "open and close the hatch": the next clause's object is its object too.
+            skip = 2 if len(nxt.words) > 2 and nxt.words[1] in PARTICLES else 1
+            out.append(dataclasses.replace(clause, tokens=(*clause.tokens, *nxt.tokens[skip:]),
+                                           span=None))
+            continue
+        n = len(words)
+        if n >= 4 and words[-2] == "and" and words[-1] in PARTICLES and words[-3] in \
+                PARTICLES and words[-1] != words[-3] and is_verb(words[0]):
+            # "switch the lights on and off": two requests, one particle each.
+            out.append(dataclasses.replace(clause, tokens=clause.tokens[:-2], span=None))
+            out.append(dataclasses.replace(clause, tokens=(*clause.tokens[:-3],
+                                                           clause.tokens[-1]),
+                                           span=None, sequenced=True))
+            continue
+        out.append(clause)
+    return out
 
 
 def merge(first: Clause, second: Clause) -> Clause | None:

@@ -123,6 +123,23 @@ SYNSETS: dict[str, tuple[str, ...]] = {
     "lay": ("lay", "lay out", "set out", "arrange"),
 }
 
+# Verbs that mean the opposite act: never synonyms of each other, even where one synonym set
+# holds both ("set" holds raise and lower: both set a level, in opposite directions).
+OPPOSITE_VERBS: tuple[tuple[str, str], ...] = (
+    ("raise", "lower"), ("raise", "drop"), ("raise", "reduce"), ("raise", "decrease"),
+    ("lift", "lower"), ("lift", "drop"), ("increase", "decrease"), ("increase", "reduce"),
+    ("increase", "lower"), ("turn up", "turn down"), ("bring up", "bring down"),
+    ("pull up", "pull down"), ("roll up", "roll down"), ("open", "close"), ("open", "shut"),
+    ("lock", "unlock"), ("start", "stop"), ("fold", "unfold"), ("cover", "uncover"),
+    ("wrap", "unwrap"), ("load", "unload"), ("attach", "detach"), ("mount", "unmount"),
+    ("connect", "disconnect"), ("plug in", "unplug"), ("pick up", "put down"),
+    ("enable", "disable"), ("mute", "unmute"), ("arm", "disarm"), ("extend", "retract"),
+    ("show", "hide"), ("fill", "empty"), ("switch on", "switch off"), ("turn on", "turn off"),
+    ("elevate", "lower"), ("hoist", "lower"), ("put on", "take off"), ("tag", "untag"),
+    ("seal", "unseal"), ("pack", "unpack"), ("box", "unbox"), ("deploy", "retract"),
+    ("stretch", "fold"), ("extend", "fold"),
+)
+
 # Nouns (and a few fixed compounds) that can name the same thing in an instruction.
 NOUN_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("book", "novel", "volume"),
@@ -238,6 +255,14 @@ PROHIBITION_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p 
 PROHIBITED_PLACES = frozenset({("avoid",), ("stay", "away", "from"), ("keep", "away", "from"),
                                ("keep", "clear", "of"), ("steer", "clear", "of"),
                                ("stay", "out", "of"), ("keep", "out", "of")})
+# Words that say a request is made again ("wave again", "once more").
+AGAIN: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
+    "again", "once more", "one more time", "another time", "a second time", "once again",
+    "all over again", "over again",
+))
+# A clause that is only this (with "it", "that", "the same"...) repeats what came before.
+REPEAT_VERBS = frozenset({"do", "repeat", "redo"})
+
 # Words before a noun phrase that take objects out of a set ("every shelf except shelf 3").
 EXCEPTIONS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "except for", "except", "but not", "other than", "apart from", "aside from", "excluding",

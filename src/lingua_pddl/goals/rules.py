@@ -40,11 +40,13 @@ from lingua_pddl.goals.conditions import (
 )
 from lingua_pddl.goals.context import DialogueContext
 from lingua_pddl.goals.lexicon import (
+    AGAIN,
     FUNCTION_WORDS,
     PARTICLES,
     PREPOSITIONS_GOAL,
     PROHIBITED_PLACES,
     PROHIBITION_OPENERS,
+    REPEAT_VERBS,
     STOP_WORDS,
 )
 from lingua_pddl.goals.mentions import Mention, Relations, find_mentions
@@ -59,7 +61,13 @@ from lingua_pddl.goals.readings import (
 )
 from lingua_pddl.goals.scene import Scene
 from lingua_pddl.goals.spec import GoalSpec, GoalStatus
-from lingua_pddl.goals.stages import explain_reading, goal_stages, note_bindings, record_stages
+from lingua_pddl.goals.stages import (
+    explain_reading,
+    goal_effects,
+    goal_stages,
+    note_bindings,
+    record_stages,
+)
 from lingua_pddl.goals.turn import Draft, Stage, Turn
 from lingua_pddl.goals.vocabulary import MOVE, Template, VerbEntry
 from lingua_pddl.goals.words import base_forms
@@ -152,11 +160,15 @@ class RulesReader:
                     clause, start, end, turn):
                 return GoalSpec(status=GoalStatus.STOP, reason="stop requested",
                                 explanation=(f"{clause.source(start, end)!r}: stop",))
+            again = any(starts_with(clause.words, i, AGAIN) for i in range(len(clause.words)))
+            if self._repeats_all(clause.words, start, end):
+                turn = self._repeat(turn, clause.source(start, end))
+                continue
             banned = self._prohibition(clause, start, end, turn)
             if banned is not None:
                 turn = banned
                 continue
-            read = self.read_clause(clause, start, end, turn)
+            read = self.read_clause(clause, start, end, turn, again=again)
             if read.failed_since(turn) and k < len(clauses):
                 # "phone Mr. Okafor and tell him ...": the clause was half of one request.
                 merged = merge(clause, clauses[k])
@@ -177,11 +189,36 @@ class RulesReader:
             turn = read
         return self._result(turn)
 
-    def read_clause(self, clause: Clause, start: int, end: int, turn: Turn) -> Turn:
-        """The turn after reading words start..end of one clause (`turn` is not changed)."""
+    def read_clause(self, clause: Clause, start: int, end: int, turn: Turn, *,
+                    again: bool = False) -> Turn:
+        """The turn after reading words start..end of one clause (`turn` is not changed).
+
+        `again`: the clause says its request once more ("wave again").
+        """
         draft = turn.draft()
+        draft.repeating = again
         self._clause(clause, start, end, draft)
+        draft.repeating = False
         return draft.done()
+
+    def _repeats_all(self, words: list[str], start: int, end: int) -> bool:
+        """True for a clause that only says to do it all again ("and then do it again")."""
+        said = [w for w in words[start:end] if w not in FUNCTION_WORDS or w == "do"]
+        rest = [w for w in said if w not in REPEAT_VERBS and w not in ("same", "thing")]
+        return bool(said) and not rest and (
+            said[0] in REPEAT_VERBS or "again" in words[start:end]) and (
+            "again" in words or said[0] in ("repeat", "redo"))
+
+    def _repeat(self, turn: Turn, text: str) -> Turn:
+        """The instruction's stages so far, said again ("turn it on and off, then again")."""
+        if not turn.stages:
+            draft = turn.draft()
+            draft.problems.append(f"{text!r}: nothing said before to do again")
+            return draft.done()
+        copies = tuple(dataclasses.replace(s, repeat=True) for s in turn.stages)
+        line = f"{text!r}: the {len(copies)} stage(s) before, again"
+        return dataclasses.replace(turn, stages=(*turn.stages, *copies),
+                                   explanation=(*turn.explanation, line))
 
     def _prohibition(self, clause: Clause, start: int, end: int, turn: Turn) -> Turn | None:
         """The turn after a clause that says what not to do; None when it says no such thing.
@@ -319,11 +356,14 @@ class RulesReader:
                             reason=reason, bindings=dict(turn.bindings),
                             explanation=explanation)
         stages: list[tuple[Literal, ...]] = []
+        repeated: list[int] = []
         lines = []
         for stage in turn.stages:
             # A stage the previous one already reaches adds nothing ("lead the seniors to the
-            # gallery and give them the tour": one tour).
-            if not stages or not set(stage.literals) <= set(stages[-1]):
+            # gallery and give them the tour": one tour), unless it is said again on purpose.
+            if not stages or stage.repeat or not set(stage.literals) <= set(stages[-1]):
+                if stage.repeat and stages:
+                    repeated.append(len(stages))
                 stages.append(stage.literals)
                 lines.append(f"stage {len(stages)}: {', '.join(map(str, stage.literals))} "
                              f"(from {stage.source!r})")
@@ -337,7 +377,8 @@ class RulesReader:
                         bindings=dict(turn.bindings),
                         values={k: dict(v) for k, v in turn.values.items()},
                         explanation=explanation, mentioned=mentioned,
-                        constraints=turn.constraints, reason=said)
+                        constraints=turn.constraints, reason=said,
+                        repeated=tuple(repeated))
 
     def _names_objects(self, clause: Clause, start: int, end: int, turn: Turn) -> bool:
         """True when a "stop" clause is about something: "stop the saw", "then stop it"."""
@@ -521,7 +562,27 @@ class RulesReader:
                 note_bindings(mention, turn)
             turn.forbid([lit for stage in stages for lit in stage], text)
             return
+        back = self._and_back(best, parse, turn)
+        if back:
+            stages = [*stages, back]
         record_stages(self.scene, best, stages, parse, turn)
+
+    def _and_back(self, reading: Reading, parse: Parse, turn: Draft) -> tuple[Literal, ...]:
+        """The way back of "go to the quay and back": where the robot was before the clause."""
+        roles = self.scene.vocab.roles.get(reading.capability)
+        cap = self.scene.domain.capability(reading.capability)
+        if roles is None or roles.move is None or cap is None or turn.location is None:
+            return ()
+        there = reading.mentions.get(roles.move)
+        used = set(reading.mentions.values())
+        if there is None or not any(m.pronoun == "back" and m not in used and m.start > there.start
+                                    for m in parse.mentions):
+            return ()
+        if reading.objects.get(roles.move) == (turn.location,):
+            return ()
+        literals, _ = goal_effects(self.scene, cap, {roles.move: turn.location}, reading.values,
+                                   turn)
+        return tuple(literals or ())
 
     def _condition(self, parse: Parse, condition: object, text: str, turn: Draft,
                    resolve: object) -> bool:

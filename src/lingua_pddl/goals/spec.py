@@ -66,3 +66,5 @@ class GoalSpec:
     mentioned: tuple[str, ...] = ()
     constraints: Constraints = NO_CONSTRAINTS
     interpreter: str = ""  # who read the words: "rules", a model backend's name
+    # (0-based) stages that do an act again ("wave, and wave again"): see PlanningTask.
+    repeated: tuple[int, ...] = ()

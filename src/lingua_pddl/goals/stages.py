@@ -123,7 +123,7 @@ def goal_effects(scene: Scene, cap: Capability, words: Mapping[str, str],
         if open_about_words:
             break
         literals = [Literal(a, positive) for a in effects
-                    if not any(x in parameters for x in a.args) and (positive or a.args)]
+                    if not any(x in parameters for x in a.args)]
         if literals and (positive or not cap.add_effects):
             return literals, []
     # A parameter the words left open decides the goal: ask which one is meant.
@@ -257,7 +257,7 @@ def record_stages(scene: Scene, reading: Reading, stages: list[tuple[Literal, ..
         taken = reading.objects.get(roles.take, ()) if roles is not None and roles.take \
             else ()
         turn.stages.append(Stage(stage, parse.clause.source(parse.start, parse.end),
-                                  tuple(taken)))
+                                 tuple(taken), repeat=turn.repeating))
         for lit in stage:
             if lit.positive:
                 turn.facts.add(lit.atom)
@@ -293,8 +293,10 @@ def record_stages(scene: Scene, reading: Reading, stages: list[tuple[Literal, ..
     # Where the robot is after this clause.
     binding = {n: o[0] for n, o in reading.objects.items()}
     infer(scene, cap, binding, turn)
-    moved = next((lit.atom.args[0] for stage in stages for lit in stage if lit.positive
-                  and lit.atom.predicate == scene.vocab.robot_at), None)
+    # Where the last move of the clause takes it ("to the quay and back": back).
+    moves = [lit.atom.args[0] for stage in stages for lit in stage if lit.positive
+             and lit.atom.predicate == scene.vocab.robot_at and lit.atom.args]
+    moved = moves[-1] if moves else None
     if moved is None:
         for atom in cap.preconditions:
             if atom.predicate == scene.vocab.robot_at and atom.args and \

@@ -109,6 +109,8 @@ class Draft:
     constraints: Constraints
     # Set while a prohibition is read: what the clause asks for becomes a constraint.
     forbidding: bool = False
+    # Set while a clause said again is read ("wave again"): its stages are an act repeated.
+    repeating: bool = False
 
     def done(self) -> Turn:
         """The changes as a new Turn."""

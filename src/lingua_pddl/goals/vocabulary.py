@@ -24,6 +24,7 @@ from lingua_pddl.domain import Capability, Domain
 from lingua_pddl.facts import Atom
 from lingua_pddl.goals.lexicon import (
     FUNCTION_WORDS,
+    OPPOSITE_VERBS,
     OPPOSITES,
     PARTICLES,
     SYNSETS,
@@ -117,6 +118,7 @@ class Vocabulary:
 
 
 _LEXICON_VERBS = frozenset(m.split()[0] for members in SYNSETS.values() for m in members)
+_OPPOSITE_VERBS = OPPOSITE_VERBS
 
 
 def _content(words: tuple[str, ...]) -> tuple[str, ...]:
@@ -275,10 +277,23 @@ def _synonyms(key: tuple[str, ...], senses: tuple[str, ...]
     out = []
     for name in sorted(synsets):
         for said, forms in _MEMBERS[name]:
-            if said not in seen:
+            if said not in seen and not _opposite(key, said):
                 seen.add(said)
                 out.append((said, forms))
     return tuple(out)
+
+
+def _opposite(a: tuple[str, ...], b: tuple[str, ...]) -> bool:
+    """True when two verbs mean opposite acts ("raise" and "lower")."""
+    for x, y in ((" ".join(a), " ".join(b)), (a[0], b[0])):
+        forms_x, forms_y = base_forms(x.split()[0]), base_forms(y.split()[0])
+        for p, q in _OPPOSITE_VERBS:
+            if (x == p and y == q) or (x == q and y == p):
+                return True
+            if " " not in p and " " not in q and ((p in forms_x and q in forms_y) or (
+                    q in forms_x and p in forms_y)):
+                return True
+    return False
 
 
 def _add(vocab: Vocabulary, template: Template, synonyms: bool = True,
