@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 from lingua_pddl.facts import Atom
 from lingua_pddl.goals.lexicon import (
+    EXCEPTIONS,
     NOUN_SYNONYMS,
     NUMBER_WORDS,
     PREPOSITIONS_RELATION,
@@ -71,6 +72,7 @@ class Mention:
     words: tuple[str, ...] = ()
     members: tuple[Mention, ...] = ()  # "the book and the bottle", "shelves 1 and 2": in order
     possessor: tuple[str, ...] = ()  # "Ms. Novak's luggage", "her suitcase": whose
+    excluded: tuple[str, ...] = ()  # "every box except box 3", "a torch but not the big one"
 
 
 @dataclass(slots=True)
@@ -366,12 +368,79 @@ class _Finder:
                 continue
             mention = dataclasses.replace(mention, prep=prep)
             mention = self.coordination(self.post_modifiers(mention))
-            mention = self.possessed(mention)
+            mention = self.exception(self.possessed(mention))
             out.append(mention)
             self.last = mention.possessor or mention.candidates or self.last
             i = mention.end
             prep = ""
         return out
+
+    def exception(self, mention: Mention) -> Mention:
+        """The objects left when some are excepted.
+
+        "every shelf except shelf 3", "each box, but not the grey one", "everything from the
+        bedroom other than the tissues".
+        """
+        words = self.words
+        k = mention.end + (mention.end < len(words) and words[mention.end] == ",")
+        n = max((len(p) for p in EXCEPTIONS if tuple(words[k:k + len(p)]) == p), default=0)
+        if not n or not mention.candidates or (words[k] == "but" and words[k + 1:k + 2] != [
+                "not"] and not (mention.every or mention.words[:1] == ("everything",))):
+            return mention  # a plain "but" excepts only after "all", "every", "everything"
+        inner = self.noun_phrase(k + n) if k + n < len(words) else None
+        if inner is None:
+            return mention
+        inner = self.coordination(self.post_modifiers(inner))
+        out = set(inner.candidates)
+        keep = tuple(c for c in mention.candidates if c not in out)
+        if not keep:
+            return mention
+        return dataclasses.replace(mention, end=inner.end, candidates=keep,
+                                   excluded=tuple(c for c in mention.candidates if c in out),
+                                   members=())
+
+    def everything(self, i: int) -> Mention | None:
+        """A mention of all the objects: "everything", "the rest (of the drinks)".
+
+        Also "everything else"; the parameter's type keeps those it may mean, and the
+        objects named earlier in the instruction are left out of "the rest" and "else".
+        """
+        words, n = self.words, len(self.words)
+        earlier = set(self.refs.get("earlier", ()))
+        if words[i] == "the" and i + 1 < n and words[i + 1] in ("rest", "remainder"):
+            j = i + 2
+            if j + 1 < n and words[j] == "of":
+                inner = self.noun_phrase(j + 1)
+                if inner is not None:
+                    inner = self.post_modifiers(inner)
+                    # "the rest of their drinks": of those; "the rest of stack B": of what
+                    # is there.
+                    pool = [*inner.candidates, *(c for c in self.relations.related(
+                        self.index.entries, inner.candidates) if c not in inner.candidates)]
+                    keep = tuple(c for c in dict.fromkeys(pool) if c not in earlier)
+                    return Mention(i, inner.end, " ".join(words[i:inner.end]), keep or
+                                   inner.candidates, every=True, words=tuple(words[i:j]))
+            everything = tuple(sorted(c for c in self.index.entries if c not in earlier))
+            return Mention(i, j, " ".join(words[i:j]), everything, every=True,
+                           words=tuple(words[i:j]))
+        if words[i] not in ("everything", "all", "each", "anything"):
+            return None
+        j = i + 1
+        if words[i] == "all" and j < n and words[j] == "of":
+            return None  # "all of them", "all of the cups": the pronoun or noun phrase after
+        if words[i] != "everything" and j < n and self.index.is_descriptor(words[j],
+                                                                             self.properties):
+            return None  # "all the cups", "each box": a quantifier of a noun phrase
+        if words[i] in ("all", "each", "anything") and not (j >= n or words[j] in (
+                "in", "on", "at", "from", "inside", "that", "there", "here", "else", "except",
+                "but", "other", "apart", "aside", "excluding", "besides", ",", "and")):
+            return None
+        others = j < n and words[j] == "else"
+        everything = tuple(sorted(c for c in self.index.entries
+                                  if not (others and c in earlier)))
+        end = j + others
+        return Mention(i, end, " ".join(words[i:end]), everything, every=True,
+                       words=("everything",))
 
     def possessed(self, owner: Mention) -> Mention:
         """The thing an owner has: "Ms. Novak's luggage" (by a fact or an attribute)."""
@@ -399,6 +468,9 @@ class _Finder:
         """The noun phrase starting at words[i] (quantifiers and determiners included)."""
         words, index = self.words, self.index
         start = i
+        found = self.everything(i)
+        if found is not None:
+            return found
         every = both = False
         possessor: tuple[str, ...] = ()
         if words[i] in _DETERMINERS and index.phrases.get((words[i],)) and (
@@ -422,7 +494,7 @@ class _Finder:
             if words[i] in _POSSESSIVES:
                 # "her room": whose, if someone owned something already; else what was named
                 possessor = self.last or self.refs.get(words[i], ()) or self.refs.get(
-                    "their" if words[i] == "their" else "its", ())
+                    "their", ()) or self.refs.get("its", ())
             i += 1
         if i >= len(words) or i in self.taken:
             return None
@@ -534,6 +606,14 @@ class _Finder:
             j = k + 1
             while j < len(words) and words[j] in RELATIVE_VERBS and j < k + 3:
                 j += 1
+            if j < len(words) and words[j] in ("there", "here") and j > k + 1:
+                # "everything that's there": what is at the place named last
+                narrowed = self.relations.related(mention.candidates,
+                                                  self.refs.get(words[j], ()))
+                narrowed = tuple(c for c in narrowed if c not in self.refs.get(words[j], ()))
+                if narrowed:
+                    return _narrow(mention, narrowed, (k, j + 1), None)
+                return mention
             inner = self.noun_phrase(j) if j < len(words) and j > k + (
                 words[k] not in ("containing", "holding", "showing", "displaying", "carrying",
                                  "housing", "storing")) else None
@@ -585,6 +665,9 @@ class _Finder:
                 self.relations.related((c,), g) for g in groups))
         else:
             narrowed = self.relations.related(mention.candidates, inner.candidates)
+            if mention.words == ("everything",) or mention.words[:2] == ("the", "rest"):
+                # "everything in stack A": what is there, not stack A itself
+                narrowed = tuple(c for c in narrowed if c not in inner.candidates)
             if not narrowed or set(narrowed) == set(mention.candidates):
                 # "the parcel for Tom", "the letter from Dr. Patel": an attribute names him.
                 named = tuple(c for c in mention.candidates if self.index.values.get(c, set())

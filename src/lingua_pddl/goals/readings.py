@@ -385,8 +385,11 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
                 base_forms(parse.words[reading.verb[0]]) & (_SAY_VERBS | _TELLING))
             writing = saying or (bool(reading.verb) and bool(
                 base_forms(parse.words[reading.verb[0]]) & _WRITING))
-            if message and reading.text_from_rest and not writing and synonym:
-                # A verb of another sense: its words are no message, and stay to be read.
+            slotted = any(name == param.name for name, _ in template.slots)
+            if message and reading.text_from_rest and not writing and (
+                    synonym or (template.source == "phrase" and not slotted)):
+                # A verb of another sense, or a phrase without this slot ("seal {container}"
+                # and a seal number): its words are no message, and stay to be read.
                 message = ""
                 reading.text_from_rest = False
                 reading.text_start = 1 << 30
@@ -523,6 +526,9 @@ def _fill_number(parse: Parse, param: Param, reading: Reading, used: set[int]) -
 _MESSAGE_LEAD = re.compile(r"^(?:that|out loud|aloud|the words?|the message|the following|"
                            r"this|something like|as|saying|reading|with the text)\s+", re.I)
 _SAY_VERBS = frozenset(m for m in SYNSETS["say"] if " " not in m)
+# Words that start no message said without quotes: connectives and negations.
+_NOT_A_MESSAGE = frozenset({"but", "and", "or", "not", "except", "without", "unless", "then",
+                            "never", "no"})
 # Verbs of writing a text down: their object can be the rest of the clause too.
 _WRITING = frozenset({"write", "log", "record", "note", "enter", "display", "show", "print",
                       "type", "post", "label", "mark", "tag", "sign", "spell", "message", "text",
@@ -577,6 +583,9 @@ def _text_value(parse: Parse, template: Template, reading: Reading) -> str:
         break
     if after >= parse.end:
         return ""
+    if colon is None and (words[after] in _NOT_A_MESSAGE or (
+            after > lead and words[after - 1] in ("and", ","))):
+        return ""  # "seal each box, but not the grey one": the rest says which, not what
     reading.text_from_rest = colon is None
     reading.text_start = after
     text = parse.clause.source(after, parse.end).strip()
@@ -649,6 +658,9 @@ def _slot_score(mention: Mention, param: Param, literal: bool, cap: Capability,
     """What a mention scores as this parameter, with the objects it then means."""
     if literal and param.planning_only:
         return None
+    if param.planning_only and mention.every and mention.words[:1] in (("everything",),
+                                                                        ("the",)):
+        return None  # "everything", "the rest": the things the act is about, not where
     objects = _resolve_members(mention, param.type, resolve)
     if not objects:
         return None

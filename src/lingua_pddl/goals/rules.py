@@ -423,6 +423,9 @@ class RulesReader:
             refs["her"] = refs["his"] = (turn.owners[-1],)
         if turn.recent_set:
             refs["their"] = turn.recent_set
+        # what "the rest" and "everything else" leave out: objects this instruction named
+        refs["earlier"] = tuple(dict.fromkeys(a for stage in turn.stages for lit in
+                                              stage.literals for a in lit.atom.args))
         quotes = frozenset(i for i, t in enumerate(clause.tokens) if t.kind == "quote")
         properties = self._properties(turn)
         # Objects are named after the verb ("open vent 1" opens vent 1).

@@ -62,7 +62,29 @@ def goal_stages(scene: Scene, reading: Reading, turn: Draft) -> list[tuple[Liter
     if not any(stages):
         turn.problems.append(f"{cap.name} says nothing about these objects")
         return None
+    _forbid_excepted(scene, cap, reading, turn)
     return stages
+
+
+def _forbid_excepted(scene: Scene, cap: Capability, reading: Reading, turn: Draft) -> None:
+    """Forbid what the reading would make true of the objects excepted.
+
+    "every box except box 3": sealing box 3 must not happen; the exception is a prohibition
+    too.
+    """
+    for name, mention in reading.mentions.items():
+        param = cap.param(name)
+        if not mention.excluded or param is None:
+            continue
+        words = {n: o[0] for n, o in reading.objects.items() if o}
+        found: list[Literal] = []
+        for obj in mention.excluded:
+            if not scene.is_type(obj, param.type):
+                continue
+            literals, _ = goal_effects(scene, cap, {**words, name: obj}, reading.values, turn)
+            found += literals or []
+        if found:
+            turn.forbid(found, mention.text)
 
 def goal_effects(scene: Scene, cap: Capability, words: Mapping[str, str],
              values: Mapping[str, ArgValue], turn: Draft
@@ -266,9 +288,13 @@ def record_stages(scene: Scene, reading: Reading, stages: list[tuple[Literal, ..
     # Everyone named on the way is someone "him" or "her" can mean next ("the parcel for
     # Tom ... deliver it to him"), before the objects the capability took.
     for mention in parse.mentions:
-        for inner in (mention.relation, *mention.members):
-            if inner is not None and len(inner.candidates) == 1:
-                turn.remember(inner.candidates[0])
+        for inner in (mention, mention.relation, *mention.members):
+            if inner is not None and len(inner.candidates) == 1 and not inner.pronoun:
+                if inner is not mention:
+                    turn.remember(inner.candidates[0])
+                if scene.place_type is not None and scene.is_type(inner.candidates[0],
+                                                                  scene.place_type):
+                    turn.place = inner.candidates[0]  # "the keys from the hall ... there"
         for owner in mention.possessor:
             turn.remember(owner)
             turn.owners.append(owner)
@@ -287,8 +313,9 @@ def record_stages(scene: Scene, reading: Reading, stages: list[tuple[Literal, ..
             else:
                 for obj in objects:
                     turn.bindings[f"{mention.text} ({obj})"] = obj
-        if not scene.is_thing(cap, name):
-            turn.place = objects[0]
+        if not scene.is_thing(cap, name) and (scene.place_type is None or scene.is_type(
+                objects[0], scene.place_type)):
+            turn.place = objects[0]  # a place, not a person given to: what "there" means
             turn.named_place = objects[0]
     # Where the robot is after this clause.
     binding = {n: o[0] for n, o in reading.objects.items()}
