@@ -14,6 +14,7 @@ from __future__ import annotations
 # with a particle ("pick up") also match when the particle follows the object ("pick it up").
 SYNSETS: dict[str, tuple[str, ...]] = {
     "go": ("go", "move", "head", "walk", "drive", "navigate", "travel", "proceed", "come",
+           "send", "roll", "take yourself",
            "get", "approach", "visit", "run", "go over", "come over", "make way",
            "return", "go back", "come back", "get back", "head back", "drive back",
            "walk back", "move back", "reach", "enter", "step"),
@@ -47,6 +48,7 @@ SYNSETS: dict[str, tuple[str, ...]] = {
              "put out"),
     "switch": ("switch", "turn", "toggle", "flip", "set"),
     "set": ("set", "adjust", "change", "raise", "lower", "increase", "decrease", "reduce",
+            "heat", "warm", "cool", "limit", "cap",
             "turn up", "turn down", "bring up", "bring down", "dial", "tune"),
     "change": ("change", "replace", "swap", "swap out", "exchange", "switch out", "renew",
                "refresh", "freshen", "freshen up", "put fresh"),
@@ -97,9 +99,11 @@ SYNSETS: dict[str, tuple[str, ...]] = {
     "takeoff": ("takeoff", "take off", "launch", "lift off", "ascend", "go up", "fly up"),
     "press": ("press", "push", "hit", "tap", "click", "punch"),
     "raise": ("raise", "lift", "elevate", "hoist", "increase", "turn up", "pull up",
-              "roll up"),
+              "roll up", "tilt up", "lift up", "put up", "bring up"),
     "lower": ("lower", "drop", "decrease", "reduce", "turn down", "pull down", "roll down",
-              "let down"),
+              "let down", "tilt down", "dip", "bring down", "put down", "let down"),
+    "unfold": ("unfold", "extend", "stretch", "stretch out", "deploy", "spread", "open up",
+               "straighten", "reach out"),
     "call": ("call", "page", "summon", "notify", "alert", "ring", "phone", "contact",
              "buzz"),
     "mute": ("mute", "silence", "turn off", "switch off", "turn down", "cut"),
@@ -115,7 +119,8 @@ SYNSETS: dict[str, tuple[str, ...]] = {
     "mix": ("mix", "stir", "blend", "whisk", "beat", "combine", "shake"),
     "pour": ("pour", "pour out", "dispense", "serve", "fill"),
     "sort": ("sort", "arrange", "organize", "order", "stack", "tidy", "line up"),
-    "fold": ("fold", "fold up", "crease"),
+    "fold": ("fold", "fold up", "crease", "retract", "tuck", "tuck in", "stow", "pull in",
+             "fold away", "fold in"),
     "print": ("print", "print out"),
     "deliver": ("deliver", "bring", "drop off", "hand over", "distribute", "dispatch"),
     "restock": ("restock", "shelve", "put back", "replenish", "refill", "stock"),
@@ -182,6 +187,11 @@ NOUN_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("sample", "specimen"),
     ("bed", "cot"),
     ("battery", "charge"),
+    # near words for the values attributes often have: colours and sizes
+    ("red", "crimson", "scarlet"), ("blue", "navy", "azure"), ("grey", "silver"),
+    ("yellow", "golden"), ("green", "olive"), ("purple", "violet"), ("brown", "tan"),
+    ("small", "little", "tiny", "mini", "smaller"), ("large", "big", "huge", "bigger", "larger"),
+    ("tall", "high"), ("short", "low"), ("heavy", "hefty"), ("light", "lightweight"),
     ("window", "pane"),
 )
 
@@ -238,6 +248,15 @@ POLITE_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "to begin", "second", "secondly", "third", "thirdly", "robot", "let's", "lets",
     "let us", "be sure to", "remember to", "try to", "i need", "quickly", "carefully",
     "immediately", "right away",
+    # fillers of speech
+    "um", "uh", "er", "erm", "hmm", "well", "oh", "right", "alright", "all right",
+    # greetings and thanks said before or as a request
+    "good morning", "morning", "good afternoon", "afternoon", "good evening", "evening",
+    "hi", "hello", "hello there", "hey there", "thanks", "thank you", "cheers", "pls", "plz",
+    # the robot as the one who is to do it ("could it bring ...", "she needs to ...")
+    *(f"{who} {modal}" for who in ("it", "she", "he", "the robot", "we")
+      for modal in ("can", "could", "will", "would", "should", "must", "needs to",
+                    "need to", "has to", "have to", "is to", "ought to")),
 ))
 # Words that open a prohibition: what follows is not to be done ("don't touch the cup"). The
 # contractions are already two words ("don't" is "do not").
@@ -270,7 +289,8 @@ EXCEPTIONS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
 ))
 
 POLITE_CLOSERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
-    "please", "thanks", "thank you", "thank you very much", "if you can", "if you could",
+    "please", "pls", "plz", "thx", "cheers", "ta", "ok thanks", "thanks a lot",
+    "much appreciated", "thanks", "thank you", "thank you very much", "if you can", "if you could",
     "afterwards", "after that", "afterward", "at the end", "at the same time", "first",
     "next", "then", "later",
     "if possible", "for me", "right now", "now", "asap", "as soon as possible", "again",
@@ -372,6 +392,13 @@ UNITS: dict[str, tuple[str, float]] = {
     "millimeter": ("length", 0.001), "millimeters": ("length", 0.001), "mm": ("length", 0.001),
     "kilometre": ("length", 1000), "kilometres": ("length", 1000), "km": ("length", 1000),
     "kilometer": ("length", 1000), "kilometers": ("length", 1000),
+    "foot": ("length", 0.3048), "feet": ("length", 0.3048), "ft": ("length", 0.3048),
+    "inch": ("length", 0.0254), "inches": ("length", 0.0254), "yard": ("length", 0.9144),
+    "yards": ("length", 0.9144), "yd": ("length", 0.9144), "mile": ("length", 1609.344),
+    "miles": ("length", 1609.344),
+    "km h": ("speed", 1 / 3.6), "kmh": ("speed", 1 / 3.6), "kph": ("speed", 1 / 3.6),
+    "km hr": ("speed", 1 / 3.6), "m s": ("speed", 1), "mph": ("speed", 0.44704),
+    "knot": ("speed", 0.514444), "knots": ("speed", 0.514444),
     "percent": ("percent", 1), "per cent": ("percent", 1), "pct": ("percent", 1),
     "degree": ("degrees", 1), "degrees": ("degrees", 1), "deg": ("degrees", 1),
     "celsius": ("degrees", 1), "c": ("degrees", 1), "fahrenheit": ("degrees", 1),
