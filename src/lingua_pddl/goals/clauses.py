@@ -16,6 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from lingua_pddl.goals.lexicon import (
+    CONDITION_OPENERS,
     PARTICLES,
     POLITE_CLOSERS,
     POLITE_OPENERS,
@@ -34,7 +35,18 @@ _SEQUENCE = tuple(tuple(p.split()) for p in (
 
 _SUBORDINATE = tuple(tuple(p.split()) for p in (
     "after", "before", "once", "when", "as soon as", "right after", "just after",
-    "immediately after"))
+    "immediately after", "while", "whilst", "whenever"))
+# Inside a clause: "X before Y", "X after Y", "X once Y", "X when Y", "X as soon as Y" (Y is a
+# state to reach first, or a request), "X while Y" (both, in order), "X until Y" (X holds
+# until Y is reached).
+_CUTS = tuple(tuple(p.split()) for p in (
+    "before", "after", "once", "when", "whenever", "as soon as", "while", "whilst", "until",
+    "till", "untill", "til"))
+_UNTIL = frozenset({"until", "till", "untill", "til"})
+# Typing slips of the connectives above: two neighbouring letters swapped.
+_SWAPPED = {w[:i] + w[i + 1] + w[i] + w[i + 2:]: w
+            for w in ("while", "until", "before", "after", "then", "without", "except")
+            for i in range(len(w) - 1) if w[i] != w[i + 1]}
 
 
 @dataclass(frozen=True, slots=True)
@@ -51,6 +63,9 @@ class Clause:
     subordinate: bool = False
     # "... without raising the tray": what the clause asks for is not to be done
     prohibition: bool = False
+    # "keep the arm folded until ...", "wait at the bar until ...": what holds until the next
+    # clause (a subordinate one) is reached
+    until: bool = False
 
     @property
     def words(self) -> list[str]:
@@ -100,6 +115,15 @@ def strip_edges(words: list[str], start: int, end: int) -> tuple[int, int]:
     return start, end
 
 
+def _respelt(tokens: list[Token]) -> list[Token]:
+    """Connectives with two letters swapped ("whlie", "utnil") read as they are meant."""
+    out = []
+    for t in tokens:
+        word = _SWAPPED.get(t.word)
+        out.append(dataclasses.replace(t, word=word) if word and t.kind == "word" else t)
+    return out
+
+
 def split_instruction(text: str, is_verb: Callable[[str], bool],
                       joined: Callable[[list[str], int], bool] | None = None) -> list[Clause]:
     """The clauses of an instruction in the order they are to be reached.
@@ -110,7 +134,7 @@ def split_instruction(text: str, is_verb: Callable[[str], bool],
     """
     out: list[Clause] = []
     sentence: list[Token] = []
-    for token in [*tokenize(text), None]:
+    for token in [*_respelt(tokenize(text)), None]:
         if token is None or (token.kind == "punct" and token.word in ".;!?\n"):
             if sentence:
                 out += _split_sentence(sentence, text, is_verb, joined)
@@ -128,7 +152,7 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
     lead = starts_with(words, 0, _SUBORDINATE) if not starts_with(words, 0, _SEQUENCE) else 0
     if lead and "," in words[lead:]:
         comma = words.index(",", lead)
-        sub = [dataclasses.replace(c, subordinate=True)
+        sub = [dataclasses.replace(c, subordinate=words[0] not in ("while", "whilst"))
                for c in _split_sentence(tokens[lead:comma], text, is_verb, joined)]
         main = _split_sentence(tokens[comma + 1:], text, is_verb, joined)
         if words[0] == "before":
@@ -172,8 +196,9 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
                 i += 1
                 continue  # "go and get the cup" is one request
             negated = starts_with(words, j, PROHIBITION_OPENERS) and words[j] != "not"
+            stated = starts_with(words, j, CONDITION_OPENERS) and words[j] != "leave"
             if k < len(words) and (is_verb(words[k]) or starts_with(words, j, _SEQUENCE) or
-                                   negated) and not _in_list(words, i):
+                                   negated or stated) and not _in_list(words, i):
                 pieces.append((start, i, sequenced, prohibited))
                 start, sequenced, prohibited = j, False, False
                 i = j
@@ -251,34 +276,56 @@ def _in_list(words: list[str], i: int) -> bool:
 
 
 def _reorder(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Clause]:
-    """Apply "before" and "after" inside clauses: they say which part comes first."""
+    """Apply "before", "after", "when", "until" ... inside clauses (see _CUTS).
+
+    The part that says a state to reach or an act to do first comes first, as a subordinate
+    clause (a statement of a state counts: "when the tank is full").
+    """
     out: list[Clause] = []
     for clause in clauses:
         words = clause.words
-        cut = next((i for i, w in enumerate(words) if w in ("before", "after", "once")
-                    and i + 1 < len(words) and words[i + 1] != "that"), None)
+        cut, n = next(((i, starts_with(words, i, _CUTS)) for i in range(len(words))
+                       if starts_with(words, i, _CUTS) and i + 1 < len(words)
+                       and words[i + starts_with(words, i, _CUTS)] != "that"), (None, 0))
         if cut is None:
             out.append(clause)
             continue
-        word = words[cut]
+        word = " ".join(words[cut:cut + n])
         tokens = clause.tokens
-        head, tail = tokens[:cut], tokens[cut + 1:]
+        head, tail = tokens[:cut], tokens[cut + n:]
         comma = next((k for k, t in enumerate(tail) if t.word == ","), None)
-        if cut == 0 and comma is not None:
+        later = word in ("before",)  # the part after the cut comes last
+        keep_order = word in ("while", "whilst")
+        if cut == 0 and comma is not None and word not in _UNTIL:
             # "before Y, X" / "after Y, X" / "once Y, X"
             inner, rest = tail[:comma], tail[comma + 1:]
-            first, second = (rest, inner) if word == "before" else (inner, rest)
-        elif cut > 0 and _has_verb(tail, is_verb):
-            # "X before Y" / "X after Y"
-            first, second = (head, tail) if word == "before" else (tail, head)
+            first, second = (rest, inner) if later else (inner, rest)
+            sub_first = not later and not keep_order
+        elif cut > 0 and (_has_verb(tail, is_verb) or word in _UNTIL):
+            # "X before Y" / "X after Y" / "X until Y"
+            if word in _UNTIL:
+                out.append(dataclasses.replace(_fresh(head, clause), until=True))
+                out += _reorder([dataclasses.replace(_fresh(tail, clause), subordinate=True,
+                                                     sequenced=True)], is_verb)
+                continue
+            first, second = (head, tail) if later or keep_order else (tail, head)
+            sub_first = not later and not keep_order
         else:
             out.append(clause)
             continue
-        for part, seq in ((first, clause.sequenced), (second, True)):
+        for k, (part, seq) in enumerate(((first, clause.sequenced), (second, True))):
             if part:
-                out += _reorder([Clause(tuple(part), clause.text, seq,
-                                        prohibition=clause.prohibition)], is_verb)
+                done = _reorder([_fresh(part, clause, seq)], is_verb)
+                if k == 0 and sub_first:
+                    done = [dataclasses.replace(c, subordinate=True) for c in done]
+                out += done
     return out
+
+
+def _fresh(tokens: tuple[Token, ...], clause: Clause, sequenced: bool | None = None) -> Clause:
+    """A clause of some of `clause`'s tokens (its place in the sentence forgotten)."""
+    return Clause(tuple(tokens), clause.text, clause.sequenced if sequenced is None
+                  else sequenced, prohibition=clause.prohibition)
 
 
 def _has_verb(tokens: tuple[Token, ...], is_verb: Callable[[str], bool]) -> bool:

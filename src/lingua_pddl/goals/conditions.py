@@ -17,17 +17,24 @@ from dataclasses import dataclass, field
 from lingua_pddl.domain import Domain, value_label
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.facts import Atom, Literal
-from lingua_pddl.goals.lexicon import COPULAS, FUNCTION_WORDS, NEGATIONS, OPPOSITES
+from lingua_pddl.goals.lexicon import (
+    CONDITION_OPENERS,
+    COPULAS,
+    FUNCTION_WORDS,
+    NEGATIONS,
+    OPPOSITES,
+    PARTICLES,
+    STATE_SYNONYMS,
+)
 from lingua_pddl.goals.mentions import Mention
 from lingua_pddl.goals.quantities import Quantity, convert
 from lingua_pddl.goals.readings import Parse, Resolve
 from lingua_pddl.goals.vocabulary import Vocabulary
 from lingua_pddl.goals.words import base_forms
 
-OPENERS = tuple(tuple(p.split()) for p in (
-    "make sure that", "make sure", "ensure that", "ensure", "see to it that", "be sure that",
-    "make certain that", "make certain", "check that", "verify that", "confirm that",
-    "double check that", "ensure that", "i want", "leave"))
+OPENERS = CONDITION_OPENERS
+# "keep the fan off", "keep reefer 201 plugged in": an invariant, said without a copula.
+KEEP = frozenset({("keep",), ("leave",)})
 _MODALS = frozenset({"should", "must", "needs", "need", "has", "have", "ought"})
 _HAVE = frozenset({"has", "have", "had", "carries", "carry", "with", "without"})
 # After "should", "need to", "has to": where something ends up ("the bricks need to go to
@@ -45,6 +52,11 @@ def _opposites() -> dict[str, set[str]]:
 
 
 _OPPOSITE = _opposites()
+# A state word -> the words for the same state ("up" -> raised, lifted ...), itself included.
+_SAME: dict[str, tuple[str, ...]] = {}
+for _group in STATE_SYNONYMS:
+    for _word in _group:
+        _SAME[_word] = tuple(dict.fromkeys((*_SAME.get(_word, (_word,)), *_group)))
 
 
 @dataclass(slots=True)
@@ -58,12 +70,18 @@ class Condition:
     quantities: list[Quantity] = field(default_factory=list)  # numbers after the copula
     relations: list[Mention] = field(default_factory=list)  # mentions after the copula
     explained: set[int] = field(default_factory=set)
+    # words before the copula naming a part of the robot ("the mast light", "your screen")
+    parts: list[tuple[int, str]] = field(default_factory=list)
+    kept: bool = False  # "keep ...": it must stay so (an invariant), not only become so
 
 
-def find_condition(parse: Parse, stated: bool = False) -> Condition | None:
+def find_condition(parse: Parse, stated: bool = False,
+                   own: frozenset[str] = frozenset()) -> Condition | None:
     """The condition a clause states, or None when it is not one.
 
-    With `stated`, a plain statement counts too ("once the tank is filled, ...").
+    With `stated`, a plain statement counts too ("once the tank is filled, ..."). `own` are
+    the words of the robot's own parts and states (Vocabulary.own_words): "make sure the
+    lights are off" is about the robot's lights, no object of the world.
     """
     words, p = parse.words, parse.start
     n = 0
@@ -71,9 +89,17 @@ def find_condition(parse: Parse, stated: bool = False) -> Condition | None:
         if tuple(words[p:p + len(opener)]) == opener and len(opener) > n:
             n = len(opener)
     body = p + n
+    kept = tuple(words[p:body]) in KEEP
     copula = next((i for i in range(body, parse.end) if words[i] in COPULAS | _HAVE
                    | {"holding", "hold", "carrying"} or (
-                       words[i] in _MOTION and any(w in _MODALS for w in words[body:i]))), None)
+                       words[i] in _MOTION and any(w in _MODALS for w in words[body:i])) or (
+                       words[i] == "'s" and _is_state(words, i + 1, parse.end))), None)
+    if copula is None and kept and parse.end - body >= 2:
+        # "keep the lights off", "keep reefer 201 plugged in": the state is the last words
+        copula = parse.end - 2 if words[parse.end - 1] in ("in", "on", "up", "down", "off",
+                                                           "out") and words[
+            parse.end - 2].endswith("ed") else parse.end - 1
+        copula -= 1  # the word before the state stands for the copula
     if copula is None:
         return None
     modal = any(words[i] in _MODALS for i in range(body, copula + 1))
@@ -85,11 +111,15 @@ def find_condition(parse: Parse, stated: bool = False) -> Condition | None:
     if n and words[p] == "leave" and not any(w in ("nothing", "no") for w in words[body:]):
         return None
     subject = next((m for m in parse.mentions if body <= m.start < copula), None)
-    if subject is None and not any(words[i] in ("you", "robot", "yourself", "it")
-                                   for i in range(body, copula + 1)):
+    parts = [(i, words[i]) for i in range(body, copula + kept) if words[i] not in
+             FUNCTION_WORDS and base_forms(words[i]) & own and (
+                 subject is None or not subject.start <= i < subject.end)]
+    if subject is None and not parts and not any(words[i] in ("you", "robot", "yourself",
+                                                              "it")
+                                                 for i in range(body, copula + 1)):
         return None
     negated = False
-    condition = Condition(body=body, subject=subject, negated=False)
+    condition = Condition(body=body, subject=subject, negated=False, parts=parts, kept=kept)
     condition.explained.update(range(p, body))
     after = copula
     for i in range(body, parse.end):
@@ -116,6 +146,15 @@ def find_condition(parse: Parse, stated: bool = False) -> Condition | None:
     return condition
 
 
+def _is_state(words: list[str], i: int, end: int) -> bool:
+    """True when words[i] says a state, so the "'s" before it is "is" ("the light's off")."""
+    if i >= end:
+        return False
+    w = words[i]
+    return w in PARTICLES or w in ("not", "no", "still", "now") or w in _OPPOSITE or \
+        w.endswith("ed")
+
+
 def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
                        resolve: Resolve) -> tuple[list[Literal], set[int]] | None:
     """Facts a condition asks for from the domain's predicates, and the words they explain.
@@ -124,8 +163,9 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
     the condition's participle is.
     """
     words = [w for _, w in condition.words]
-    wanted = {f for w in words for f in base_forms(w)}
-    opposite = {f for w in words for o in _OPPOSITE.get(w, ()) for f in base_forms(o)}
+    wanted = {f for w in words for s in _SAME.get(w, (w,)) for f in base_forms(s)}
+    opposite = {f for w in words for s in _SAME.get(w, (w,)) for o in _OPPOSITE.get(s, ())
+                for f in base_forms(o)}
     if words and words[0].startswith("un") and len(words[0]) > 4:
         opposite |= base_forms(words[0][2:])
     best: tuple[float, list[Literal], set[int]] | None = None
@@ -152,12 +192,17 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
                                    & pwords)}
         score = float(max(hits, flips))
         if not pred.args:
-            # "the tank should be full": the subject's words belong to the predicate's name.
+            # "the tank should be full": the subject's words belong to the predicate's name;
+            # "the mast light should be off": so do the words of the robot's part.
             if condition.subject is not None and not (subject_words & pwords):
+                continue
+            part_forms = {f for _, w in condition.parts for f in base_forms(w)}
+            if condition.parts and not (part_forms & pwords):
                 continue
             if not (hits or flips):
                 continue
-            score += len(subject_words & pwords)
+            score += len(subject_words & pwords) + len(part_forms & pwords)
+            explained |= {i for i, w in condition.parts if base_forms(w) & pwords}
             literals.append(Literal(Atom(pred.name), positive=not negate))
         elif len(pred.args) == 1 and condition.subject is not None and (hits or flips):
             objects = resolve(condition.subject, pred.args[0])

@@ -213,6 +213,15 @@ OPPOSITES: tuple[tuple[str, str], ...] = (
     ("holding", "free"),
 )
 
+# Words for one state: "the hoist is up" is what `hoist_raised` says.
+STATE_SYNONYMS: tuple[tuple[str, ...], ...] = (
+    ("up", "raised", "lifted", "high", "elevated"), ("down", "lowered", "low", "dropped"),
+    ("shut", "closed"), ("on", "lit", "switched on", "turned on"),
+    ("off", "switched off", "turned off", "out"), ("folded", "retracted", "stowed", "tucked"),
+    ("unfolded", "extended", "deployed", "out"), ("full", "filled"), ("empty", "emptied"),
+    ("charged", "full"), ("plugged", "connected", "powered"), ("unplugged", "disconnected"),
+)
+
 # What a "how ADJ is it" question asks about: "check how dry the orchid is" measures moisture.
 QUALITY_NOUNS: dict[str, tuple[str, ...]] = {
     "dry": ("moisture", "humidity", "water"), "wet": ("moisture", "humidity", "water"),
@@ -258,6 +267,11 @@ POLITE_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
       for modal in ("can", "could", "will", "would", "should", "must", "needs to",
                     "need to", "has to", "have to", "is to", "ought to")),
 ))
+# Words that open a goal said as a state: "make sure the vent is closed", "keep the fan off".
+CONDITION_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
+    "make sure that", "make sure", "ensure that", "ensure", "see to it that", "be sure that",
+    "make certain that", "make certain", "check that", "verify that", "confirm that",
+    "double check that", "i want", "leave", "keep"))
 # Words that open a prohibition: what follows is not to be done ("don't touch the cup"). The
 # contractions are already two words ("don't" is "do not").
 PROHIBITION_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (

@@ -41,6 +41,7 @@ from lingua_pddl.goals.conditions import (
 from lingua_pddl.goals.context import DialogueContext
 from lingua_pddl.goals.lexicon import (
     AGAIN,
+    COPULAS,
     FUNCTION_WORDS,
     PARTICLES,
     PREPOSITIONS_GOAL,
@@ -79,6 +80,13 @@ _NO_CUT_AFTER = FUNCTION_WORDS | PREPOSITIONS_GOAL | {"not", "please", "then", "
 _TELLING_VERBS = frozenset({"is", "are", "was", "were", "has", "have", "had", "keeps", "keep",
                             "seems", "looks", "would", "will", "can", "could", "wants",
                             "needs", "just", "still", "already", "left"})
+# What a subordinate clause may say before its act: "once you have served ...".
+_AUXILIARIES = tuple(tuple(p.split()) for p in (
+    "are done with", "are done", "have done", "have finished", "are finished", "are through with",
+    "are through", "have", "has", "are", "is", "had", "finished", "done"))
+# Verbs of waiting somewhere until something happens ("wait at the bar until ...").
+_WAITING = frozenset({"wait", "stay", "remain", "hang", "sit", "stand", "linger", "idle",
+                      "hover", "park"})
 # Scenes kept by a RulesInterpreter: one per domain and world a conversation is on.
 _SCENES = 4
 
@@ -149,6 +157,7 @@ class RulesReader:
         if not clauses:
             return GoalSpec(status=GoalStatus.NOT_UNDERSTOOD, reason="the instruction is empty")
         turn = self.first_turn(context)
+        pending: tuple[Literal, ...] = ()  # what must still hold when the next stage is reached
         k = 0
         while k < len(clauses):
             clause = clauses[k]
@@ -160,34 +169,101 @@ class RulesReader:
                     clause, start, end, turn):
                 return GoalSpec(status=GoalStatus.STOP, reason="stop requested",
                                 explanation=(f"{clause.source(start, end)!r}: stop",))
-            again = any(starts_with(clause.words, i, AGAIN) for i in range(len(clause.words)))
-            if self._repeats_all(clause.words, start, end):
-                turn = self._repeat(turn, clause.source(start, end))
-                continue
-            banned = self._prohibition(clause, start, end, turn)
-            if banned is not None:
-                turn = banned
-                continue
-            read = self.read_clause(clause, start, end, turn, again=again)
-            if read.failed_since(turn) and k < len(clauses):
-                # "phone Mr. Okafor and tell him ...": the clause was half of one request.
-                merged = merge(clause, clauses[k])
-                if merged is not None:
-                    both = self.read_clause(merged, *strip_edges(merged.words, 0, len(
-                        merged.words)), turn)
-                    if not both.failed_since(turn):
-                        turn, k = both, k + 1
-                        continue
-            if read.failed_since(turn):
-                split = self._split_in_two(clause, start, end, turn)
-                if split is not None:
-                    turn = split
+            if clause.until:
+                held = self._holding(clause, start, end, turn)
+                if held is not None:
+                    turn, pending = held
                     continue
-                if k < len(clauses) and self._is_statement(clause, start, end, turn):
-                    turn = self._statement(clause, start, end, turn)
-                    continue
-            turn = read
+            before = len(turn.stages)
+            turn, k = self._step(clause, start, end, turn, clauses, k)
+            if pending and len(turn.stages) > before:
+                # "keep the arm folded until you're in the bedroom": both hold together there.
+                first = turn.stages[before]
+                joined = dataclasses.replace(first, literals=tuple(dict.fromkeys(
+                    (*first.literals, *pending))))
+                turn = dataclasses.replace(turn, stages=(*turn.stages[:before], joined,
+                                                         *turn.stages[before + 1:]))
+                pending = ()
         return self._result(turn)
+
+    def _step(self, clause: Clause, start: int, end: int, turn: Turn, clauses: list[Clause],
+              k: int) -> tuple[Turn, int]:
+        """The turn after one clause, and the index of the clause to read next.
+
+        The next clause is read too when the two are one request.
+        """
+        again = any(starts_with(clause.words, i, AGAIN) for i in range(len(clause.words)))
+        if self._repeats_all(clause.words, start, end):
+            return self._repeat(turn, clause.source(start, end)), k
+        banned = self._prohibition(clause, start, end, turn)
+        if banned is not None:
+            return banned, k
+        start = self._after_auxiliaries(clause, start, end)
+        if clause.subordinate and start > 0 and clause.words[start - 1] in ("you", "we") and \
+                clause.words[start] in COPULAS:
+            start -= 1  # "(until) you are in the bedroom": the robot is the subject
+        read = self.read_clause(clause, start, end, turn, again=again)
+        if read.failed_since(turn) and k < len(clauses):
+            # "phone Mr. Okafor and tell him ...": the clause was half of one request.
+            merged = merge(clause, clauses[k])
+            if merged is not None:
+                both = self.read_clause(merged, *strip_edges(merged.words, 0, len(
+                    merged.words)), turn)
+                if not both.failed_since(turn):
+                    return both, k + 1
+        if read.failed_since(turn):
+            split = self._split_in_two(clause, start, end, turn)
+            if split is not None:
+                return split, k
+            if k < len(clauses) and self._is_statement(clause, start, end, turn):
+                return self._statement(clause, start, end, turn), k
+        return read, k
+
+    def _after_auxiliaries(self, clause: Clause, start: int, end: int) -> int:
+        """Where a subordinate clause's act begins.
+
+        "(once you) have served the cola", "(when you) are done clearing table 3".
+        """
+        if not clause.subordinate:
+            return start
+        words = clause.words
+        n = starts_with(words, start, _AUXILIARIES)
+        if n and start + n < end and self.scene.vocab.is_verb(words[start + n]):
+            return start + n
+        return start
+
+    def _holding(self, clause: Clause, start: int, end: int, turn: Turn
+                 ) -> tuple[Turn, tuple[Literal, ...]] | None:
+        """What holds until the next clause, and the turn after it.
+
+        "keep the hoist up (until ...)", "wait at the bar (until ...)". None when the clause
+        is no such thing (it is read as a request).
+        """
+        words = clause.words
+        draft = turn.draft()
+        if words[start] in ("keep", "leave", "hold"):
+            draft.holding = True
+            self._clause(clause, start, end, draft)
+            draft.holding = False
+            found = tuple(draft.pending)
+            draft.pending.clear()
+            return draft.done(), found
+        if words[start] not in _WAITING:
+            return None
+        # "wait at the bar until ...": where the robot waits, if it says so.
+        text = clause.source(start, end)
+        parse = self._parse(clause, start + 1, end, draft)
+        place: list[Literal] = []
+        if parse.mentions:
+            reading = self._move_reading(parse, draft)
+            if reading is None:
+                draft.problems.append(f"{text!r}: nothing takes the robot there")
+                return draft.done(), ()
+            stages = goal_stages(self.scene, reading, draft)
+            place = [lit for stage in stages or () for lit in stage]
+        draft.explanation.append(f"{text!r}: holds until the next clause "
+                                 f"({', '.join(map(str, place)) or 'waiting'})")
+        return draft.done(), tuple(place)
 
     def read_clause(self, clause: Clause, start: int, end: int, turn: Turn, *,
                     again: bool = False) -> Turn:
@@ -256,6 +332,22 @@ class RulesReader:
         """Never go to the places named ("stay away from stack A")."""
         parse = self._parse(clause, start, end, turn)
         text = clause.source(start, end)
+        best = self._move_reading(parse, turn)
+        if best is None:
+            turn.problems.append(f"nothing takes the robot to {text!r}")
+            return
+        best.every.update(best.objects)
+        choose_objects(best, lambda objects: objects)
+        best.ambiguous.clear()
+        stages = goal_stages(self.scene, best, turn)
+        if stages:
+            turn.forbid([lit for stage in stages for lit in stage], text)
+
+    def _move_reading(self, parse: Parse, turn: Draft) -> Reading | None:
+        """The best reading of a clause's mentions as where the robot is to go.
+
+        None when no capability that moves the robot takes it there.
+        """
 
         def resolve(mention: Mention, type_name: str) -> tuple[str, ...]:
             return references.resolve(self.scene, mention, type_name, turn)
@@ -269,16 +361,7 @@ class RulesReader:
                                       resolve)
             if reading is not None and reading.objects and reading.valid:
                 readings.append(reading)
-        if not readings:
-            turn.problems.append(f"nothing takes the robot to {text!r}")
-            return
-        best = rank(readings)[0]
-        best.every.update(best.objects)
-        choose_objects(best, lambda objects: objects)
-        best.ambiguous.clear()
-        stages = goal_stages(self.scene, best, turn)
-        if stages:
-            turn.forbid([lit for stage in stages for lit in stage], text)
+        return rank(readings)[0] if readings else None
 
     def _split_in_two(self, clause: Clause, start: int, end: int, turn: Turn) -> Turn | None:
         """A failed clause read as two requests said without "and", cut before a verb.
@@ -499,7 +582,8 @@ class RulesReader:
             return found
 
         readings: list[Reading] = []
-        condition = find_condition(parse, stated=clause.subordinate)
+        condition = find_condition(parse, stated=clause.subordinate,
+                                   own=self.scene.vocab.own_words)
         if condition is not None and self._condition(parse, condition, text, turn, resolve):
             return
         best_by_template: dict[Template, Reading] = {}
@@ -602,6 +686,12 @@ class RulesReader:
                 if turn.forbidding:
                     turn.forbid(literals, text)
                     return True
+                if condition.kept and not turn.holding:
+                    self._keep(literals, text, turn)
+                    return True
+                if turn.holding:
+                    turn.pending.extend(literals)
+                    return True
                 turn.stages.append(Stage(tuple(dict.fromkeys(literals)), text))
                 turn.explanation.append(f"{text!r}: condition -> "
                                         f"{', '.join(str(x) for x in literals)}")
@@ -638,11 +728,25 @@ class RulesReader:
             if turn.forbidding:
                 turn.forbid(literals, text)
                 return True
+            if condition.kept and not turn.holding:
+                self._keep(literals, text, turn)
+                return True
+            if turn.holding:
+                turn.pending.extend(literals)
+                return True
             turn.stages.append(Stage(tuple(dict.fromkeys(literals)), text))
             turn.explanation.append(f"{text!r}: condition {word!r} is what {best.capability} "
                                     f"makes true -> {', '.join(str(x) for x in literals)}")
             return True
         return False
+
+    @staticmethod
+    def _keep(literals: list[Literal], text: str, turn: Draft) -> None:
+        """Keep facts as they are ("keep the fan off"): never changed, and true from the start."""
+        unmet = [lit for lit in literals if (lit.atom in turn.facts) != lit.positive]
+        if unmet:  # it does not hold now: make it so first
+            turn.stages.append(Stage(tuple(dict.fromkeys(unmet)), text))
+        turn.forbid(negate(literals), text)
 
     def _bare_destination(self, parse: Parse, resolve: object) -> Reading | None:
         """"charge at the dock": a clause that only names a place and words of its name."""

@@ -111,6 +111,10 @@ class Draft:
     forbidding: bool = False
     # Set while a clause said again is read ("wave again"): its stages are an act repeated.
     repeating: bool = False
+    # Set while what holds until a later clause is read ("keep the arm folded until ..."):
+    # its facts are collected in `pending`, to hold when that clause's stage is reached.
+    holding: bool = False
+    pending: list[Literal] = field(default_factory=list)
 
     def done(self) -> Turn:
         """The changes as a new Turn."""

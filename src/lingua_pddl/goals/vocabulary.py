@@ -102,6 +102,9 @@ class Vocabulary:
     # ... and of the part of the object it is about ("the curtains" of curtains_open, every room)
     part_words: dict[str, frozenset[str]] = field(default_factory=dict)
     part_nouns: frozenset[str] = frozenset()  # every part word
+    # base forms of the words of zero-argument predicates: the robot's own parts and states
+    # ("the mast light", "your screen", "the hoist")
+    own_words: frozenset[str] = frozenset()
     robot_at: str | None = None  # the predicate saying where the robot is
     holding: frozenset[str] = frozenset()  # predicates saying the robot holds an object
 
@@ -401,6 +404,8 @@ def _add_predicates(vocab: Vocabulary, domain: Domain) -> None:
         if parts:
             vocab.part_words[pred.name] = frozenset(parts)
     vocab.part_nouns = frozenset(w for part in vocab.part_words.values() for w in part)
+    vocab.own_words = frozenset(w for pred in domain.predicates if not pred.args
+                                for w in vocab.predicate_words.get(pred.name, ()))
 
 
 def build_vocabulary(domain: Domain) -> Vocabulary:
