@@ -234,6 +234,15 @@ def _shared(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Claus
             out.append(dataclasses.replace(clause, tokens=(*clause.tokens, *nxt.tokens[skip:]),
                                            span=None))
             continue
+        gap = _gap(words, is_verb)
+        if gap is not None:
+            # "take the tea to the office and the coffee to the lab": the verb is said once.
+            verb = 2 if len(words) > 2 and words[1] in PARTICLES else 1
+            out.append(dataclasses.replace(clause, tokens=clause.tokens[:gap], span=None))
+            out.append(dataclasses.replace(clause, tokens=(*clause.tokens[:verb],
+                                                           *clause.tokens[gap + 1:]),
+                                           span=None, sequenced=True))
+            continue
         n = len(words)
         if n >= 4 and words[-2] == "and" and words[-1] in PARTICLES and words[-3] in \
                 PARTICLES and words[-1] != words[-3] and is_verb(words[0]):
@@ -268,6 +277,32 @@ def split_at(clause: Clause, i: int) -> tuple[Clause, Clause]:
     return (dataclasses.replace(clause, tokens=clause.tokens[:i], span=first_span),
             dataclasses.replace(clause, tokens=clause.tokens[i:], span=second_span,
                                 sequenced=True))
+
+
+# Prepositions that, said on both sides of "and", make the second side a pair of its own.
+_GAP_PREPOSITIONS = frozenset({"to", "into", "onto", "on", "in", "at", "for", "from", "with",
+                               "off", "inside"})
+
+
+def _gap(words: list[str], is_verb: Callable[[str], bool]) -> int | None:
+    """The "and" of a verb shared by two object-destination pairs, or None.
+
+    "take the tea to the office and the coffee to the lab", "tag the left crate 'A' and the
+    right one 'B'": each side of "and" has its own object and its own preposition or quote.
+    """
+    if len(words) < 6 or not is_verb(words[0]):
+        return None
+    for i in range(2, len(words) - 2):
+        if words[i] != "and" or _in_list(words, i):
+            continue
+        before, after = words[1:i], words[i + 1:]
+        if is_verb(after[0]) or after[0] in _GAP_PREPOSITIONS:
+            continue
+        said = [w for w in before if w in _GAP_PREPOSITIONS or w == '"']
+        again = [w for w in after[1:] if w in _GAP_PREPOSITIONS or w == '"']
+        if said and again and said[-1] == again[-1]:
+            return i
+    return None
 
 
 def _in_list(words: list[str], i: int) -> bool:

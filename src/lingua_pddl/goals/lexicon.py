@@ -266,6 +266,8 @@ POLITE_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     *(f"{who} {modal}" for who in ("it", "she", "he", "the robot", "we")
       for modal in ("can", "could", "will", "would", "should", "must", "needs to",
                     "need to", "has to", "have to", "is to", "ought to")),
+    *(f"{modal} {who}" for who in ("it", "she", "he", "the robot", "we")
+      for modal in ("can", "could", "will", "would", "should", "shall")),
 ))
 # Words that open a goal said as a state: "make sure the vent is closed", "keep the fan off".
 CONDITION_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (

@@ -309,11 +309,21 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
             reading.score += FILLED
             reading.objects.setdefault(fixed, (fixed,))
     # A "bring" or "give" verb puts something somewhere only when the words name where.
-    if template.role == PUT and template.verb[0] in ("bring", "give") and \
-            " ".join(words[i] for i in verb) in NEEDS_DESTINATION:
+    said = [words[i] for i in verb]
+    if template.role == PUT and template.verb[0] in ("bring", "give") and said and any(
+            " ".join((form, *said[1:])) in NEEDS_DESTINATION for form in base_forms(said[0])):
         assert roles is not None and roles.put is not None
         destination = roles.put[1]
-        if destination not in reading.objects:
+        param = cap.param(destination)
+        me: tuple[str, ...] = ()
+        if destination not in reading.objects and param is not None and base_forms(
+                words[verb[0]]) & {"fetch", "bring"}:
+            # "fetch the paper": bring it to the one who asks, when the world has them.
+            me = resolve(Mention(-1, -1, "me", pronoun="user"), param.type)
+        if me:
+            reading.objects[destination] = me
+            reading.score += PLANNING_FILLED
+        elif destination not in reading.objects:
             reading.score -= 5
             reading.problems.append("where to?")
     # Words nothing explains.

@@ -46,6 +46,10 @@ def resolve(scene: Scene, mention: Mention, type_name: str, turn: TurnState
             if place is not None and scene.is_type(place, type_name):
                 return (place,)
         return ()
+    if mention.pronoun == "user":  # the one who gives the instruction, if the world has them
+        if scene.user is not None and scene.is_type(scene.user, type_name):
+            return (scene.user,)
+        return ()
     if mention.pronoun == "back":
         moved = turn.start is not None and turn.location != turn.start
         target = turn.start if moved else turn.context.previous_location or scene.home()
@@ -68,11 +72,23 @@ def resolve(scene: Scene, mention: Mention, type_name: str, turn: TurnState
 
 
 def narrow(scene: Scene, objects: tuple[str, ...], turn: TurnState) -> tuple[str, ...]:
-    """One of several candidates when context says which: held, then last mentioned."""
+    """One of several candidates when context says which.
+
+    The one held, then the one named last, then the one where the robot is ("go to the shed,
+    then take the rake": the rake in the shed, when only one is there).
+    """
     held = [h for h in scene.held(turn.facts) if h in objects]
     if len(held) == 1:
         return (held[0],)
     recent = [m for m in reversed(turn.recent) if m in objects]
     if recent:
         return (recent[0],)
+    # Only a place the words took the robot to (in this instruction, or the one before): where
+    # it merely happens to stand says nothing of which one is meant.
+    went = turn.named_place or turn.place
+    if went is not None and went == turn.location:
+        here = {o for f in turn.facts if len(f.args) == 2 and went in f.args
+                for o in f.args if o in objects and o != went}
+        if len(here) == 1:
+            return (here.pop(),)
     return objects

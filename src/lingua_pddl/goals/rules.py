@@ -84,6 +84,8 @@ _TELLING_VERBS = frozenset({"is", "are", "was", "were", "has", "have", "had", "k
 _AUXILIARIES = tuple(tuple(p.split()) for p in (
     "are done with", "are done", "have done", "have finished", "are finished", "are through with",
     "are through", "have", "has", "are", "is", "had", "finished", "done"))
+# Verbs that leave what the robot holds where it is ("drop it", "put it down").
+_PUT_DOWN = frozenset({"drop", "release", "deposit", "unload", "leave"})
 # Verbs of waiting somewhere until something happens ("wait at the bar until ...").
 _WAITING = frozenset({"wait", "stay", "remain", "hang", "sit", "stand", "linger", "idle",
                       "hover", "park"})
@@ -568,6 +570,7 @@ class RulesReader:
             start += 1  # "go get the cup"
         parse = self._parse(clause, start, end, turn)
         text = clause.source(start, end)
+        turn.down_here = words[start] in _PUT_DOWN or "down" in words[start + 1:end]
 
         # Scoring the readings of one clause changes nothing in the turn, so what a mention
         # resolves to for a type is worked out once per clause (hundreds of readings on a

@@ -173,10 +173,11 @@ def infer(scene: Scene, cap: Capability, binding: dict[str, str], turn: Draft,
 
     With `robot`, parameters sent to the robot. A fact that names the other arguments
     decides first ("where the item lies", "the feed in the hopper"); the robot's own place
-    decides a planning-only parameter that only the
-    robot's position constrains.
+    decides a planning-only parameter that only the robot's position constrains, and one
+    sent to the robot when the words put something down where it is ("put it down").
     """
-    for robot_place in ((False,) if robot else (False, True)):
+    places = (False, True) if not robot or turn.down_here else (False,)
+    for robot_place in places:
         for p in cap.parameters:
             if p.name in binding or p.is_value or p.planning_only == robot:
                 continue

@@ -115,6 +115,9 @@ class Draft:
     # its facts are collected in `pending`, to hold when that clause's stage is reached.
     holding: bool = False
     pending: list[Literal] = field(default_factory=list)
+    # Set while a clause that puts something down where the robot is is read ("put it down",
+    # "drop it"): a destination the words leave open is the robot's place.
+    down_here: bool = False
 
     def done(self) -> Turn:
         """The changes as a new Turn."""
