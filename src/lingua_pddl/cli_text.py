@@ -54,9 +54,13 @@ def plan_text(task: PlanningTask, result: PlanResult) -> str:
 
     goals = " then ".join(", ".join(contract.goal_text(task, lit) for lit in stage)
                           for stage in task.stages)
-    lines = [f"goal: {goals}"]
+    lines = [f"goal: {goals}"] if task.stages else []
+    if task.constraints:
+        lines.append(f"keeping to: {task.constraints.describe()}")
     if result.status is not PlanStatus.PLANNED:
         lines.append(f"{result.status.value}: {result.reason}")
+    elif not result.steps and not task.stages:
+        lines.append("nothing to do")
     elif not result.steps:
         lines.append("the goal already holds: nothing to do")
     else:

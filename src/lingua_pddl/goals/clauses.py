@@ -196,9 +196,13 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
                 i += 1
                 continue  # "go and get the cup" is one request
             negated = starts_with(words, j, PROHIBITION_OPENERS) and words[j] != "not"
+            # ", I'm feeling better": a statement of its own after a request
+            told = words[i] == "," and j + 1 < len(words) and words[j] in (
+                "i", "we", "it", "that", "there", "she", "he", "they") and words[j + 1] in (
+                "am", "is", "are", "was", "were", "feel", "think", "have", "will")
             stated = starts_with(words, j, CONDITION_OPENERS) and words[j] != "leave"
             if k < len(words) and (is_verb(words[k]) or starts_with(words, j, _SEQUENCE) or
-                                   negated or stated) and not _in_list(words, i):
+                                   negated or stated or told) and not _in_list(words, i):
                 pieces.append((start, i, sequenced, prohibited))
                 start, sequenced, prohibited = j, False, False
                 i = j

@@ -125,6 +125,8 @@ SYNSETS: dict[str, tuple[str, ...]] = {
     "deliver": ("deliver", "bring", "drop off", "hand over", "distribute", "dispatch"),
     "restock": ("restock", "shelve", "put back", "replenish", "refill", "stock"),
     "mark": ("mark", "label", "tag", "flag", "sign"),
+    "show": ("show", "display", "write", "put up", "print", "post", "flash", "present",
+             "put on screen"),
     "lay": ("lay", "lay out", "set out", "arrange"),
 }
 

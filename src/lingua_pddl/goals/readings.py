@@ -46,7 +46,8 @@ UNKNOWN = -3.0  # a content word nothing explains
 UNUSED = -3.0  # an object mentioned that no parameter takes
 FILLED, PLANNING_FILLED, UNFILLED = 2.0, 1.5, -1.0
 LITERAL, MISSING_LITERAL, ABSORBED = 2.0, -0.3, 0.2
-SOURCE_BONUS = {"phrase": 0.3, "name": 0.2, "role": 0.1, "description": 0.0, "choice": 0.0}
+SOURCE_BONUS = {"phrase": 0.3, "name": 0.2, "role": 0.1, "description": 0.0, "choice": 0.0,
+                "product": 0.0}
 _GOAL_NAMES = frozenset({"destination", "to", "target", "goal", "surface", "location", "place",
                          "where", "dest", "recipient", "customer", "person", "patient", "guest"})
 _SOURCE_NAMES = frozenset({"from", "source", "origin", "start", "at"})
@@ -262,7 +263,7 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
     # A message is what is left after the verb and the objects: "tell Nurse Omar that Noah is
     # awake" pages Nurse Omar with "Noah is awake"; objects inside a message are its words.
     _fill_values(parse, cap, template, reading, text=True, inherited=inherited,
-                 synonym=entry.synonym)
+                 synonym=entry.synonym, own=vocab.words.get(cap.name, frozenset()))
     message = [p.name for p in cap.parameters if p.type == "text" and not p.choices
                and p.name in reading.values]
     if message:
@@ -309,17 +310,18 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
             reading.score += FILLED
             reading.objects.setdefault(fixed, (fixed,))
     # A "bring" or "give" verb puts something somewhere only when the words name where.
-    said = [words[i] for i in verb]
-    if template.role == PUT and template.verb[0] in ("bring", "give") and said and any(
-            " ".join((form, *said[1:])) in NEEDS_DESTINATION for form in base_forms(said[0])):
+    verb_words = [words[i] for i in verb]
+    if template.role == PUT and template.verb[0] in ("bring", "give") and verb_words and any(
+            " ".join((form, *verb_words[1:])) in NEEDS_DESTINATION
+            for form in base_forms(verb_words[0])):
         assert roles is not None and roles.put is not None
         destination = roles.put[1]
-        param = cap.param(destination)
+        where = cap.param(destination)
         me: tuple[str, ...] = ()
-        if destination not in reading.objects and param is not None and base_forms(
+        if destination not in reading.objects and where is not None and base_forms(
                 words[verb[0]]) & {"fetch", "bring"}:
             # "fetch the paper": bring it to the one who asks, when the world has them.
-            me = resolve(Mention(-1, -1, "me", pronoun="user"), param.type)
+            me = resolve(Mention(-1, -1, "me", pronoun="user"), where.type)
         if me:
             reading.objects[destination] = me
             reading.score += PLANNING_FILLED
@@ -349,7 +351,7 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
 
 def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Reading,
                  text: bool, inherited: Mapping[str, ArgValue] | None = None,
-                 synonym: bool = False) -> None:
+                 synonym: bool = False, own: frozenset[str] = frozenset()) -> None:
     """Fill value parameters: messages (`text`) after the objects, the others before.
 
     A message that is the rest of the clause (not a quote, not after a colon) needs a verb of
@@ -390,7 +392,7 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
                 continue
         elif param.type == "text":
             before = set(reading.explained)
-            message = _text_value(parse, template, reading)
+            message = _text_value(parse, template, reading, own)
             saying = bool(reading.verb) and bool(
                 base_forms(parse.words[reading.verb[0]]) & (_SAY_VERBS | _TELLING))
             writing = saying or (bool(reading.verb) and bool(
@@ -557,8 +559,13 @@ _TRAILING_RECIPIENT = re.compile(r"\s+(?:to|for) (?:me|us|them|him|her|you|every
                                  r"customers?|staff))$|\s+(?:out loud|aloud)$", re.I)
 
 
-def _text_value(parse: Parse, template: Template, reading: Reading) -> str:
-    """The message a text parameter carries: a quote, what follows a colon, or the rest."""
+def _text_value(parse: Parse, template: Template, reading: Reading,
+                own: frozenset[str] = frozenset()) -> str:
+    """The message a text parameter carries: a quote, what follows a colon, or the rest.
+
+    The rest ends before words that say where the capability puts it (`own`, its words):
+    "write Happy Birthday on your screen" shows "Happy Birthday".
+    """
     words = parse.words
     for i in range(parse.start, parse.end):
         if parse.clause.tokens[i].kind == "quote":
@@ -598,7 +605,14 @@ def _text_value(parse: Parse, template: Template, reading: Reading) -> str:
         return ""  # "seal each box, but not the grey one": the rest says which, not what
     reading.text_from_rest = colon is None
     reading.text_start = after
-    text = parse.clause.source(after, parse.end).strip()
+    stop = parse.end
+    for i in range(parse.end - 1 if colon is None else after, after, -1):
+        if words[i] in ("on", "onto", "to", "in", "into", "at") and any(
+                base_forms(w) & own for w in words[i + 1:parse.end]) and all(
+                w in FUNCTION_WORDS or base_forms(w) & own for w in words[i + 1:parse.end]):
+            stop = i  # "... on your screen", "... on the board": where, not what
+            break
+    text = parse.clause.source(after, stop).strip()
     verb_word = words[reading.verb[0]] if reading.verb else ""
     if verb_word in ("tell", "greet", "inform", "notify", "remind", "ask", "warn"):
         text = _RECIPIENT.sub("", text)

@@ -217,7 +217,8 @@ class RulesReader:
             split = self._split_in_two(clause, start, end, turn)
             if split is not None:
                 return split, k
-            if k < len(clauses) and self._is_statement(clause, start, end, turn):
+            if (k < len(clauses) or turn.stages or turn.constraints) and self._is_statement(
+                    clause, start, end, turn):
                 return self._statement(clause, start, end, turn), k
         return read, k
 
@@ -402,10 +403,14 @@ class RulesReader:
     def _is_statement(self, clause: Clause, start: int, end: int, turn: Turn) -> bool:
         """True for a clause that tells something ("Gate 12 has finished boarding").
 
-        It opens with a noun phrase, then a verb that is no imperative.
+        It opens with a noun phrase, then a verb that is no imperative; or with "I", "it",
+        "that" or "there" and a copula ("I'm feeling much better now", "it's cold in here").
         """
         words = clause.words
         scene = self.scene
+        if words[start] in ("i", "we", "it", "that", "there", "this") and start + 1 < end and \
+                words[start + 1] in _TELLING_VERBS | {"am", "feel", "think", "guess", "hope"}:
+            return True
         if scene.vocab.is_verb(words[start]) and not scene.index.exact(words[start:start + 1]):
             return False
         parse = self._parse(clause, start, end, turn.draft())

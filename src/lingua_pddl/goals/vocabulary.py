@@ -24,6 +24,8 @@ from lingua_pddl.domain import Capability, Domain
 from lingua_pddl.facts import Atom
 from lingua_pddl.goals.lexicon import (
     FUNCTION_WORDS,
+    IRREGULAR,
+    NOUN_SYNONYMS,
     OPPOSITE_VERBS,
     OPPOSITES,
     PARTICLES,
@@ -32,6 +34,7 @@ from lingua_pddl.goals.lexicon import (
 from lingua_pddl.goals.words import base_forms, same_word, words_of
 
 EXACT, SYNONYM, ROLE, DESCRIPTION = 4.0, 3.0, 3.0, 2.5
+PRODUCT = 2.5  # a noun of what the capability makes, said as the verb ("message Sarah")
 MOVE, TAKE, PUT = "move", "take", "put"
 # Built-in verbs by role (the lexicon's synonym sets).
 ROLE_SYNSETS = {MOVE: ("go",), TAKE: ("take",), PUT: ("put", "bring", "give")}
@@ -122,6 +125,12 @@ class Vocabulary:
 
 _LEXICON_VERBS = frozenset(m.split()[0] for members in SYNSETS.values() for m in members)
 _OPPOSITE_VERBS = OPPOSITE_VERBS
+# A noun -> the nouns that can name the same thing ("photo" -> photograph, picture, image).
+_NOUN_SYNONYMS: dict[str, tuple[str, ...]] = {}
+for _group in NOUN_SYNONYMS:
+    for _noun in _group:
+        _NOUN_SYNONYMS[_noun] = tuple(dict.fromkeys((*_NOUN_SYNONYMS.get(_noun, ()),
+                                                     *(g for g in _group if g != _noun))))
 
 
 def _content(words: tuple[str, ...]) -> tuple[str, ...]:
@@ -345,6 +354,7 @@ def _add_capability(vocab: Vocabulary, cap: Capability, roles: Roles) -> None:
                 _add(vocab, Template(capability=cap.name, source="choice", verb=said,
                                      weight=SYNONYM, text=f"{param.name}: {choice}"),
                      synonyms=False)
+    _add_products(vocab, cap)
     for role, target in ((MOVE, roles.move), (TAKE, roles.take),
                          (PUT, roles.put[0] if roles.put else None)):
         if target is None:
@@ -359,6 +369,43 @@ def _add_capability(vocab: Vocabulary, cap: Capability, roles: Roles) -> None:
             for said, forms in _MEMBERS[synset]:
                 for form in forms:
                     vocab.verbs[form].append(VerbEntry(said, template, ROLE, True))
+
+
+def product_nouns(cap: Capability) -> tuple[str, ...]:
+    """The nouns of what a capability makes.
+
+    The words of its effects' predicates that are no verb forms ("shift_report_sent": shift,
+    report; "photo_taken": photo; "watered": none).
+    """
+    out: list[str] = []
+    for atom in cap.add_effects:
+        for word in words_of(atom.predicate):
+            if word in FUNCTION_WORDS or word.endswith(("ed", "en")) or IRREGULAR.get(word) or \
+                    len(word) < 3 or word.isdigit():
+                continue
+            out.append(word)
+    return tuple(dict.fromkeys(out))
+
+
+def _add_products(vocab: Vocabulary, cap: Capability) -> None:
+    """A capability's product nouns said as its verb.
+
+    "message Sarah", "photograph the kitchen" (a noun synonym), "voice note to my son"; with a
+    light verb too ("send in the shift report": see readings.match_verbs).
+    """
+    nouns = product_nouns(cap)
+    if not nouns:
+        return
+    template = Template(capability=cap.name, source="product", verb=(nouns[0],),
+                        literals=nouns[1:], weight=PRODUCT, text=" ".join(nouns))
+    vocab.templates.append(template)
+    for noun in nouns:
+        rest = tuple(n for n in nouns if n != noun)
+        said = Template(capability=cap.name, source="product", verb=(noun,), literals=rest,
+                        weight=PRODUCT, text=" ".join(nouns))
+        for word in (noun, *(s for s in _NOUN_SYNONYMS.get(noun, ()) if " " not in s)):
+            for form in base_forms(word):
+                vocab.verbs[form].append(VerbEntry((word,), said, PRODUCT, word != noun))
 
 
 def _capability_words(cap: Capability) -> frozenset[str]:
