@@ -194,6 +194,9 @@ NOUN_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("yellow", "golden"), ("green", "olive"), ("purple", "violet"), ("brown", "tan"),
     ("small", "little", "tiny", "mini", "smaller"), ("large", "big", "huge", "bigger", "larger"),
     ("tall", "high"), ("short", "low"), ("heavy", "hefty"), ("light", "lightweight"),
+    # units as attribute values are written short ("20ft", "5kg") and said in full
+    ("ft", "foot", "feet"), ("m", "metre", "meter"), ("kg", "kilo", "kilogram"),
+    ("cm", "centimetre", "centimeter"), ("mm", "millimetre", "millimeter"), ("l", "litre"),
     ("window", "pane"),
 )
 

@@ -113,11 +113,13 @@ class ObjectIndex:
         self.longest: dict[str, int] = defaultdict(int)
         self.attribute_words: set[str] = set()
         self.values: dict[str, set[str]] = {}  # object -> its attribute values (lowercase)
+        self.name_digits: set[str] = set()  # the numbers in object names ("bed_2": 2)
         for obj in objects:
             entry = _Entry(obj.name, obj.type)
             self.entries[obj.name] = entry
             self.types[obj.name] = obj.type
             name_words = words_of(obj.name)
+            self.name_digits.update(w for w in name_words if w.isdigit())
             self._phrase(entry, name_words, NAME)
             for alias in obj.aliases:
                 self._phrase(entry, words_of(alias), ALIAS)
@@ -227,6 +229,10 @@ class ObjectIndex:
         for word in words:
             if word in _INNER and result is not None:
                 continue
+            digit = str(int(NUMBER_WORDS[word])) if word in NUMBER_WORDS else ""
+            if digit and word not in self.attribute_words and digit in \
+                    self.attribute_words and digit not in self.name_digits:
+                word = digit  # "the twenty foot box": size 20ft (no name has a 20)
             found = self.objects_of_word(word, properties)
             if (word.isdigit() or word in NUMBER_WORDS) and word not in self.attribute_words:
                 continue
@@ -243,8 +249,10 @@ class ObjectIndex:
                   if (w.isdigit() or (w in NUMBER_WORDS and w != "one"))
                   and w not in self.attribute_words]
         if digits:
-            scored = {n: s for n, s in scored.items()
-                      if all(d in words_of(n) for d in digits)}
+            named = {n: s for n, s in scored.items() if all(d in words_of(n) for d in digits)}
+            if not named and all(d in self.attribute_words for d in digits):
+                named = scored  # "the twenty foot box": the number is its size, not its name
+            scored = named
             for name in list(scored):
                 if any(p[-1].isdigit() for p in self.entries[name].phrases):
                     scored[name] += 200
@@ -624,6 +632,10 @@ class _Finder:
             if narrowed and set(narrowed) != set(inner.candidates):
                 return _narrow(mention, narrowed, (mention.end, inner.end), inner)
             return mention
+        if k + 1 < len(words) and words[k] in ("out", "over", "up", "down", "right", "back",
+                                                "just") and words[k + 1] in \
+                PREPOSITIONS_RELATION and words[k + 1] not in ("of", "for", "with"):
+            k += 1  # "the big table out on the patio", "the lamp over by the window"
         if k >= len(words) or words[k] not in PREPOSITIONS_RELATION:
             return mention
         prep = words[k]

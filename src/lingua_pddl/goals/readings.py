@@ -398,8 +398,13 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
             writing = saying or (bool(reading.verb) and bool(
                 base_forms(parse.words[reading.verb[0]]) & _WRITING))
             slotted = any(name == param.name for name, _ in template.slots)
-            if message and reading.text_from_rest and not writing and (
-                    synonym or (template.source == "phrase" and not slotted)):
+            # "print a customs declaration for the green box": what is written down is no
+            # request about the world's objects (a verb of saying may tell of them).
+            about = reading.text_from_rest and not saying and any(
+                m.candidates and not m.pronoun and m.start >= reading.text_start
+                for m in parse.mentions)
+            if message and reading.text_from_rest and (about or (not writing and (
+                    synonym or (template.source == "phrase" and not slotted)))):
                 # A verb of another sense, or a phrase without this slot ("seal {container}"
                 # and a seal number): its words are no message, and stay to be read.
                 message = ""

@@ -700,7 +700,7 @@ class RulesReader:
                 if turn.holding:
                     turn.pending.extend(literals)
                     return True
-                turn.stages.append(Stage(tuple(dict.fromkeys(literals)), text))
+                _add_stage(turn, literals, text)
                 turn.explanation.append(f"{text!r}: condition -> "
                                         f"{', '.join(str(x) for x in literals)}")
                 return True
@@ -742,7 +742,7 @@ class RulesReader:
             if turn.holding:
                 turn.pending.extend(literals)
                 return True
-            turn.stages.append(Stage(tuple(dict.fromkeys(literals)), text))
+            _add_stage(turn, literals, text)
             turn.explanation.append(f"{text!r}: condition {word!r} is what {best.capability} "
                                     f"makes true -> {', '.join(str(x) for x in literals)}")
             return True
@@ -753,7 +753,7 @@ class RulesReader:
         """Keep facts as they are ("keep the fan off"): never changed, and true from the start."""
         unmet = [lit for lit in literals if (lit.atom in turn.facts) != lit.positive]
         if unmet:  # it does not hold now: make it so first
-            turn.stages.append(Stage(tuple(dict.fromkeys(unmet)), text))
+            _add_stage(turn, unmet, text)
         turn.forbid(negate(literals), text)
 
     def _bare_destination(self, parse: Parse, resolve: object) -> Reading | None:
@@ -796,3 +796,16 @@ def interpret_request(text: str, domain: Domain, world: World,
                       context: DialogueContext | None = None) -> GoalSpec:
     """Interpret `text` for a domain and world with the rules interpreter."""
     return RulesReader(domain, world).read(text, context or DialogueContext(world=world))
+
+
+def _add_stage(turn: Draft, literals: list[Literal], text: str) -> None:
+    """Add a stage a condition asks for; the world after it is what the next clause reads.
+
+    "as soon as the Garcias are seated at table 1, take their order": their table.
+    """
+    turn.stages.append(Stage(tuple(dict.fromkeys(literals)), text, repeat=turn.repeating))
+    for lit in literals:
+        if lit.positive:
+            turn.facts.add(lit.atom)
+        else:
+            turn.facts.discard(lit.atom)
