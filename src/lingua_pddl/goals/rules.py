@@ -55,6 +55,7 @@ from lingua_pddl.goals.quantities import find_quantities
 from lingua_pddl.goals.readings import (
     Parse,
     Reading,
+    Resolve,
     choose_objects,
     match_verbs,
     rank,
@@ -70,7 +71,7 @@ from lingua_pddl.goals.stages import (
     record_stages,
 )
 from lingua_pddl.goals.turn import Draft, Stage, Turn
-from lingua_pddl.goals.vocabulary import MOVE, Template, VerbEntry
+from lingua_pddl.goals.vocabulary import DESCRIPTION, MOVE, PUT, Template, VerbEntry
 from lingua_pddl.goals.words import base_forms
 from lingua_pddl.world import World
 
@@ -615,6 +616,8 @@ class RulesReader:
             reading = self._bare_destination(parse, resolve)
             if reading is not None:
                 readings.append(reading)
+        if not readings or not any(r.valid for r in readings):
+            readings += self._denominal(parse, resolve)
         if not readings:
             words = [w for w in parse.words[start:end] if w not in FUNCTION_WORDS
                      and w not in (",", ":", '"')]
@@ -756,6 +759,62 @@ class RulesReader:
             _add_stage(turn, unmet, text)
         turn.forbid(negate(literals), text)
 
+    def _denominal(self, parse: Parse, resolve: Resolve) -> list[Reading]:
+        """Readings of a verb made from the noun of a place or container.
+
+        "dock" goes to the dock; "shelve the novel" puts it on its shelf; "box the mugs"
+        puts them in a box: what a capability that moves the robot, or puts things, does
+        with the objects the noun names (one that a fact or attribute ties to the thing, when
+        several fit; else asked about).
+        """
+        words = parse.words
+        p = parse.start
+        nouns = {w for w in _noun_forms(words[p])}
+        scored: dict[str, int] = {}
+        for noun in nouns:
+            for name, score in self.scene.index.exact((noun,)).items():
+                scored[name] = max(scored.get(name, 0), score)
+        if not scored:
+            return []
+        top = max(scored.values())
+        places = tuple(sorted(n for n, s in scored.items() if s == top))
+        named = Mention(p, p + 1, words[p], places, prep="to", words=(words[p],))
+        things = tuple(m for m in parse.mentions if m.start > p)
+        role = PUT if any((m.candidates and not m.pronoun) or m.pronoun in ("it", "them")
+                          for m in things) else MOVE
+        sub = Parse(clause=parse.clause, words=words, start=p, end=parse.end,
+                    mentions=(named, *things), quantities=parse.quantities)
+        out = []
+        for template in self.scene.vocab.templates:
+            if template.role != role:
+                continue
+            entry = VerbEntry((), template, DESCRIPTION, True)
+            reading = read_capability(sub, entry, (), self.scene.domain, self.scene.vocab,
+                                      resolve)
+            if reading is None or named not in reading.mentions.values():
+                continue
+            if role == PUT:
+                self._own_place(reading, named)
+            out.append(reading)
+        return out
+
+    def _own_place(self, reading: Reading, named: Mention) -> None:
+        """Of several places a noun names, the one a fact or attribute ties to the thing."""
+        roles = self.scene.vocab.roles.get(reading.capability)
+        if roles is None or roles.put is None:
+            return
+        thing, place = roles.put
+        objects, places = reading.objects.get(thing, ()), reading.objects.get(place, ())
+        if len(places) < 2 or not objects:
+            return
+        facts = self.scene.world.facts
+        tied = tuple(c for c in places if any(
+            c in f.args and any(o in f.args for o in objects) for f in facts) or any(
+            c in {str(v).lower().replace(" ", "_") for v in self.scene.attributes.get(o, {})
+                  .values()} for o in objects))
+        if tied:
+            reading.objects[place] = tied
+
     def _bare_destination(self, parse: Parse, resolve: object) -> Reading | None:
         """"charge at the dock": a clause that only names a place and words of its name."""
         places = [m for m in parse.mentions if m.candidates and not m.pronoun]
@@ -796,6 +855,18 @@ def interpret_request(text: str, domain: Domain, world: World,
                       context: DialogueContext | None = None) -> GoalSpec:
     """Interpret `text` for a domain and world with the rules interpreter."""
     return RulesReader(domain, world).read(text, context or DialogueContext(world=world))
+
+
+def _noun_forms(verb: str) -> list[str]:
+    """The nouns a verb may be made from ("shelve" -> shelf, "boxing" -> box, "dock")."""
+    out: list[str] = []
+    for form in base_forms(verb):
+        out.append(form)
+        if form.endswith("ve"):
+            out.append(form[:-2] + "f")  # shelve -> shelf
+        if form.startswith("re") and len(form) > 5:
+            out.append(form[2:])  # refuel -> fuel
+    return list(dict.fromkeys(out))
 
 
 def _add_stage(turn: Draft, literals: list[Literal], text: str) -> None:
