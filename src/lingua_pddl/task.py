@@ -97,7 +97,8 @@ def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], .
         match_all: require every tag rather than any.
         chain: plan to make this capability applicable and end with it.
         constraints: steps to avoid and facts never to change (checked here).
-        repeated: stages that do an act again (see PlanningTask).
+        repeated: stages that do an act again (see PlanningTask); a stage that asks again
+            for a fact of an earlier stage is one too.
 
     Raises:
         CapabilityError: for a bad world, goal, chain target or constraint.
@@ -115,7 +116,15 @@ def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], .
                              for a in world.facts)
     allowed = domain.restricted(tags, match_all) if tags else domain
     checked = check_constraints(domain, world, constraints or NO_CONSTRAINTS)
-    again = frozenset(k for k in repeated if 0 < k < len(resolved))
+    # A fact asked for again in a later stage is an act done again ("say hello ... and say
+    # hello again"): said by the words (`repeated`) or by the stages themselves.
+    earlier: set[Atom] = set()
+    again_asked = set(repeated)
+    for k, stage in enumerate(resolved):
+        if k and any(lit.positive and lit.atom in earlier for lit in stage):
+            again_asked.add(k)
+        earlier |= {lit.atom for lit in stage if lit.positive}
+    again = frozenset(k for k in again_asked if 0 < k < len(resolved))
     return PlanningTask(domain=allowed, world=world, stages=resolved, full_domain=domain,
                         chain=chain, constraints=checked, repeated=again)
 
