@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 from lingua_pddl.goals.mentions import ObjectIndex, Relations, find_mentions
-from lingua_pddl.goals.words import normalise, tokenize
+from lingua_pddl.goals.words import tokenize
 from lingua_pddl.loading import load_domain
 from lingua_pddl.world import world_objects
 
@@ -23,7 +23,7 @@ def workshop():
 
 def mentions(workshop, text, **kw):
     index, relations = workshop
-    words = [t.word for t in tokenize(normalise(text)[0])]
+    words = [t.word for t in tokenize(text)]
     return [(m.text, m.candidates, m.every) for m in find_mentions(words, index, relations,
                                                                    **kw)]
 

@@ -22,6 +22,7 @@ from lingua_pddl.goals.lexicon import (
     POLITE_OPENERS,
     PROHIBITION_OPENERS,
 )
+from lingua_pddl.goals.vocabulary import opposite_verbs
 from lingua_pddl.goals.words import Token, tokenize
 
 # Words that always start a new clause, longest first.
@@ -219,7 +220,8 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
 def _shared(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Clause]:
     """Clauses that share their object.
 
-    "open and close the hatch" is "open the hatch" and "close the hatch"; "switch the lights
+    "open and close the hatch" (verbs of opposite acts) is "open the hatch" and "close the
+    hatch"; "switch the lights
     on and off" is "switch the lights on" and "switch the lights off".
     """
     out: list[Clause] = []
@@ -230,9 +232,9 @@ def _shared(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Claus
         clause = dataclasses.replace(clause, tokens=tokens)
         words = clause.words
         nxt = clauses[k + 1] if k + 1 < len(clauses) else None
-        if nxt is not None and not nxt.sequenced and 1 <= len(words) <= 2 and is_verb(
-                words[0]) and all(w in PARTICLES for w in words[1:]) and len(nxt.words) > 1 \
-                and is_verb(nxt.words[0]):
+        if nxt is not None and not nxt.sequenced and len(words) == 1 and is_verb(
+                words[0]) and len(nxt.words) > 1 and is_verb(nxt.words[0]) and \
+                opposite_verbs((words[0],), (nxt.words[0],)):
             # "open" of "open and close the hatch": the next clause's object is its object too.
             skip = 2 if len(nxt.words) > 2 and nxt.words[1] in PARTICLES else 1
             out.append(dataclasses.replace(clause, tokens=(*clause.tokens, *nxt.tokens[skip:]),

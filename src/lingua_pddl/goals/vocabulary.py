@@ -289,13 +289,13 @@ def _synonyms(key: tuple[str, ...], senses: tuple[str, ...]
     out = []
     for name in sorted(synsets):
         for said, forms in _MEMBERS[name]:
-            if said not in seen and not _opposite(key, said):
+            if said not in seen and not opposite_verbs(key, said):
                 seen.add(said)
                 out.append((said, forms))
     return tuple(out)
 
 
-def _opposite(a: tuple[str, ...], b: tuple[str, ...]) -> bool:
+def opposite_verbs(a: tuple[str, ...], b: tuple[str, ...]) -> bool:
     """True when two verbs mean opposite acts ("raise" and "lower")."""
     for x, y in ((" ".join(a), " ".join(b)), (a[0], b[0])):
         forms_x, forms_y = base_forms(x.split()[0]), base_forms(y.split()[0])
