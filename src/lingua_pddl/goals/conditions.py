@@ -108,8 +108,9 @@ def find_condition(parse: Parse, stated: bool = False,
             copula > body and words[copula - 1] in _MODALS) and \
             not any(w in ("should", "must") for w in words[body:parse.end]):
         return None
-    if n and words[p] == "leave" and not any(w in ("nothing", "no") for w in words[body:]):
-        return None
+    if n and words[p] == "leave" and not any(w in ("nothing", "no") for w in words[body:]) \
+            and not _is_state(words, parse.end - 1, parse.end):
+        return None  # "leave the book on the table" puts it there; "leave it unlocked" is a state
     subject = next((m for m in parse.mentions if body <= m.start < copula), None)
     parts = [(i, words[i]) for i in range(body, copula + kept) if words[i] not in
              FUNCTION_WORDS and base_forms(words[i]) & own and (
@@ -124,8 +125,9 @@ def find_condition(parse: Parse, stated: bool = False,
     after = copula
     for i in range(body, parse.end):
         w = words[i]
-        if subject is not None and subject.start <= i < subject.end:
-            continue
+        if subject is not None and subject.start <= i < subject.end and not (
+                kept and i > copula):
+            continue  # ("keep the saw running": the mention took the state word too)
         if w in NEGATIONS or w in ("longer", "without"):
             negated = not negated if w != "longer" else negated
             condition.explained.add(i)

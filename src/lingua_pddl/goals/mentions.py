@@ -376,14 +376,14 @@ class _Finder:
                 continue
             mention = dataclasses.replace(mention, prep=prep)
             mention = self.coordination(self.post_modifiers(mention))
-            mention = self.exception(self.possessed(mention))
+            mention = self.exception(self.possessed(mention), out)
             out.append(mention)
             self.last = mention.possessor or mention.candidates or self.last
             i = mention.end
             prep = ""
         return out
 
-    def exception(self, mention: Mention) -> Mention:
+    def exception(self, mention: Mention, before: list[Mention] | None = None) -> Mention:
         """The objects left when some are excepted.
 
         "every shelf except shelf 3", "each box, but not the grey one", "everything from the
@@ -401,9 +401,19 @@ class _Finder:
         inner = self.coordination(self.post_modifiers(inner))
         out = set(inner.candidates)
         keep = tuple(c for c in mention.candidates if c not in out)
+        if len(keep) == len(mention.candidates) and before:
+            # "give both wrenches to Sam but not the red one": the wrenches, named before
+            for k in range(len(before) - 1, -1, -1):
+                earlier = before[k]
+                kept = tuple(c for c in earlier.candidates if c not in out)
+                if kept and len(kept) < len(earlier.candidates):
+                    before[k] = dataclasses.replace(
+                        earlier, candidates=kept, members=(), both=False, excluded=tuple(
+                            c for c in earlier.candidates if c in out))
+                    return dataclasses.replace(mention, end=inner.end)
         if not keep:
             return mention
-        return dataclasses.replace(mention, end=inner.end, candidates=keep,
+        return dataclasses.replace(mention, end=inner.end, candidates=keep, both=False,
                                    excluded=tuple(c for c in mention.candidates if c in out),
                                    members=())
 
