@@ -590,6 +590,10 @@ def _text_value(parse: Parse, template: Template, reading: Reading,
     saying = False
     lead = after
     unused = {i for m in reading.unused for i in range(m.start, m.end)}
+    # "show Back at 5": a place word the reading did not use is a word of the message
+    taken = set(reading.mentions.values())
+    unused |= {i for m in parse.mentions if m.pronoun and m not in taken
+               for i in range(m.start, m.end)}
     read = reading.explained - unused  # what the verb, literals, values and objects took
     while after < parse.end:
         w = words[after]
