@@ -112,8 +112,12 @@ class ObjectIndex:
         # the first word of a multi-word phrase -> longest phrase length, for quick matching
         self.longest: dict[str, int] = defaultdict(int)
         self.attribute_words: set[str] = set()
+        # words of attribute keys only ("temperature" of `temperature: 28`): alone they name
+        # no object ("the tube with barcode TB-1004" needs the value too)
+        self.key_words: set[str] = set()
         self.values: dict[str, set[str]] = {}  # object -> its attribute values (lowercase)
         self.name_digits: set[str] = set()  # the numbers in object names ("bed_2": 2)
+        self.values_words: set[str] = set()  # words of attribute values
         for obj in objects:
             entry = _Entry(obj.name, obj.type)
             self.entries[obj.name] = entry
@@ -137,10 +141,12 @@ class ObjectIndex:
                 for word in words_of(key):
                     self._word(entry, word, PART)  # "the tube with barcode TB-1004"
                     self.attribute_words.add(word)
+                    self.key_words.add(word)
                 for synonym in SYNONYMS.get(" ".join(value_words), ()):
                     for word in synonym.split():
                         self._word(entry, word, DESCRIBED)
                         self.attribute_words.add(word)
+                self.values_words.update(value_words)
                 if key == "kind":
                     self._phrase(entry, value_words, KIND)
                 for word in value_words:
@@ -553,6 +559,9 @@ class _Finder:
         phrase = tuple(run[i:run_end])
         if all(w.isdigit() for w in phrase) and not index.exact(phrase):
             return None  # "print 12 copies": a number, not the object with 12 in its name
+        if all(w in index.key_words and not index.exact((w,)) and w not in index.values_words
+               for w in phrase):
+            return None  # "log the temperature": what places have, not a place
         if not any(index.objects_of_word(w) or w.isdigit() or base_forms(w) & self.nouns
                    for w in phrase) and not (every or (is_plural(phrase[-1]) and start < i)):
             # State words alone name objects only as "all the call lights", "the open ones";

@@ -39,6 +39,7 @@ from lingua_pddl.goals.vocabulary import (
     Template,
     VerbEntry,
     Vocabulary,
+    product_nouns,
 )
 from lingua_pddl.goals.words import base_forms, same_word, words_of
 
@@ -216,6 +217,9 @@ def _expected_class(cap: Capability, param: Param, template: Template, vocab: Vo
             return "goal"
         if roles.take == param.name or (roles.put and roles.put[0] == param.name):
             return ""
+    if param.planning_only and vocab.robot_at and (roles is None or roles.move is None) and any(
+            a.predicate == vocab.robot_at and a.args == (param.name,) for a in cap.preconditions):
+        return None  # where the robot does it (not where a move starts): "in tunnel 2"
     words = set(re.split(r"[_\W]+", param.name.lower()))
     if words & _SOURCE_NAMES:
         return "source"
@@ -259,6 +263,17 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
             literal_at[at] = literal
             reading.score += LITERAL
     _fill_values(parse, cap, template, reading, text=False, inherited=inherited)
+    # The noun of what the capability makes, said with its verb, counts as a word of it
+    # ("log the temperature": measure_temperature makes temperature_logged).
+    made = {f for n in product_nouns(cap) for f in base_forms(n)}
+    named = {i for m in parse.mentions if m.candidates and not m.pronoun and not all(
+        w in vocab.part_nouns for w in m.words) for i in range(m.start, m.end)}
+    for i in range(parse.start, parse.end):
+        if made and i not in explained and i not in reading.verb and i not in named and \
+                base_forms(words[i]) & made and template.source != "product":
+            explained.add(i)
+            reading.score += LITERAL
+            break
     _fill_objects(parse, cap, template, vocab, reading, resolve, entry.synonym)
     # A message is what is left after the verb and the objects: "tell Nurse Omar that Noah is
     # awake" pages Nurse Omar with "Noah is awake"; objects inside a message are its words.
@@ -643,7 +658,12 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
                 if not any(i in reading.verb for i in range(m.start, m.end))]
     # Words of a literal ("refill the water tank", "put the lids on"): such a mention fills a
     # parameter only when no other mention does.
-    literal = [m.pronoun == "" and any(i in reading.explained for i in range(m.start, m.end))
+    # ... and so does a mention of only what the capability makes ("log the temperature": the
+    # temperature is no place, though places have a temperature).
+    made = {f for n in product_nouns(cap) for f in base_forms(n)}
+    literal = [m.pronoun == "" and (any(i in reading.explained for i in range(m.start, m.end))
+                                    or (bool(made) and all(base_forms(w) & made
+                                                           for w in m.words)))
                for m in mentions]
     # score[k][j]: what mention k filling parameter j scores (None: it cannot).
     scores: list[list[tuple[float, tuple[str, ...]] | None]] = []
@@ -694,6 +714,13 @@ def _slot_score(mention: Mention, param: Param, literal: bool, cap: Capability,
     if param.planning_only and mention.every and mention.words[:1] in (("everything",),
                                                                         ("the",)):
         return None  # "everything", "the rest": the things the act is about, not where
+    if mention.words and mention.narrowed_by is None and not mention.pronoun and all(
+            w in vocab.part_nouns for w in mention.words):
+        # "the temperature" of temperature_logged(place) names every place: only for the
+        # capability that makes that fact ("log the temperature" is no place to upload from)
+        preds = {p for p, ws in vocab.part_words.items() if set(mention.words) & ws}
+        if not any(a.predicate in preds for a in (*cap.add_effects, *cap.delete_effects)):
+            return None
     objects = _resolve_members(mention, param.type, resolve)
     if not objects:
         return None
@@ -703,6 +730,9 @@ def _slot_score(mention: Mention, param: Param, literal: bool, cap: Capability,
         score -= 1.0  # reached through a fact ("to the tower": where it is seen)
     expected = _expected_class(cap, param, template, vocab)
     got = _prep_class(mention.prep)
+    if expected is None and param.planning_only and mention.prep in (
+            "to", "into", "onto", "towards", "toward"):
+        score -= 1.5  # where the robot does it is no "to the bench"
     if mention.pronoun == "back" and expected != "goal":
         return None  # "back" is where the robot or an object goes
     if mention.pronoun in ("there", "here", "back"):
@@ -787,8 +817,11 @@ def _fill_from_relations(parse: Parse, cap: Capability, template: Template, voca
                          reading: Reading, resolve: Resolve, synonym: bool,
                          params: list[Param]) -> None:
     # The objects of a relation that narrowed a mention may also be arguments ("take Emma from
-    # the returns cart": where it is taken from).
-    for name, mention in list(reading.mentions.items()):
+    # the returns cart": where it is taken from; "measure the gas in tunnel 1": where).
+    taken = set(reading.mentions.values())
+    literals = [(None, m) for m in parse.mentions if m.relation is not None and m not in taken
+                and any(i in reading.explained for i in range(m.start, m.end))]
+    for name, mention in [*reading.mentions.items(), *literals]:
         inner = mention.relation
         if inner is None:
             continue
@@ -797,11 +830,24 @@ def _fill_from_relations(parse: Parse, cap: Capability, template: Template, voca
                 continue
             objects = resolve(inner, param.type)
             expected = _expected_class(cap, param, template, vocab)
-            if not objects or _prep_class(words_before(parse, inner)) != expected:
+            roles = vocab.roles.get(cap.name)
+            located = param.planning_only and expected is None and bool(vocab.robot_at) and (
+                roles is None or roles.move is None) and any(
+                a.predicate == vocab.robot_at and a.args == (param.name,)
+                for a in cap.preconditions) and len(objects) == 1 and words_before(
+                parse, inner) in ("in", "at", "on", "inside", "within")
+            if not objects or (_prep_class(words_before(parse, inner)) != expected and
+                               not located):
                 continue
             # The object already is there: that is where it is taken from, or, for a verb of
             # putting said outright ("put the book on the shelf"), where it stays.
             slotted = any(slot == param.name for slot, _ in template.slots)
+            if name is None or located:
+                if located:  # where the robot does it
+                    reading.objects[param.name] = objects
+                    reading.mentions[param.name] = inner
+                    reading.score += 0.5
+                break
             if expected == "source" or (not synonym and (template.verb[0] in PUT_VERBS
                                                          or slotted)):
                 reading.objects[param.name] = objects

@@ -148,6 +148,16 @@ def goal_effects(scene: Scene, cap: Capability, words: Mapping[str, str],
                     if not any(x in parameters for x in a.args)]
         if literals and (positive or not cap.add_effects):
             return literals, []
+    # What it makes true where the robot does it, the place known from the state ("measure
+    # the gas": gas_reading of where the robot is).
+    located = {p.name for p in cap.parameters if p.planning_only and p.name in binding and any(
+        a.predicate == scene.vocab.robot_at and a.args == (p.name,) for a in cap.preconditions)}
+    if located and not open_about_words:
+        literals = [Literal(g, True) for a in cap.add_effects if a.args and all(
+            x in located or x not in parameters for x in a.args) for g in [ground(a)]
+            if g is not None]
+        if literals:
+            return literals, []
     # A parameter the words left open decides the goal: ask which one is meant.
     asks: list[Ambiguity] = []
     for p in cap.parameters:

@@ -411,7 +411,8 @@ def _add_products(vocab: Vocabulary, cap: Capability) -> None:
 def _capability_words(cap: Capability) -> frozenset[str]:
     """Base forms of every word a capability's phrases, name, description and parameters use."""
     found: set[str] = set()
-    texts = [*(_SLOT.sub(" ", phrase) for phrase in cap.phrases), cap.name, cap.description]
+    texts = [*(_SLOT.sub(" ", phrase) for phrase in cap.phrases), cap.name, cap.description,
+             *product_nouns(cap)]
     texts += [f"{p.name} {p.description}" for p in cap.parameters]
     texts += [str(c).lower() for p in cap.parameters for c in p.choices or ()]
     for text in texts:
