@@ -369,9 +369,14 @@ class _Finder:
                     continue
             if w in ("there", "here", "back") or (w == "inside" and (
                     i + 1 >= len(words) or words[i + 1] in ("and", "then", ","))):
-                out.append(Mention(i, i + 1, w, pronoun="there" if w == "inside" else w,
-                                   prep=prep, words=(w,)))
-                i += 1
+                # "come back here": back to where the instruction began, one place
+                end = i + 2 if w == "back" and words[i + 1:i + 2] == ["here"] else i + 1
+                kind = "there" if w == "inside" else w
+                if w == "here" and i > 0 and words[i - 1] == "back":
+                    kind = "back"  # "come back here" (the verb took "back")
+                out.append(Mention(i, end, " ".join(words[i:end]), pronoun=kind, prep=prep,
+                                   words=tuple(words[i:end])))
+                i = end
                 prep = ""
                 continue
             mention = self.noun_phrase(i)

@@ -62,7 +62,7 @@ from lingua_pddl.goals.readings import (
     read_capability,
 )
 from lingua_pddl.goals.scene import Scene
-from lingua_pddl.goals.spec import GoalSpec, GoalStatus
+from lingua_pddl.goals.spec import Ambiguity, GoalSpec, GoalStatus
 from lingua_pddl.goals.stages import (
     explain_reading,
     goal_effects,
@@ -577,6 +577,13 @@ class RulesReader:
         parse = self._parse(clause, start, end, turn)
         text = clause.source(start, end)
         turn.down_here = words[start] in _PUT_DOWN or "down" in words[start + 1:end]
+        # the robot's own parts this clause names, for an "it" in the next ("the magnet")
+        in_mentions = {i for m in parse.mentions if m.candidates for i in range(m.start, m.end)}
+        parts = [w for i, w in enumerate(words[start:end], start) if i not in in_mentions
+                 and w not in FUNCTION_WORDS and base_forms(w) & self.scene.vocab.own_words]
+        earlier_parts = turn.parts
+        if parts:
+            turn.parts = (*turn.parts, *parts)
 
         # Scoring the readings of one clause changes nothing in the turn, so what a mention
         # resolves to for a type is worked out once per clause (hundreds of readings on a
@@ -627,8 +634,16 @@ class RulesReader:
             turn.unknown += words or [parse.words[start]]
             turn.explanation.append(f"{text!r}: no capability reads {parse.words[start]!r}")
             return
+        if earlier_parts and any(m.pronoun == "it" for m in parse.mentions) and not parts:
+            # "keep the magnet on until ..., then switch it off": "it" is the part named last
+            named = base_forms(earlier_parts[-1])
+            for reading in readings:
+                if named & self.scene.vocab.words.get(reading.capability, frozenset()):
+                    reading.score += 1.0
         ranked = rank(readings)
         best = ranked[0]
+        if not turn.forbidding and self._unsure(ranked, turn):
+            return
         if turn.forbidding:
             # A prohibition about "the cup" holds for every cup it may mean.
             best.every.update(best.objects)
@@ -664,6 +679,37 @@ class RulesReader:
         if back:
             stages = [*stages, back]
         record_stages(self.scene, best, stages, parse, turn)
+
+    def _unsure(self, ranked: list[Reading], turn: Draft) -> bool:
+        """True, after asking, when two capabilities read the clause equally well.
+
+        And they would do different things ("switch it off": the beacon or the magnet?).
+        """
+        if len(ranked) < 2 or not ranked[0].valid or not ranked[1].valid or abs(
+                ranked[0].score - ranked[1].score) > 1e-6 or \
+                ranked[0].capability == ranked[1].capability:
+            return False
+        goals = []
+        for reading in ranked[:2]:
+            scratch = turn.done().draft()
+
+            def narrow(objects: tuple[str, ...], on: Draft = scratch) -> tuple[str, ...]:
+                return references.narrow(self.scene, objects, on)
+
+            choose_objects(reading, narrow)
+            if reading.ambiguous:
+                return False
+            found = goal_stages(self.scene, reading, scratch)
+            if not found:
+                return False
+            goals.append(found)
+        if goals[0] == goals[1]:
+            return False
+        turn.ambiguous.append(Ambiguity(mention="request", candidates=(
+            ranked[0].capability, ranked[1].capability)))
+        turn.explanation.append(f"{ranked[0].capability} and {ranked[1].capability} read it "
+                                "equally well: asked")
+        return True
 
     def _and_back(self, reading: Reading, parse: Parse, turn: Draft) -> tuple[Literal, ...]:
         """The way back of "go to the quay and back": where the robot was before the clause."""

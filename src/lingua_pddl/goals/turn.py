@@ -61,6 +61,7 @@ class Turn:
     explanation: tuple[str, ...] = ()
     previous: Reading | None = None  # the reading of the last clause that asked for something
     constraints: Constraints = NO_CONSTRAINTS  # what the clauses so far forbid
+    parts: tuple[str, ...] = ()  # words of the robot's own parts named so far ("the magnet")
 
     def draft(self) -> Draft:
         """A mutable copy to make one step's changes on."""
@@ -72,7 +73,7 @@ class Turn:
                      values={k: dict(v) for k, v in self.values.items()},
                      ambiguous=list(self.ambiguous), unknown=list(self.unknown),
                      problems=list(self.problems), explanation=list(self.explanation),
-                     previous=self.previous, constraints=self.constraints)
+                     previous=self.previous, constraints=self.constraints, parts=self.parts)
 
     def failed_since(self, before: Turn) -> bool:
         """True when the steps from `before` to this turn left words, problems or questions."""
@@ -107,6 +108,7 @@ class Draft:
     explanation: list[str]
     previous: Reading | None
     constraints: Constraints
+    parts: tuple[str, ...] = ()
     # Set while a prohibition is read: what the clause asks for becomes a constraint.
     forbidding: bool = False
     # Set while a clause said again is read ("wave again"): its stages are an act repeated.
@@ -129,7 +131,7 @@ class Draft:
                     values={k: MappingProxyType(dict(v)) for k, v in self.values.items()},
                     ambiguous=tuple(self.ambiguous), unknown=tuple(self.unknown),
                     problems=tuple(self.problems), explanation=tuple(self.explanation),
-                    previous=self.previous, constraints=self.constraints)
+                    previous=self.previous, constraints=self.constraints, parts=self.parts)
 
     def forbid(self, literals: tuple[Literal, ...] | list[Literal], source: str) -> None:
         """What `literals` make happen must not happen: each becomes a `never` constraint."""

@@ -125,6 +125,10 @@ class Vocabulary:
 
 _LEXICON_VERBS = frozenset(m.split()[0] for members in SYNSETS.values() for m in members)
 _OPPOSITE_VERBS = OPPOSITE_VERBS
+# Verbs of moving something up, and down: a phrasal verb with the other particle is their
+# opposite ("bring it down" never raises the mast).
+_UPWARD = frozenset({"raise", "lift", "hoist", "elevate", "increase", "extend"})
+_DOWNWARD = frozenset({"lower", "drop", "reduce", "decrease", "retract"})
 # A noun -> the nouns that can name the same thing ("photo" -> photograph, picture, image).
 _NOUN_SYNONYMS: dict[str, tuple[str, ...]] = {}
 for _group in NOUN_SYNONYMS:
@@ -274,17 +278,18 @@ _MEMBERS = {name: tuple((tuple(m.split()), base_forms(m.split()[0])) for m in me
 
 
 @lru_cache(maxsize=4096)
-def _synonyms(key: tuple[str, ...], senses: tuple[str, ...]
+def _synonyms(key: tuple[str, ...], senses: tuple[str, ...], avoid: tuple[str, ...] = ()
               ) -> tuple[tuple[tuple[str, ...], frozenset[str]], ...]:
     """The lexicon's synonyms of a verb (its words, first-word forms), in order, each once.
 
-    `senses` keeps only those synsets when the verb is in one of them. Verbs repeat across a
-    large domain's capabilities, so this is worked out once per verb.
+    `senses` keeps only those synsets when the verb is in one of them; `avoid` leaves those
+    out. Verbs repeat across a large domain's capabilities, so this is worked out once per verb.
     """
     synsets = {name for form in base_forms(key[0]) for said, name in _LEXICON_INDEX.get(form, ())
                if len(said) == len(key) and all(same_word(a, b) for a, b in zip(said, key))}
     if senses and synsets & set(senses):
         synsets &= set(senses)  # "take {item} to {place}": take in the sense of bring
+    synsets -= set(avoid)
     seen = {key}
     out = []
     for name in sorted(synsets):
@@ -296,7 +301,11 @@ def _synonyms(key: tuple[str, ...], senses: tuple[str, ...]
 
 
 def opposite_verbs(a: tuple[str, ...], b: tuple[str, ...]) -> bool:
-    """True when two verbs mean opposite acts ("raise" and "lower")."""
+    """True when two verbs mean opposite acts ("raise" and "lower", "lift" and "bring down")."""
+    for one, other in ((a, b), (b, a)):
+        if ("down" in one[1:] and (base_forms(other[0]) & _UPWARD or "up" in other[1:])) or (
+                "up" in one[1:] and base_forms(other[0]) & _DOWNWARD):
+            return True
     for x, y in ((" ".join(a), " ".join(b)), (a[0], b[0])):
         forms_x, forms_y = base_forms(x.split()[0]), base_forms(y.split()[0])
         for p, q in _OPPOSITE_VERBS:
@@ -309,10 +318,11 @@ def opposite_verbs(a: tuple[str, ...], b: tuple[str, ...]) -> bool:
 
 
 def _add(vocab: Vocabulary, template: Template, synonyms: bool = True,
-         senses: tuple[str, ...] = ()) -> None:
+         senses: tuple[str, ...] = (), avoid: tuple[str, ...] = ()) -> None:
     """Record a template and the verb phrases that ask for it, with the lexicon's synonyms.
 
-    `senses` keeps only those synsets when the verb is in one of them.
+    `senses` keeps only those synsets when the verb is in one of them; `avoid` leaves out
+    those synsets.
     """
     vocab.templates.append(template)
     key = template.verb
@@ -323,7 +333,7 @@ def _add(vocab: Vocabulary, template: Template, synonyms: bool = True,
     if not synonyms:
         return
     weight = template.weight - 1
-    for said, forms in _synonyms(key, senses):
+    for said, forms in _synonyms(key, senses, avoid):
         for form in forms:
             vocab.verbs[form].append(VerbEntry(said, template, weight, True))
 
@@ -344,8 +354,12 @@ def _add_capability(vocab: Vocabulary, cap: Capability, roles: Roles) -> None:
     named = _name_template(cap)
     if named is not None:
         _add(vocab, named)
-    for description in _description_templates(cap):
-        _add(vocab, description)
+    # A later verb of a description ("picks up ... and stows it") keeps no synonyms of the
+    # opposite role: a capability that takes is never asked for by "leave" or "drop".
+    opposed = ((*ROLE_SYNSETS[PUT], "deliver") if roles.take else ()) + (
+        ROLE_SYNSETS[TAKE] if roles.put else ())
+    for k, description in enumerate(_description_templates(cap)):
+        _add(vocab, description, avoid=opposed if k else ())
     for param in cap.robot_parameters():
         # A choice can name the act: "dim the lights" (scene: dim), "a load test".
         for choice in param.choices or ():
@@ -452,8 +466,12 @@ def _add_predicates(vocab: Vocabulary, domain: Domain) -> None:
         if parts:
             vocab.part_words[pred.name] = frozenset(parts)
     vocab.part_nouns = frozenset(w for part in vocab.part_words.values() for w in part)
-    vocab.own_words = frozenset(w for pred in domain.predicates if not pred.args
-                                for w in vocab.predicate_words.get(pred.name, ()))
+    # the nouns of zero-argument predicates' names: "mast_light_on" -> mast, light
+    states = {w for pair in OPPOSITES for w in pair}
+    vocab.own_words = frozenset(
+        f for pred in domain.predicates if not pred.args for w in words_of(pred.name)
+        if w not in FUNCTION_WORDS and w not in PARTICLES and w not in states
+        and not w.endswith("ed") and not w.startswith("lingua") for f in base_forms(w))
 
 
 def build_vocabulary(domain: Domain) -> Vocabulary:
