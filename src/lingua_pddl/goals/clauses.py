@@ -117,11 +117,64 @@ def strip_edges(words: list[str], start: int, end: int) -> tuple[int, int]:
 
 
 def _respelt(tokens: list[Token]) -> list[Token]:
-    """Connectives with two letters swapped ("whlie", "utnil") read as they are meant."""
+    """Words read as they are meant though mistyped.
+
+    Connectives with two letters swapped ("whlie", "utnil"), and "please" one letter off
+    ("plese").
+    """
     out = []
     for t in tokens:
-        word = _SWAPPED.get(t.word)
+        word = _SWAPPED.get(t.word) or ("please" if t.kind == "word" and _one_off(
+            t.word, "please") else None)
         out.append(dataclasses.replace(t, word=word) if word and t.kind == "word" else t)
+    return out
+
+
+def _one_off(a: str, b: str) -> bool:
+    """True when `a` is `b` with one letter left out, added or changed (not `b` itself)."""
+    if a == b or abs(len(a) - len(b)) > 1 or len(a) < 4:
+        return False
+    if len(a) == len(b):
+        return sum(x != y for x, y in zip(a, b)) == 1
+    short, long = (a, b) if len(a) < len(b) else (b, a)
+    return any(long[:i] + long[i + 1:] == short for i in range(len(long)))
+
+
+# Words before a single word in capitals that make it a text ("the word UNSAFE").
+_SHOUT_INTRODUCERS = frozenset({"word", "words", "saying", "says", "reading", "reads", "text",
+                                "sign", "note", "label", "labelled", "labeled", "marked"})
+
+
+def _shouted(tokens: list[Token], text: str) -> list[Token]:
+    """Text written in capitals inside a sentence that is not is a text to keep, as if quoted.
+
+    "leave a note saying BACK AT 5 on the door": the text is BACK AT 5 (two words in capitals
+    or more, or one after "the word", "saying", ...); "the PET bin" stays a name.
+    """
+    def loud(t: Token) -> bool:
+        return (t.kind == "word" and len(t.text) >= 2 and t.text.isupper()) or (
+            t.kind == "number")
+
+    letters = [t for t in tokens if t.kind == "word"]
+    if not letters or all(t.text.isupper() for t in letters):
+        return tokens  # all in capitals: nothing stands out
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        j = i
+        while j < len(tokens) and loud(tokens[j]):
+            j += 1
+        words = [t for t in tokens[i:j] if t.kind == "word"]
+        said = out[-1].word if out else ""
+        if words and (len(words) >= 2 or (len(words[0].text) >= 3 and said in
+                                          _SHOUT_INTRODUCERS)):
+            span = text[tokens[i].start:tokens[j - 1].end]
+            out.append(Token(text=span, word='"', start=tokens[i].start, end=tokens[j - 1].end,
+                             kind="quote"))
+            i = j
+            continue
+        out.append(tokens[i])
+        i += 1
     return out
 
 
@@ -135,7 +188,7 @@ def split_instruction(text: str, is_verb: Callable[[str], bool],
     """
     out: list[Clause] = []
     sentence: list[Token] = []
-    for token in [*_respelt(tokenize(text)), None]:
+    for token in [*_shouted(_respelt(tokenize(text)), text), None]:
         if token is None or (token.kind == "punct" and token.word in ".;!?\n"):
             if sentence:
                 out += _split_sentence(sentence, text, is_verb, joined)

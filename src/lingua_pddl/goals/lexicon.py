@@ -14,7 +14,7 @@ from __future__ import annotations
 # with a particle ("pick up") also match when the particle follows the object ("pick it up").
 SYNSETS: dict[str, tuple[str, ...]] = {
     "go": ("go", "move", "head", "walk", "drive", "navigate", "travel", "proceed", "come",
-           "send", "roll", "take yourself",
+           "send", "roll", "take yourself", "park",
            "get", "approach", "visit", "run", "go over", "come over", "make way",
            "return", "go back", "come back", "get back", "head back", "drive back",
            "walk back", "move back", "reach", "enter", "step"),
@@ -26,7 +26,7 @@ SYNSETS: dict[str, tuple[str, ...]] = {
             "drop off", "deposit", "store", "release", "put away", "put back", "set back",
             "return", "stow", "stand", "rest", "unload", "insert", "load", "throw", "toss",
             "chuck", "dump", "throw away", "dispose", "discard", "bin", "pop", "slip", "tuck",
-            "shove"),
+            "shove", "shelve", "stash"),
     "bring": ("bring", "carry", "deliver", "transport", "take", "move", "fetch", "get",
               "ferry", "haul", "shift", "relocate", "transfer", "bring back", "take back",
               "send"),
@@ -114,7 +114,10 @@ SYNSETS: dict[str, tuple[str, ...]] = {
               "let in", "let out", "herd", "drive", "usher", "move"),
     "dock": ("dock", "park", "berth"),
     "photograph": ("photograph", "take a picture", "take a photo", "snap", "capture",
-                   "film", "record", "image"),
+                   "film", "record", "image", "photo", "shoot", "take a snap", "get a photo",
+                   "get a picture"),
+    "compact": ("compact", "compress", "crush", "squash", "press", "squeeze", "bale",
+                "press down"),
     "stabilize": ("stabilize", "balance", "steady", "stand up", "stand", "level"),
     "mix": ("mix", "stir", "blend", "whisk", "beat", "combine", "shake"),
     "pour": ("pour", "pour out", "dispense", "serve", "fill"),
@@ -193,6 +196,7 @@ NOUN_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("red", "crimson", "scarlet"), ("blue", "navy", "azure"), ("grey", "silver"),
     ("yellow", "golden"), ("green", "olive"), ("purple", "violet"), ("brown", "tan"),
     ("small", "little", "tiny", "mini", "smaller"), ("large", "big", "huge", "bigger", "larger"),
+    ("orange", "ginger"),
     ("tall", "high"), ("short", "low"), ("heavy", "hefty"), ("light", "lightweight"),
     # units as attribute values are written short ("20ft", "5kg") and said in full
     ("ft", "foot", "feet"), ("m", "metre", "meter"), ("kg", "kilo", "kilogram"),
@@ -267,6 +271,11 @@ POLITE_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     # greetings and thanks said before or as a request
     "good morning", "morning", "good afternoon", "afternoon", "good evening", "evening",
     "hi", "hello", "hello there", "hey there", "thanks", "thank you", "cheers", "pls", "plz",
+    # asides that ask for nothing
+    "when you get a sec", "when you get a second", "when you get a chance",
+    "when you get a minute", "when you have a moment", "when you have a minute",
+    "if you get a chance", "if you have a moment", "when you can", "at some point",
+    "whatever you do", "whatever happens", "no matter what", "if you would",
     # the robot as the one who is to do it ("could it bring ...", "she needs to ...")
     *(f"{who} {modal}" for who in ("it", "she", "he", "the robot", "we")
       for modal in ("can", "could", "will", "would", "should", "must", "needs to",
@@ -288,7 +297,8 @@ PROHIBITION_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p 
     "never ever", "never", "must not", "should not", "shall not", "can not", "cannot",
     "may not", "will not", "are not to", "is not to", "not to", "no need to",
     "there is no need to", "refrain from", "avoid", "stay away from", "keep away from",
-    "keep clear of", "steer clear of", "stay out of", "keep out of", "not",
+    "keep clear of", "steer clear of", "stay out of", "keep out of", "under no circumstances",
+    "on no account", "by no means", "not",
 ))
 # Openers whose object is a place to keep away from ("stay away from stack A", "avoid the
 # kitchen"): the prohibited act is going there.
@@ -470,6 +480,7 @@ IRREGULAR: dict[str, tuple[str, ...]] = {
     "leaves": ("leaf", "leave"), "knives": ("knife",), "lives": ("life",),
     "wives": ("wife",), "halves": ("half",), "shelves": ("shelf",), "loaves": ("loaf",),
     "potatoes": ("potato",), "tomatoes": ("tomato",), "heroes": ("hero",),
+    "weight": ("weigh",), "aluminum": ("aluminium",),
     "echoes": ("echo",), "boxes": ("box",), "data": ("datum", "data"),
     "criteria": ("criterion",), "indices": ("index",), "matrices": ("matrix",),
     "analyses": ("analysis",), "bases": ("base", "basis"), "buses": ("bus",),

@@ -571,7 +571,8 @@ _TELLING = frozenset({"tell", "inform", "remind", "notify", "ask", "warn", "gree
                       "phone", "radio", "text", "message", "page", "alert"})
 # Words before a message that say it is one: "a label reading 'batch 7'", "a sign saying".
 _INTRODUCERS = frozenset({"reading", "saying", "says", "titled", "called", "named", "labelled",
-                          "labeled", "that", "with", "text", "words", "as", "message"})
+                          "labeled", "that", "with", "text", "words", "as", "message", "reads",
+                          "read", "say", "stating", "states", "which", "word"})
 _RECIPIENT = re.compile(r"^(?:me|us|them|him|her|you|everyone|everybody|all|the (?:user|team|"
                         r"people|guests|room|visitors?|customers?|staff|shop|store))\s+", re.I)
 _TRAILING_RECIPIENT = re.compile(r"\s+(?:to|for) (?:me|us|them|him|her|you|everyone|everybody|"

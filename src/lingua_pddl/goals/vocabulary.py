@@ -401,12 +401,32 @@ def product_nouns(cap: Capability) -> tuple[str, ...]:
     return tuple(dict.fromkeys(out))
 
 
+def effect_verbs(cap: Capability) -> tuple[str, ...]:
+    """Verbs whose participle names what a capability makes true ("marked": mark)."""
+    out: list[str] = []
+    for atom in cap.add_effects:
+        for word in words_of(atom.predicate):
+            if not word.endswith("ed") or len(word) < 5 or word in FUNCTION_WORDS:
+                continue
+            verbs = [f for f in base_forms(word) if f != word and f in _LEXICON_VERBS]
+            out += verbs[:1] or [f for f in sorted(base_forms(word), key=len) if f != word
+                                 and len(f) >= 3][:1]
+    return tuple(dict.fromkeys(out))
+
+
 def _add_products(vocab: Vocabulary, cap: Capability) -> None:
     """A capability's product nouns said as its verb.
 
     "message Sarah", "photograph the kitchen" (a noun synonym), "voice note to my son"; with a
     light verb too ("send in the shift report": see readings.match_verbs).
     """
+    for verb in effect_verbs(cap):
+        # "mark the face ..." for a capability that makes marked(wall, mark)
+        said = Template(capability=cap.name, source="product", verb=(verb,), weight=PRODUCT,
+                        text=f"{verb} (what it makes true)")
+        vocab.templates.append(said)
+        for form in base_forms(verb):
+            vocab.verbs[form].append(VerbEntry((verb,), said, PRODUCT, False))
     nouns = product_nouns(cap)
     if not nouns:
         return
