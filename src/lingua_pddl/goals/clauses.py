@@ -17,10 +17,12 @@ from dataclasses import dataclass
 
 from lingua_pddl.goals.lexicon import (
     CONDITION_OPENERS,
+    OPPOSITE_STATE,
     PARTICLES,
     POLITE_CLOSERS,
     POLITE_OPENERS,
     PROHIBITION_OPENERS,
+    SAME_STATE,
 )
 from lingua_pddl.goals.vocabulary import opposite_verbs
 from lingua_pddl.goals.words import Token, tokenize
@@ -67,6 +69,9 @@ class Clause:
     # "keep the arm folded until ...", "wait at the bar until ...": what holds until the next
     # clause (a subordinate one) is reached
     until: bool = False
+    # "park in the store room with your arm out": a state that holds as the previous clause's
+    # stage is reached (said without a verb or copula)
+    accompanying: bool = False
 
     @property
     def words(self) -> list[str]:
@@ -215,10 +220,20 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
                         for c in main)]
     # (start, end, sequenced, prohibition) of each clause
     pieces: list[tuple[int, int, bool, bool]] = []
+    accompanying: set[int] = set()  # the starts of "with its arm out" pieces
     start = 0
     sequenced = prohibited = False
     i = 0
     while i < len(words):
+        state = _accompanying_state(words, i) if i > start else None
+        if state is not None:
+            # "park in the store room with your arm out": the state goes with the request.
+            pieces.append((start, i, sequenced, prohibited))
+            pieces.append((i + 1, state + 1, False, False))
+            accompanying.add(i + 1)
+            start, sequenced, prohibited = state + 1, False, False
+            i = state + 1
+            continue
         if words[i] == "without" and i > start and i + 1 < len(words) and \
                 words[i + 1].endswith("ing") and is_verb(words[i + 1]):
             # "serve the soup without raising the tray": what follows is not to be done.
@@ -265,9 +280,29 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
     if start < len(words):
         pieces.append((start, len(words), sequenced, prohibited))
     sentence = tuple(tokens)
-    clauses = [Clause(tuple(tokens[a:b]), text, seq, sentence, (a, b), prohibition=banned)
+    clauses = [Clause(tuple(tokens[a:b]), text, seq, sentence, (a, b), prohibition=banned,
+                      accompanying=a in accompanying)
                for a, b, seq, banned in pieces if b > a]
     return _reorder(_shared(clauses, is_verb), is_verb)
+
+
+def _accompanying_state(words: list[str], i: int) -> int | None:
+    """Where "with <its arm> <out>" starting at words[i] ends in its state word, if it does.
+
+    The phrase must end the sentence or its clause ("with the lid open, then ..."), and the
+    state be a word for one ("out", "open", "folded").
+    """
+    if words[i] != "with":
+        return None
+    for j in range(i + 2, min(len(words), i + 6)):
+        if j + 1 < len(words) and words[j + 1] not in (",", "and", "then", "please"):
+            continue
+        w = words[j]
+        if (w in SAME_STATE or w in OPPOSITE_STATE or (w.endswith("ed") and len(w) > 4)) and \
+                words[i + 1] in ("the", "its", "your", "his", "her", "their", "my", "our"):
+            return j
+        return None
+    return None
 
 
 def _shared(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Clause]:

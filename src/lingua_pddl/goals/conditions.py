@@ -22,9 +22,9 @@ from lingua_pddl.goals.lexicon import (
     COPULAS,
     FUNCTION_WORDS,
     NEGATIONS,
-    OPPOSITES,
+    OPPOSITE_STATE,
     PARTICLES,
-    STATE_SYNONYMS,
+    SAME_STATE,
 )
 from lingua_pddl.goals.mentions import Mention
 from lingua_pddl.goals.quantities import Quantity, convert
@@ -43,20 +43,8 @@ _MOTION = frozenset({"go", "end", "get", "wind", "arrive", "stay", "remain", "si
                      "lie"})
 
 
-def _opposites() -> dict[str, set[str]]:
-    table: dict[str, set[str]] = {}
-    for a, b in OPPOSITES:
-        for x, y in ((a, b), (b, a)):
-            table.setdefault(x, set()).add(y)
-    return table
-
-
-_OPPOSITE = _opposites()
-# A state word -> the words for the same state ("up" -> raised, lifted ...), itself included.
-_SAME: dict[str, tuple[str, ...]] = {}
-for _group in STATE_SYNONYMS:
-    for _word in _group:
-        _SAME[_word] = tuple(dict.fromkeys((*_SAME.get(_word, (_word,)), *_group)))
+_OPPOSITE = OPPOSITE_STATE
+_SAME = SAME_STATE
 
 
 @dataclass(slots=True)
@@ -76,12 +64,14 @@ class Condition:
 
 
 def find_condition(parse: Parse, stated: bool = False,
-                   own: frozenset[str] = frozenset()) -> Condition | None:
+                   own: frozenset[str] = frozenset(), implied: bool = False
+                   ) -> Condition | None:
     """The condition a clause states, or None when it is not one.
 
     With `stated`, a plain statement counts too ("once the tank is filled, ..."). `own` are
     the words of the robot's own parts and states (Vocabulary.own_words): "make sure the
-    lights are off" is about the robot's lights, no object of the world.
+    lights are off" is about the robot's lights, no object of the world. With `implied`, the
+    copula is not said: "(with) its arm out".
     """
     words, p = parse.words, parse.start
     n = 0
@@ -94,7 +84,7 @@ def find_condition(parse: Parse, stated: bool = False,
                    | {"holding", "hold", "carrying"} or (
                        words[i] in _MOTION and any(w in _MODALS for w in words[body:i])) or (
                        words[i] == "'s" and _is_state(words, i + 1, parse.end))), None)
-    if copula is None and kept and parse.end - body >= 2:
+    if copula is None and (kept or implied) and parse.end - body >= 2:
         # "keep the lights off", "keep reefer 201 plugged in": the state is the last words
         copula = parse.end - 2 if words[parse.end - 1] in ("in", "on", "up", "down", "off",
                                                            "out") and words[
@@ -104,7 +94,7 @@ def find_condition(parse: Parse, stated: bool = False,
         return None
     modal = any(words[i] in _MODALS for i in range(body, copula + 1))
     # Without "make sure", only "X should/must be ..." is a condition.
-    if n == 0 and not modal and not stated and not (
+    if n == 0 and not modal and not stated and not implied and not (
             copula > body and words[copula - 1] in _MODALS) and \
             not any(w in ("should", "must") for w in words[body:parse.end]):
         return None
@@ -112,7 +102,7 @@ def find_condition(parse: Parse, stated: bool = False,
             and not _is_state(words, parse.end - 1, parse.end):
         return None  # "leave the book on the table" puts it there; "leave it unlocked" is a state
     subject = next((m for m in parse.mentions if body <= m.start < copula), None)
-    parts = [(i, words[i]) for i in range(body, copula + kept) if words[i] not in
+    parts = [(i, words[i]) for i in range(body, copula + (kept or implied)) if words[i] not in
              FUNCTION_WORDS and base_forms(words[i]) & own and (
                  subject is None or not subject.start <= i < subject.end)]
     if subject is None and not parts and not any(words[i] in ("you", "robot", "yourself",

@@ -231,6 +231,28 @@ STATE_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("charged", "full"), ("plugged", "connected", "powered"), ("unplugged", "disconnected"),
 )
 
+
+
+def _state_tables() -> tuple[dict[str, tuple[str, ...]], dict[str, frozenset[str]]]:
+    same: dict[str, tuple[str, ...]] = {}
+    for group in STATE_SYNONYMS:
+        for word in group:
+            same[word] = tuple(dict.fromkeys((*same.get(word, (word,)), *group)))
+    opposite: dict[str, set[str]] = {}
+    # "unfolded" is the opposite of "folded"
+    pairs = [*OPPOSITES, *((w[2:], w) for group in STATE_SYNONYMS for w in group
+                           if w.startswith("un") and len(w) > 4),
+             ("extended", "retracted"), ("deployed", "stowed")]
+    for a, b in pairs:
+        for x, y in ((a, b), (b, a)):
+            opposite.setdefault(x, set()).add(y)
+    return same, {w: frozenset(o) for w, o in opposite.items()}
+
+
+# A state word -> the words for the same state ("up" -> raised, lifted ...), itself included;
+# a state word -> its opposites ("folded" -> unfolded).
+SAME_STATE, OPPOSITE_STATE = _state_tables()
+
 # What a "how ADJ is it" question asks about: "check how dry the orchid is" measures moisture.
 QUALITY_NOUNS: dict[str, tuple[str, ...]] = {
     "dry": ("moisture", "humidity", "water"), "wet": ("moisture", "humidity", "water"),

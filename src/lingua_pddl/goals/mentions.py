@@ -567,10 +567,13 @@ class _Finder:
         if all(w in index.key_words and not index.exact((w,)) and w not in index.values_words
                for w in phrase):
             return None  # "log the temperature": what places have, not a place
+        ones = start < i and (phrase[-1] in ("one", "ones") or (
+            run_end < len(words) and words[run_end] in ("one", "ones")))
         if not any(index.objects_of_word(w) or w.isdigit() or base_forms(w) & self.nouns
-                   for w in phrase) and not (every or (is_plural(phrase[-1]) and start < i)):
-            # State words alone name objects only as "all the call lights", "the open ones";
-            # "is closed" and "the battery" are not a mention.
+                   for w in phrase) and not (every or ones or (is_plural(phrase[-1]) and
+                                                               start < i)):
+            # State words alone name objects only as "all the call lights", "the open ones",
+            # "the cracked one"; "is closed" and "the battery" are not a mention.
             return None
         candidates = best(scored)
         if possessor:
@@ -599,6 +602,12 @@ class _Finder:
         # of the patient" is one patient.
         plural = is_plural(phrase[-1]) and phrase not in index.phrases and bool(
             index.objects_of_word(phrase[-1]))
+        if (every or plural) and not count and not possessor:
+            # "all the cans": every object the noun names (by name, alias, kind or type), not
+            # only the ones that have it as their own word.
+            named = sorted(n for n, s in index.exact(phrase).items() if s >= KIND)
+            if set(candidates) < set(named):
+                candidates = tuple(named)
         if count and count != len(candidates):
             every = False  # "the two green crates" when three fit: which two?
         return Mention(start, run_end, " ".join(words[start:run_end]), candidates,

@@ -22,10 +22,12 @@ from lingua_pddl.goals.lexicon import (
     FUNCTION_WORDS,
     LIGHT_VERBS,
     NOMINAL_SUFFIXES,
+    OPPOSITE_STATE,
     PARTICLES,
     PREPOSITIONS_GOAL,
     PREPOSITIONS_SOURCE,
     QUALITY_NOUNS,
+    SAME_STATE,
     SELF_WORDS,
     SYNSETS,
 )
@@ -46,6 +48,7 @@ from lingua_pddl.goals.words import base_forms, same_word, words_of
 UNKNOWN = -3.0  # a content word nothing explains
 UNUSED = -3.0  # an object mentioned that no parameter takes
 FILLED, PLANNING_FILLED, UNFILLED = 2.0, 1.5, -1.0
+OWN_PLACE = 0.9  # a destination an attribute of the object gives ("table: table_5")
 LITERAL, MISSING_LITERAL, ABSORBED = 2.0, -0.3, 0.2
 SOURCE_BONUS = {"phrase": 0.3, "name": 0.2, "role": 0.1, "description": 0.0, "choice": 0.0,
                 "product": 0.0}
@@ -230,11 +233,14 @@ def _expected_class(cap: Capability, param: Param, template: Template, vocab: Vo
 
 def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domain: Domain,
                     vocab: Vocabulary, resolve: Resolve,
-                    inherited: Mapping[str, ArgValue] | None = None) -> Reading | None:
+                    inherited: Mapping[str, ArgValue] | None = None,
+                    belongs: Callable[[str, str, str], str | None] | None = None
+                    ) -> Reading | None:
     """Score one reading of the clause: `entry`'s capability with the arguments the words give.
 
     `inherited` are values a clause without its own verb keeps from the previous one ("paint
-    the bracket red, then the frame").
+    the bracket red, then the frame"). `belongs(obj, parameter, type)` is the object of that
+    type an attribute of `obj` ties it to ("table: table_5"), if any.
 
     Returns None when the capability is not in the domain (a tag filter removed it).
     """
@@ -337,6 +343,19 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
                 words[verb[0]]) & {"fetch", "bring"}:
             # "fetch the paper": bring it to the one who asks, when the world has them.
             me = resolve(Mention(-1, -1, "me", pronoun="user"), where.type)
+        if not me and destination not in reading.objects and where is not None and \
+                belongs is not None:
+            # "take the little salad out": to the table it is for (`table: table_5`).
+            own = {belongs(o, destination, where.type)
+                   for o in reading.objects.get(roles.put[0], ())}
+            if len(own) == 1 and None not in own:
+                reading.objects[destination] = (str(own.pop()),)
+                # Less than a place said ("take the salad" picks it up), unless a particle
+                # says it goes somewhere ("take the salad out").
+                outward = any(words[i] == "out" and (
+                    i + 1 >= parse.end or words[i + 1] not in ("of", "from"))
+                    for i in range(parse.start, parse.end))
+                reading.score += OWN_PLACE * (2 if outward else 1)
         if me:
             reading.objects[destination] = me
             reading.score += PLANNING_FILLED
@@ -361,7 +380,37 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
             continue
         reading.unknown.append(w)
         reading.score += UNKNOWN
+    _particle_states(parse, cap, reading)
     return reading
+
+
+def _particle_states(parse: Parse, cap: Capability, reading: Reading) -> None:
+    """A particle that says the opposite of what the capability makes rules the reading out.
+
+    "put your arm out" never folds the arm, though "put" may mean stow: "out" is unfolded,
+    and `fold_arm` makes `arm_folded` true.
+    """
+    words = parse.words
+    starts = {m.start for m in parse.mentions if m.candidates}
+    made = [(words_of(a.predicate), True) for a in cap.add_effects] + [
+        (words_of(a.predicate), False) for a in cap.delete_effects]
+    for i in range(parse.start, parse.end):
+        w = words[i]
+        if w not in PARTICLES or w not in SAME_STATE or i + 1 in starts or i + 2 in starts \
+                or any(m.start <= i < m.end for m in parse.mentions):
+            continue
+        same = {f for s in SAME_STATE[w] for f in base_forms(s)}
+        opposite = {f for s in SAME_STATE[w] for o in OPPOSITE_STATE.get(s, ())
+                    for f in base_forms(o)}
+        for pred_words, adds in made:
+            forms = {f for p in pred_words for f in base_forms(p)}
+            agrees, contradicts = bool(forms & same), bool(forms & opposite)
+            if agrees == contradicts:
+                continue
+            if agrees != adds:
+                reading.unknown.append(w)
+                reading.score += UNKNOWN
+                return
 
 
 def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Reading,
@@ -731,9 +780,9 @@ def _slot_score(mention: Mention, param: Param, literal: bool, cap: Capability,
         score -= 1.0  # reached through a fact ("to the tower": where it is seen)
     expected = _expected_class(cap, param, template, vocab)
     got = _prep_class(mention.prep)
-    if expected is None and param.planning_only and mention.prep in (
-            "to", "into", "onto", "towards", "toward"):
-        score -= 1.5  # where the robot does it is no "to the bench"
+    if expected is None and param.planning_only and (mention.prep in (
+            "to", "into", "onto", "towards", "toward") or not mention.prep):
+        score -= 1.5  # where the robot does it is no "to the bench", nor "(get) me"
     if mention.pronoun == "back" and expected != "goal":
         return None  # "back" is where the robot or an object goes
     if mention.pronoun in ("there", "here", "back"):

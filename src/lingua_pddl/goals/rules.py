@@ -67,6 +67,7 @@ from lingua_pddl.goals.stages import (
     explain_reading,
     goal_effects,
     goal_stages,
+    infer,
     note_bindings,
     record_stages,
 )
@@ -172,6 +173,9 @@ class RulesReader:
                     clause, start, end, turn):
                 return GoalSpec(status=GoalStatus.STOP, reason="stop requested",
                                 explanation=(f"{clause.source(start, end)!r}: stop",))
+            if clause.accompanying and turn.stages:
+                turn = self._accompanying(clause, start, end, turn)
+                continue
             if clause.until:
                 held = self._holding(clause, start, end, turn)
                 if held is not None:
@@ -235,6 +239,29 @@ class RulesReader:
         if n and start + n < end and self.scene.vocab.is_verb(words[start + n]):
             return start + n
         return start
+
+    def _accompanying(self, clause: Clause, start: int, end: int, turn: Turn) -> Turn:
+        """The turn after a state said with the request before it.
+
+        "park in the store room with your arm out": the arm is out when the robot is there
+        (the state joins the last stage).
+        """
+        draft = turn.draft()
+        draft.holding = True
+        self._clause(clause, start, end, draft)
+        draft.holding = False
+        found = tuple(draft.pending)
+        draft.pending.clear()
+        if found:
+            draft.explanation.append(f"{clause.source(start, end)!r}: holds with the stage "
+                                     f"before ({', '.join(map(str, found))})")
+        done = draft.done()
+        if found and done.stages:
+            last = done.stages[-1]
+            joined = dataclasses.replace(last, literals=tuple(dict.fromkeys(
+                (*last.literals, *found))))
+            done = dataclasses.replace(done, stages=(*done.stages[:-1], joined))
+        return done
 
     def _holding(self, clause: Clause, start: int, end: int, turn: Turn
                  ) -> tuple[Turn, tuple[Literal, ...]] | None:
@@ -599,13 +626,14 @@ class RulesReader:
 
         readings: list[Reading] = []
         condition = find_condition(parse, stated=clause.subordinate,
-                                   own=self.scene.vocab.own_words)
+                                   own=self.scene.vocab.own_words,
+                                   implied=clause.accompanying)
         if condition is not None and self._condition(parse, condition, text, turn, resolve):
             return
         best_by_template: dict[Template, Reading] = {}
         for entry, verb in match_verbs(parse, self.scene.vocab):
             reading = read_capability(parse, entry, verb, self.scene.domain, self.scene.vocab,
-                                      resolve)
+                                      resolve, belongs=self.scene.belongs)
             if reading is None:
                 continue
             known = best_by_template.get(entry.template)
@@ -644,6 +672,7 @@ class RulesReader:
         best = ranked[0]
         if not turn.forbidding and self._unsure(ranked, turn):
             return
+        self._settle_planning_only(best, turn)
         if turn.forbidding:
             # A prohibition about "the cup" holds for every cup it may mean.
             best.every.update(best.objects)
@@ -679,6 +708,25 @@ class RulesReader:
         if back:
             stages = [*stages, back]
         record_stages(self.scene, best, stages, parse, turn)
+
+    def _settle_planning_only(self, reading: Reading, turn: Draft) -> None:
+        """A planning-only place several objects fit, decided by the state when it can be.
+
+        "take the beer bottle out of the plastic bin" (two plastic bins): the one the bottle
+        is in; where it is taken from needs no question.
+        """
+        cap = self.scene.domain.capability(reading.capability)
+        if cap is None:
+            return
+        for name, objects in list(reading.objects.items()):
+            param = cap.param(name)
+            if param is None or not param.planning_only or len(objects) < 2 or \
+                    name in reading.every:
+                continue
+            binding = {n: o[0] for n, o in reading.objects.items() if len(o) == 1 and n != name}
+            infer(self.scene, cap, binding, turn)
+            if binding.get(name) in objects:
+                reading.objects[name] = (binding[name],)
 
     def _unsure(self, ranked: list[Reading], turn: Draft) -> bool:
         """True, after asking, when two capabilities read the clause equally well.

@@ -75,6 +75,19 @@ class Scene:
                                                                                  type_name)
         return known
 
+    def belongs(self, obj: str, parameter: str, type_name: str) -> str | None:
+        """The object of `type_name` that an attribute of `obj` ties it to, if any.
+
+        The attribute is named after the parameter or the type: `recipient: lena`,
+        `table: table_5`.
+        """
+        named = self.attributes.get(obj, {})
+        for key in (parameter, type_name):
+            target = named.get(key, "").lower().replace(" ", "_")
+            if target and self.is_type(target, type_name):
+                return target
+        return None
+
     def joined(self, words: list[str], i: int) -> bool:
         """True when the "and" at words[i] is inside an object's name ("lost and found")."""
         for phrase in self._and_names:

@@ -238,13 +238,9 @@ def _from_attributes(scene: Scene, cap: Capability, binding: dict[str, str]) -> 
         if p.name in binding or p.is_value:
             continue
         for value in list(binding.values()):
-            named = scene.attributes.get(value, {})
-            for key in (p.name, p.type):
-                target = named.get(key, "").lower().replace(" ", "_")
-                if target and scene.is_type(target, p.type):
-                    binding[p.name] = target
-                    break
-            if p.name in binding:
+            target = scene.belongs(value, p.name, p.type)
+            if target is not None:
+                binding[p.name] = target
                 break
 
 def _here(scene: Scene, cap: Capability, binding: dict[str, str], turn: Draft) -> dict[str, str]:

@@ -443,9 +443,15 @@ def _add_products(vocab: Vocabulary, cap: Capability) -> None:
 
 
 def _capability_words(cap: Capability) -> frozenset[str]:
-    """Base forms of every word a capability's phrases, name, description and parameters use."""
+    """Base forms of every word a capability's phrases, name, description and parameters use.
+
+    Of the description, its first sentence: what the capability does. The rest tells what it
+    needs ("The arm must be folded"), and "go to the store room with your arm out" is not
+    explained by it.
+    """
     found: set[str] = set()
-    texts = [*(_SLOT.sub(" ", phrase) for phrase in cap.phrases), cap.name, cap.description,
+    does = re.split(r"(?<=[.!?])\s+", cap.description.strip(), maxsplit=1)[0]
+    texts = [*(_SLOT.sub(" ", phrase) for phrase in cap.phrases), cap.name, does,
              *product_nouns(cap)]
     texts += [f"{p.name} {p.description}" for p in cap.parameters]
     texts += [str(c).lower() for p in cap.parameters for c in p.choices or ()]
