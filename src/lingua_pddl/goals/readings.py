@@ -346,10 +346,10 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
         if not me and destination not in reading.objects and where is not None and \
                 belongs is not None:
             # "take the little salad out": to the table it is for (`table: table_5`).
-            own: set[str | None] = {belongs(o, destination, where.type)
-                                    for o in reading.objects.get(roles.put[0], ())}
-            if len(own) == 1 and None not in own:
-                reading.objects[destination] = (str(own.pop()),)
+            tied = {belongs(o, destination, where.type) or ""
+                    for o in reading.objects.get(roles.put[0], ())}
+            if len(tied) == 1 and "" not in tied:
+                reading.objects[destination] = (tied.pop(),)
                 # Less than a place said ("take the salad" picks it up), unless a particle
                 # says it goes somewhere ("take the salad out").
                 outward = any(words[i] == "out" and (
