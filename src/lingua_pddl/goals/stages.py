@@ -102,9 +102,10 @@ def goal_effects(scene: Scene, cap: Capability, words: Mapping[str, str],
                 binding[p.name] = value_label(values[p.name], p.type)
             elif p.default is not None:
                 binding[p.name] = value_label(p.check_value(p.default), p.type)
-    infer(scene, cap, binding, turn)
+    placed: set[str] = set()  # filled by where the robot is
+    infer(scene, cap, binding, turn, placed=placed)
     known = set(binding)
-    infer(scene, cap, binding, turn, robot=True)
+    infer(scene, cap, binding, turn, robot=True, placed=placed)
     _from_attributes(scene, cap, binding)
     _same_as_before(scene, cap, binding, turn)
     # Parameters sent to the robot that the state or an earlier clause decides count as
@@ -178,15 +179,18 @@ def goal_effects(scene: Scene, cap: Capability, words: Mapping[str, str],
     return None, asks
 
 def infer(scene: Scene, cap: Capability, binding: dict[str, str], turn: Draft,
-           robot: bool = False) -> None:
+           robot: bool = False, placed: set[str] | None = None) -> None:
     """Fill planning-only parameters that a precondition and the state determine.
 
     With `robot`, parameters sent to the robot. A fact that names the other arguments
     decides first ("where the item lies", "the feed in the hopper"); the robot's own place
     decides a planning-only parameter that only the robot's position constrains, and one
     sent to the robot when the words put something down where it is ("put it down").
+    `placed` collects the parameters the robot's place filled: facts about those alone
+    decide nothing sent to the robot ("pick up" said of nothing is a question).
     """
     places = (False, True) if not robot or turn.down_here else (False,)
+    placed = placed if placed is not None else set()
     for robot_place in places:
         for p in cap.parameters:
             if p.name in binding or p.is_value or p.planning_only == robot:
@@ -198,10 +202,15 @@ def infer(scene: Scene, cap: Capability, binding: dict[str, str], turn: Draft,
                     if robot_place and turn.location is not None and \
                             scene.is_type(turn.location, p.type):
                         binding[p.name] = turn.location
+                        placed.add(p.name)
                         break
                     continue
                 others = [a for a in atom.args if a != p.name]
                 if not all(a in binding for a in others):
+                    continue
+                if robot and others and all(a in placed for a in others) and \
+                        not turn.down_here:
+                    # "pick up" said of nothing: what lies where the robot stands is a guess.
                     continue
                 found = {f.args[atom.args.index(p.name)] for f in turn.facts
                          if f.predicate == atom.predicate and len(f.args) == len(atom.args)
