@@ -317,3 +317,86 @@ def test_validate_checks_them(capsys, tmp_path):
 
 def test_a_literal_never_reads_as_the_output_prints_it():
     assert parse_literal("not hand_empty") == Literal(parse_literal("hand_empty").atom, False)
+
+
+# -- prohibitions until a stage ("don't come back until ...") ----------------------------------
+
+
+def test_until_stage_reads_prints_and_checks():
+    c = parse_constraints(never=["carrying(box) until stage 1", "at(park)"])
+    assert [str(lit) for lit in c.never] == ["at(park)"]
+    assert [(str(lit), k) for lit, k in c.until] == [("carrying(box)", 1)]
+    assert c.to_json()["never"] == ["at(park)", "carrying(box) until stage 1"]
+    assert c.describe() == "never at(park); never carrying(box) until stage 1"
+    assert parse_constraints(never=c.to_json()["never"]) == c
+    with pytest.raises(CapabilityError, match="stages count from 1"):
+        parse_constraints(never=["carrying(box) until stage 0"])
+
+
+def test_one_until_the_last_stage_holds_along_the_whole_plan(courier):
+    t = task(courier, "at(park)", "at(shop)", never=["at(bridge) until stage 2"])
+    assert [str(lit) for lit in t.constraints.never] == ["at(bridge)"]
+    assert t.constraints.until == ()
+
+
+@pytest.mark.parametrize("planner", ["pyperplan", pytest.param(
+    "fast-downward", marks=pytest.mark.planner("fast-downward"))])
+def test_a_fact_forbidden_until_a_stage_waits_for_it(courier, planner):
+    """Load the box only once at the shop: drive there empty, back, and there again."""
+    goals = ("at(shop)", "parcel_at(box, shop)")
+    free = find_plan(task(courier, *goals), planner=planner, optimal=True)
+    assert free.planned and free.steps[0].capability == "load"
+    result = find_plan(task(courier, *goals, never=["carrying(box) until stage 1"]),
+                       planner=planner, optimal=True)
+    assert result.planned, result.reason
+    names = [s.capability for s in result.steps]
+    first_load = names.index("load")
+    assert "shop" in places(result.steps[:first_load])  # stage 1 reached before it
+    assert len(result.steps) > len(free.steps)
+    # Forbidden along the whole plan, the goal cannot be reached.
+    assert not find_plan(task(courier, *goals, never=["carrying(box)"]), planner=planner).planned
+
+
+def test_the_validator_and_the_executor_keep_it_until_the_stage(courier):
+    t = task(courier, "at(shop)", "parcel_at(box, shop)", never=["carrying(box) until stage 1"])
+    early = [Step(capability="load", args={"parcel": "box"}),
+             Step(capability="drive", args={"to": "bridge"}),
+             Step(capability="drive", args={"to": "shop"}),
+             Step(capability="unload", args={"parcel": "box"})]
+    report = validate_task_plan(t, early)
+    assert not report.valid and report.reason is ValidationReason.CONSTRAINT_VIOLATED
+    assert report.failed_step == 1 and "before goal stage 1 is reached" in report.message
+    late = [Step(capability="drive", args={"to": "bridge"}),
+            Step(capability="drive", args={"to": "shop"}),
+            Step(capability="drive", args={"to": "bridge"}),
+            Step(capability="drive", args={"to": "depot"}),
+            Step(capability="load", args={"parcel": "box"}),
+            Step(capability="drive", args={"to": "bridge"}),
+            Step(capability="drive", args={"to": "shop"}),
+            Step(capability="unload", args={"parcel": "box"})]
+    assert validate_task_plan(t, late).valid
+    # The executor refuses the early load, replans, and loads only after the shop.
+    run = execute_plan(t, tuple(early), SimulatedExecutor())
+    assert run.status is ExecutionStatus.COMPLETED
+    started = [e for e in run.events if e.kind.value == "step_started"]
+    loads = [k for k, e in enumerate(started) if e.capability == "load"]
+    assert loads and any(e.args.get("to") == "shop" for e in started[:loads[0]])
+
+
+def test_a_replan_after_the_stage_is_free_of_it(courier):
+    t = task(courier, "at(shop)", "parcel_at(box, shop)", never=["carrying(box) until stage 1"])
+    assert t.constraints.after(1).until == () and t.constraints.after(0) == t.constraints
+    assert t.constraints.after(1).lasting(1) == NO_CONSTRAINTS
+
+
+def test_the_words_say_not_until(courier):
+    from lingua_pddl.pipeline import plan_from_text
+
+    result = plan_from_text("don't pick up the box until you are at the shop",
+                            courier.domain, courier.world)
+    assert result.plan.planned, result.spec.reason
+    assert [[str(lit) for lit in stage] for stage in result.spec.stages] == [
+        ["at(shop)"], ["carrying(box)"]]
+    assert result.task.constraints.to_json()["never"] == ["carrying(box) until stage 1"]
+    names = [s.capability for s in result.plan.steps]
+    assert names.index("load") > names.index("drive")

@@ -7,7 +7,10 @@ a goal may be reached. A `Constraints` value holds them for one task:
 - `avoid`: step patterns, `capability` or `capability(param=value, ...)`: no step of that
   capability whose arguments have those values (parameters not named may be anything);
 - `never`: literals; `holding(bottle)` may never become true along the plan, `not
-  fan_off` (written `not FACT`) may never become false: the fact is kept.
+  fan_off` (written `not FACT`) may never become false: the fact is kept;
+- `until`: such literals that hold only until goal stage k is reached, written `FACT until
+  stage K` ("don't come back to the dock until you've scanned the racks": never
+  `robot_at(dock)` until stage 1, the scans, is reached).
 
 The planner obeys them (task.py compiles them into the actions), the validator checks them
 (validation.py), and a goal that needs what they forbid is `unsolvable` with the reason. The
@@ -31,6 +34,7 @@ if TYPE_CHECKING:  # the command line imports this module: the model loads when 
     from lingua_pddl.world import World
 
 _PATTERN = re.compile(r"\s*([A-Za-z_][\w-]*)\s*(?:\((.*)\))?\s*", re.S)
+_UNTIL = re.compile(r"(.*\S)\s+until\s+stage\s+(-?\d+)\s*", re.S | re.I)
 
 
 @dataclass(frozen=True, slots=True, order=True)
@@ -72,41 +76,72 @@ class Constraints:
 
     avoid: tuple[StepPattern, ...] = ()
     never: tuple[Literal, ...] = ()
+    until: tuple[tuple[Literal, int], ...] = ()  # (literal, k): never, until stage k is reached
 
     def __bool__(self) -> bool:
-        return bool(self.avoid or self.never)
+        return bool(self.avoid or self.never or self.until)
 
     def merged(self, other: Constraints) -> Constraints:
         """Both sets of prohibitions, each once, in order."""
         return Constraints(avoid=tuple(dict.fromkeys((*self.avoid, *other.avoid))),
-                           never=tuple(dict.fromkeys((*self.never, *other.never))))
+                           never=tuple(dict.fromkeys((*self.never, *other.never))),
+                           until=tuple(dict.fromkeys((*self.until, *other.until))))
+
+    def nevers(self) -> list[str]:
+        """The `never` texts: "holding(cup)", "robot_at(dock) until stage 1"."""
+        return [str(lit) for lit in self.never] + [f"{lit} until stage {k}"
+                                                   for lit, k in self.until]
 
     def to_json(self) -> dict[str, list[str]]:
         """As `--json` shows them: {"avoid": ["pick_up(object=cup)"], "never": ["lit", ...]}."""
-        return {"avoid": [str(p) for p in self.avoid], "never": [str(lit) for lit in self.never]}
+        return {"avoid": [str(p) for p in self.avoid], "never": self.nevers()}
 
     def describe(self) -> str:
         """One line for people: "avoid pick_up(object=cup); never holding(cup)"."""
-        parts = [f"avoid {p}" for p in self.avoid] + [f"never {lit}" for lit in self.never]
+        parts = [f"avoid {p}" for p in self.avoid] + [f"never {n}" for n in self.nevers()]
         return "; ".join(parts)
+
+    def after(self, reached: int) -> Constraints:
+        """These prohibitions for the goal stages left once `reached` stages are reached.
+
+        Stage numbers count from the first stage left; one lifted already is gone.
+        """
+        if not self.until or not reached:
+            return self
+        return Constraints(avoid=self.avoid, never=self.never, until=tuple(
+            (lit, k - reached) for lit, k in self.until if k > reached))
+
+    def lasting(self, stages: int) -> Constraints:
+        """These prohibitions for a task of `stages` goal stages.
+
+        One that holds until the last stage (or a later one) holds along the whole plan.
+        """
+        if not self.until:
+            return self
+        whole = tuple(lit for lit, k in self.until if k >= stages)
+        return Constraints(avoid=self.avoid, never=tuple(dict.fromkeys((*self.never, *whole))),
+                           until=tuple((lit, k) for lit, k in self.until if k < stages))
 
     def violation(self, capability: str, binding: Mapping[str, object],
                   before: AbstractSet[Atom], added: AbstractSet[Atom],
-                  deleted: AbstractSet[Atom]) -> str | None:
+                  deleted: AbstractSet[Atom], reached: int = 0) -> str | None:
         """Why a step breaks these prohibitions, or None when it keeps them.
 
         `binding` holds the step's arguments (planning-only ones too); `before` is the state
-        before it, `added` and `deleted` what its effects add and delete there.
+        before it, `added` and `deleted` what its effects add and delete there; `reached` is
+        how many goal stages were reached before it.
         """
         for pattern in self.avoid:
             if pattern.matches(capability, binding):
                 return f"it is to be avoided ({pattern})"
-        for lit in self.never:
+        scoped = [(lit, f" before goal stage {k} is reached") for lit, k in self.until
+                  if k > reached]
+        for lit, when in [*((lit, "") for lit in self.never), *scoped]:
             if lit.positive and lit.atom in added and lit.atom not in before:
-                return f"it makes {lit.atom} true, which must never happen"
+                return f"it makes {lit.atom} true, which must never happen{when}"
             if not lit.positive and lit.atom in before and lit.atom in deleted and \
                     lit.atom not in added:
-                return f"it makes {lit.atom} false, which must be kept"
+                return f"it makes {lit.atom} false, which must be kept{when}"
         return None
 
 
@@ -155,8 +190,19 @@ def parse_constraints(avoid: Iterable[str] = (), never: Iterable[str] = ()) -> C
     Raises:
         CapabilityError: for a step or fact that does not parse.
     """
-    return Constraints(avoid=tuple(parse_step_pattern(t) for t in avoid),
-                       never=tuple(parse_literal(t) for t in never))
+    plain: list[Literal] = []
+    until: list[tuple[Literal, int]] = []
+    for text in never:
+        m = _UNTIL.fullmatch(text)
+        if m is None:
+            plain.append(parse_literal(text))
+        elif int(m.group(2)) < 1:
+            raise CapabilityError(f"never {text.strip()!r}: stages count from 1",
+                                  fix="write FACT until stage K with K >= 1")
+        else:
+            until.append((parse_literal(m.group(1)), int(m.group(2))))
+    return Constraints(avoid=tuple(parse_step_pattern(t) for t in avoid), never=tuple(plain),
+                       until=tuple(until))
 
 
 def check_constraints(domain: Domain, world: World, constraints: Constraints) -> Constraints:
@@ -172,15 +218,19 @@ def check_constraints(domain: Domain, world: World, constraints: Constraints) ->
 
     objects = world_objects(domain, world)
     avoid = tuple(_check_pattern(domain, objects, p) for p in constraints.avoid)
-    never = []
     derived = {r.head.predicate for r in domain.derived}
-    for lit in constraints.never:
+
+    def checked(lit: Literal) -> Literal:
         atom = resolve_atom(domain, world, lit.atom, where="never", objects=objects)
         if atom.predicate in derived:
             raise CapabilityError(f"never {lit}: {atom.predicate} is derived from other facts",
                                   item=str(lit), fix="forbid the facts it is derived from")
-        never.append(Literal(atom, lit.positive))
-    return Constraints(avoid=tuple(dict.fromkeys(avoid)), never=tuple(dict.fromkeys(never)))
+        return Literal(atom, lit.positive)
+
+    never = [checked(lit) for lit in constraints.never]
+    until = [(checked(lit), k) for lit, k in constraints.until]
+    return Constraints(avoid=tuple(dict.fromkeys(avoid)), never=tuple(dict.fromkeys(never)),
+                       until=tuple(dict.fromkeys(until)))
 
 
 def _check_pattern(domain: Domain, objects: Mapping[str, str], pattern: StepPattern

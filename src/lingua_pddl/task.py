@@ -115,7 +115,8 @@ def make_task(domain: Domain, world: World, stages: tuple[tuple[Literal, ...], .
     world = world.with_facts(resolve_atom(domain, world, a, where="world fact", objects=objects)
                              for a in world.facts)
     allowed = domain.restricted(tags, match_all) if tags else domain
-    checked = check_constraints(domain, world, constraints or NO_CONSTRAINTS)
+    checked = check_constraints(domain, world, constraints or NO_CONSTRAINTS).lasting(
+        len(resolved))
     # A fact asked for again in a later stage is an act done again ("say hello ... and say
     # hello again"): said by the words (`repeated`) or by the stages themselves.
     earlier: set[Atom] = set()
@@ -229,7 +230,7 @@ def encode_task(task: PlanningTask) -> EncodedTask:
     """
     world = task.world
     objects = world_objects(task.domain, world)
-    domain, forbidden = _constrained(task.domain, task.constraints, objects)
+    domain, forbidden, lifted = _constrained(task.domain, task.constraints, objects)
     # A constant of a value type (read from PDDL, such as our own export) is that value.
     value_constants = [c.name for c in domain.constants if c.type in VALUE_TYPES]
     names = NameMap(taken=set(objects) - set(value_constants))
@@ -304,8 +305,11 @@ def encode_task(task: PlanningTask) -> EncodedTask:
             if k > 1:
                 goal = (*goal, Literal(Atom(STAGE_FACT.format(k - 1))))
             break
-        for lit in stage:  # a checkpoint names the stage's objects: they become constants
-            for arg in lit.atom.args:
+        # Prohibitions that hold until this stage end with its checkpoint.
+        ended = tuple(encode_atom(a) for a in lifted.get(k, ()))
+        for atom in (*(lit.atom for lit in stage), *ended):
+            # a checkpoint names the stage's objects: they become constants
+            for arg in atom.args:
                 constants[arg] = ""
         reached = STAGE_FACT.format(k)
         pre = [lit.atom for lit in stage if lit.positive] + fresh
@@ -316,7 +320,7 @@ def encode_task(task: PlanningTask) -> EncodedTask:
         extra_caps.append(Capability.model_construct(
             name=STAGE_ACTION.format(k), description=f"goal stage {k} is reached",
             parameters=(), preconditions=tuple(pre), negative_preconditions=tuple(neg),
-            add_effects=(Atom(reached),), delete_effects=(), equalities=(),
+            add_effects=(Atom(reached),), delete_effects=ended, equalities=(),
             cost=1 if unit_cost else 0, tags=(), invoke=None, phrases=(),
             requires_confirmation=False))
     checkpoint_names = [c.name for c in extra_caps if c.name != CHAIN_ACTION]
@@ -352,7 +356,7 @@ def encode_task(task: PlanningTask) -> EncodedTask:
 
 
 def _constrained(domain: Domain, constraints: Constraints, objects: Mapping[str, str]
-                 ) -> tuple[Domain, list[Atom]]:
+                 ) -> tuple[Domain, list[Atom], dict[int, list[Atom]]]:
     """The domain with its prohibitions compiled into preconditions, and the facts they need.
 
     Every `never` literal becomes the step patterns of the capabilities whose effects could
@@ -361,15 +365,21 @@ def _constrained(domain: Domain, constraints: Constraints, objects: Mapping[str,
     arguments. A parameter sent to the robot but unknown to the planner matches by its
     default (the value a planned step carries). Facts naming objects outside `objects` (a
     sub-world) are left out: such steps cannot be planned there anyway.
+
+    A literal that holds until goal stage k has predicates of its own; their facts are
+    returned by k too: the checkpoint of stage k deletes them, and the steps are allowed.
     """
     if not constraints:
-        return domain, []
-    patterns = list(constraints.avoid)
+        return domain, [], {}
+    # (pattern, the stage that lifts it or 0)
+    patterns: list[tuple[StepPattern, int]] = [(p, 0) for p in constraints.avoid]
     for lit in constraints.never:
-        patterns += _breaking_steps(domain, lit, objects)
+        patterns += [(p, 0) for p in _breaking_steps(domain, lit, objects)]
+    for lit, stage in constraints.until:
+        patterns += [(p, stage) for p in _breaking_steps(domain, lit, objects)]
     removed: set[str] = set()
-    groups: dict[tuple[str, tuple[str, ...]], list[tuple[str, ...]]] = {}
-    for pattern in patterns:
+    groups: dict[tuple[str, tuple[str, ...], int], list[tuple[str, ...]]] = {}
+    for pattern, stage in patterns:
         cap = domain.capability(pattern.capability)
         if cap is None:
             continue
@@ -387,15 +397,16 @@ def _constrained(domain: Domain, constraints: Constraints, objects: Mapping[str,
                 applies = False  # a planned step carries the default, never this value
         if not applies:
             continue
-        if not args:
+        names = tuple(name for name, _ in args)
+        if not args and not stage:
             removed.add(cap.name)
             continue
-        names = tuple(name for name, _ in args)
-        groups.setdefault((cap.name, names), []).append(tuple(value for _, value in args))
+        groups.setdefault((cap.name, names, stage), []).append(tuple(v for _, v in args))
     predicates: list[Predicate] = []
     facts: list[Atom] = []
+    lifted: dict[int, list[Atom]] = {}
     guards: dict[str, list[Atom]] = {}
-    for k, ((cap_name, names), rows) in enumerate(sorted(groups.items()), start=1):
+    for k, ((cap_name, names, stage), rows) in enumerate(sorted(groups.items()), start=1):
         if cap_name in removed:
             continue
         cap = domain.capability(cap_name)
@@ -407,6 +418,8 @@ def _constrained(domain: Domain, constraints: Constraints, objects: Mapping[str,
         for row in dict.fromkeys(rows):
             if all(t in VALUE_TYPES or v in objects for v, t in zip(row, types)):
                 facts.append(Atom(name, row))
+                if stage:
+                    lifted.setdefault(stage, []).append(Atom(name, row))
     check_added_names(domain, [p.name for p in predicates], [])
     capabilities = tuple(
         c.model_copy(update={"negative_preconditions": (*c.negative_preconditions,
@@ -414,7 +427,8 @@ def _constrained(domain: Domain, constraints: Constraints, objects: Mapping[str,
         if c.name in guards else c
         for c in domain.capabilities if c.name not in removed)
     return domain.model_copy(update={"capabilities": capabilities,
-                                     "predicates": (*domain.predicates, *predicates)}), facts
+                                     "predicates": (*domain.predicates, *predicates)}), facts, \
+        lifted
 
 
 def _breaking_steps(domain: Domain, lit: Literal, objects: Mapping[str, str]

@@ -357,22 +357,24 @@ def validate_plan(domain: Domain, objects: Mapping[str, str], init: Iterable[Ato
 
 def broken_constraint(constraints: Constraints, cap: Capability, binding: Mapping[str, str],
                       args: Mapping[str, object], state: AbstractSet[Atom],
-                      universe: Universe | None = None) -> str | None:
+                      universe: Universe | None = None, reached: int = 0) -> str | None:
     """Why a step breaks the prohibitions, or None when it keeps them.
 
-    The step is `cap` under `binding`, with the robot's `args`, in `state`.
+    The step is `cap` under `binding`, with the robot's `args`, in `state`, after `reached`
+    goal stages were reached.
     """
     if not constraints:
         return None
     deleted, added, _ = _effects(cap, binding, state, universe)
-    return constraints.violation(cap.name, {**binding, **args}, state, added, deleted)
+    return constraints.violation(cap.name, {**binding, **args}, state, added, deleted,
+                                 reached)
 
 
 def _broken(constraints: Constraints, i: int, step: Step, cap: Capability,
             binding: Mapping[str, str], state: AbstractSet[Atom],
-            universe: Universe | None = None) -> ValidationReport | None:
+            universe: Universe | None = None, reached: int = 0) -> ValidationReport | None:
     """The report of a step that breaks the prohibitions, or None when it keeps them."""
-    why = broken_constraint(constraints, cap, binding, step.args, state, universe)
+    why = broken_constraint(constraints, cap, binding, step.args, state, universe, reached)
     if why is None:
         return None
     return ValidationReport(valid=False, reason=ValidationReason.CONSTRAINT_VIOLATED,
@@ -413,7 +415,8 @@ def _simulate(domain: Domain, objects: Mapping[str, str], init: Iterable[Atom],
             return report(valid=False, reason=ValidationReason.INAPPLICABLE_STEP, failed_step=i,
                           fact=violated, message=f"step {i} {_describe(cap, binding)}: "
                           f"precondition {violated} does not hold")
-        broken = _broken(constraints, i, step, cap, binding, state)
+        broken = _broken(constraints, i, step, cap, binding, state,
+                         reached=len(tracker.reached))
         if broken is not None:
             return report(valid=False, reason=broken.reason, failed_step=i,
                           message=broken.message)
@@ -489,7 +492,8 @@ def _simulate_general(domain: Domain, objects: Mapping[str, str], init: Iterable
             return report(valid=False, reason=ValidationReason.INAPPLICABLE_STEP, failed_step=i,
                           fact=violated, message=f"step {i} {_describe(cap, binding)}: "
                           f"precondition {violated} does not hold")
-        broken = _broken(constraints, i, step, cap, binding, state, universe)
+        broken = _broken(constraints, i, step, cap, binding, state, universe,
+                         reached=len(tracker.reached))
         if broken is not None:
             return report(valid=False, reason=broken.reason, failed_step=i,
                           message=broken.message)

@@ -152,9 +152,10 @@ class _Run:
             return None
         self.replans += 1
         world = self.task.world.with_facts(self.state)
-        task = PlanningTask(domain=self.domain, world=world, stages=self.tracker.remaining(),
-                            full_domain=self.task.full_domain,
-                            constraints=self.task.constraints,
+        left = self.tracker.remaining()
+        constraints = self.task.constraints.after(len(self.tracker.reached)).lasting(len(left))
+        task = PlanningTask(domain=self.domain, world=world, stages=left,
+                            full_domain=self.task.full_domain, constraints=constraints,
                             repeated=self.tracker.remaining_repeated())
         steps = self.replan(task)
         self.plan_id = next(self.ids)
@@ -200,7 +201,7 @@ class _Run:
                 else:
                     # A prohibition holds for every step, a fallback's and a replan's too.
                     broken = broken_constraint(self.task.constraints, cap, binding, step.args,
-                                               self.state)
+                                               self.state, reached=len(self.tracker.reached))
                     if broken is not None:
                         error = f"not started: {broken}"
             if error or cap is None:

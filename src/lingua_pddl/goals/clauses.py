@@ -183,6 +183,41 @@ def _shouted(tokens: list[Token], text: str) -> list[Token]:
     return out
 
 
+def _colon_message(tokens: list[Token], text: str, is_verb: Callable[[str], bool]
+                   ) -> list[Token]:
+    """A message after a colon that goes on over sentences, kept whole as if quoted.
+
+    "Message Priya: Rack 3's rebuild has started. I'll check back in an hour." is one
+    message; a sentence that starts with a verb ("... has started. Go to rack 2.") is a
+    request of its own again. Only after words with a verb ("message Priya:").
+    """
+    colon = next((i for i, t in enumerate(tokens) if t.kind == "punct" and t.word == ":"),
+                 None)
+    if colon is None or not any(t.kind == "word" and is_verb(t.word) for t in tokens[:colon]):
+        return tokens
+    if any(t.kind == "punct" and t.word in ".;!?\n" for t in tokens[:colon]):
+        return tokens  # the colon is in a later sentence: left to that one
+    end = len(tokens)
+    crossed = False
+    for i in range(colon + 1, len(tokens)):
+        t = tokens[i]
+        if t.kind != "punct" or t.word not in ".;!?\n":
+            continue
+        nxt = next((u for u in tokens[i + 1:] if u.kind != "punct"), None)
+        if t.word == "\n" or (nxt is not None and (is_verb(nxt.word) or nxt.word in (
+                "then", "and", "also", "please", "after", "next", "finally"))):
+            end = i
+            break
+        if nxt is not None:
+            crossed = True
+    if not crossed or colon + 1 >= end:
+        return tokens
+    span = text[tokens[colon + 1].start:tokens[end - 1].end]
+    quote = Token(text=span, word='"', start=tokens[colon + 1].start, end=tokens[end - 1].end,
+                  kind="quote")
+    return [*tokens[:colon + 1], quote, *tokens[end:]]
+
+
 def split_instruction(text: str, is_verb: Callable[[str], bool],
                       joined: Callable[[list[str], int], bool] | None = None) -> list[Clause]:
     """The clauses of an instruction in the order they are to be reached.
@@ -193,7 +228,8 @@ def split_instruction(text: str, is_verb: Callable[[str], bool],
     """
     out: list[Clause] = []
     sentence: list[Token] = []
-    for token in [*_shouted(_respelt(tokenize(text)), text), None]:
+    tokens = _colon_message(_shouted(_respelt(tokenize(text)), text), text, is_verb)
+    for token in [*tokens, None]:
         if token is None or (token.kind == "punct" and token.word in ".;!?\n"):
             if sentence:
                 out += _split_sentence(sentence, text, is_verb, joined)

@@ -21,6 +21,7 @@ from lingua_pddl.goals.lexicon import (
     EXCEPTIONS,
     NOUN_SYNONYMS,
     NUMBER_WORDS,
+    PARTICLES,
     PREPOSITIONS_RELATION,
     PRONOUNS_MANY,
     PRONOUNS_ONE,
@@ -537,6 +538,9 @@ class _Finder:
         while j < len(words) and j - i < _MAX_WORDS and j not in self.taken:
             if run[j] == "one" and j > i and index.exact((*run[i:j], "1")):
                 run[j] = "1"  # "shelf one" (not "the red one")
+            if j > i and run[j] in PARTICLES and not index.objects_of_word(run[j]) and \
+                    not index.exact(run[i:j + 1]):
+                break  # "switch its light off": a state after the noun is no descriptor
             candidate = index.describe(run[i:j + 1], self.properties)
             is_digit = run[j].isdigit() or (run[j] in NUMBER_WORDS and j > i)
             if candidate and (index.is_descriptor(run[j], self.properties) or is_digit or

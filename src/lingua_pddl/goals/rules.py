@@ -21,6 +21,7 @@ from __future__ import annotations
 import dataclasses
 from collections import OrderedDict
 
+from lingua_pddl.constraints import Constraints
 from lingua_pddl.domain import VALUE_TYPES, Domain
 from lingua_pddl.facts import Literal
 from lingua_pddl.goals import references
@@ -162,6 +163,8 @@ class RulesReader:
             return GoalSpec(status=GoalStatus.NOT_UNDERSTOOD, reason="the instruction is empty")
         turn = self.first_turn(context)
         pending: tuple[Literal, ...] = ()  # what must still hold when the next stage is reached
+        waiting: tuple[Literal, ...] = ()  # what must not happen until the next stage is reached
+        waiting_text = ""
         k = 0
         while k < len(clauses):
             clause = clauses[k]
@@ -176,6 +179,16 @@ class RulesReader:
             if clause.accompanying and turn.stages:
                 turn = self._accompanying(clause, start, end, turn)
                 continue
+            if clause.until and not waiting:
+                banned = self._prohibition(clause, start, end, turn)
+                if banned is not None:
+                    # "don't come back to the dock until you've scanned ...": not before then
+                    waiting = tuple(lit for lit in banned.constraints.never
+                                    if lit not in turn.constraints.never)
+                    turn = dataclasses.replace(banned, constraints=turn.constraints)
+                    waiting_text = clause.source(start, end)
+                    if waiting:
+                        continue
             if clause.until:
                 held = self._holding(clause, start, end, turn)
                 if held is not None:
@@ -191,7 +204,25 @@ class RulesReader:
                 turn = dataclasses.replace(turn, stages=(*turn.stages[:before], joined,
                                                          *turn.stages[before + 1:]))
                 pending = ()
+            if waiting and len(turn.stages) > before:
+                turn = self._after_until(turn, waiting, waiting_text)
+                waiting = ()
+        if waiting:  # nothing said when it may happen: never
+            turn = dataclasses.replace(turn, constraints=turn.constraints.merged(
+                Constraints(never=waiting)))
         return self._result(turn)
+
+    @staticmethod
+    def _after_until(turn: Turn, waiting: tuple[Literal, ...], text: str) -> Turn:
+        """The turn after "don't X until Y": X is not done before Y is reached, then it is."""
+        reached = len(turn.stages)
+        draft = turn.draft()
+        draft.constraints = draft.constraints.merged(Constraints(until=tuple(
+            (lit, reached) for lit in waiting)))
+        _add_stage(draft, list(waiting), text)
+        draft.explanation.append(f"{text!r}: not until stage {reached} is reached, then "
+                                 f"done -> {', '.join(map(str, waiting))}")
+        return draft.done()
 
     def _step(self, clause: Clause, start: int, end: int, turn: Turn, clauses: list[Clause],
               k: int) -> tuple[Turn, int]:
@@ -476,6 +507,7 @@ class RulesReader:
         stages: list[tuple[Literal, ...]] = []
         repeated: list[int] = []
         lines = []
+        counted: list[int] = []  # how many stages there are after each of the turn's
         for stage in turn.stages:
             # A stage the previous one already reaches adds nothing ("lead the seniors to the
             # gallery and give them the tour": one tour), unless it is said again on purpose.
@@ -485,7 +517,12 @@ class RulesReader:
                 stages.append(stage.literals)
                 lines.append(f"stage {len(stages)}: {', '.join(map(str, stage.literals))} "
                              f"(from {stage.source!r})")
+            counted.append(len(stages))
         explanation = (*explanation, *lines)
+        constraints = turn.constraints
+        if constraints.until:  # numbered by the turn's stages until now
+            constraints = dataclasses.replace(constraints, until=tuple(
+                (lit, counted[k - 1]) for lit, k in constraints.until))
         mentioned = tuple(arg for reached in stages for lit in reached for arg in lit.atom.args
                           if arg in self.scene.types)
         said: str | None = None
@@ -495,7 +532,7 @@ class RulesReader:
                         bindings=dict(turn.bindings),
                         values={k: dict(v) for k, v in turn.values.items()},
                         explanation=explanation, mentioned=mentioned,
-                        constraints=turn.constraints, reason=said,
+                        constraints=constraints, reason=said,
                         repeated=tuple(repeated))
 
     def _names_objects(self, clause: Clause, start: int, end: int, turn: Turn) -> bool:
