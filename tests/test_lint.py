@@ -116,12 +116,19 @@ def _reference_findings(domain, world) -> list:
         context = DialogueContext(world=world)
         if sample.referent:
             context.mention(sample.referent)
-        read = reader.capability_for(sample.text, context)
-        if read is not None and read != sample.capability:
+        read = reader.capabilities_for(sample.text, context)
+        if len(read) == 1 and read[0] != sample.capability:
             findings.append(Finding(
                 "shadowed-phrase", sample.capability,
                 f"{sample.capability}'s phrase {sample.phrase!r} ({sample.text!r}) reads as "
-                f"{read}: reword it, or make {read}'s phrases more specific", "warning"))
+                f"{read[0]}: reword it, or make {read[0]}'s phrases more specific", "warning"))
+        elif len(read) > 1 and sample.capability in read:
+            other = next(c for c in read if c != sample.capability)
+            findings.append(Finding(
+                "shadowed-phrase", sample.capability,
+                f"{sample.capability}'s phrase {sample.phrase!r} ({sample.text!r}) reads as "
+                f"{other} equally well, so the robot asks which: reword one of them",
+                "warning"))
     verbs = {m.split()[0] for members in SYNSETS.values() for m in members}
     for cap in domain.capabilities:
         if cap.phrases:

@@ -147,14 +147,21 @@ def vocabulary_findings(domain: Domain, world: World, *,
         context = DialogueContext(world=world)
         if sample.referent:
             context.mention(sample.referent)
-        read = reader.capability_for(sample.text, context)
-        if read == sample.capability:
+        read = reader.capabilities_for(sample.text, context)
+        if read == (sample.capability,):
             reached.add(sample.capability)
-        elif read is not None:
+        elif len(read) == 1:
             out.append(Finding(
                 "shadowed-phrase", sample.capability,
                 f"{sample.capability}'s phrase {sample.phrase!r} ({sample.text!r}) reads as "
-                f"{read}: reword it, or make {read}'s phrases more specific", "warning"))
+                f"{read[0]}: reword it, or make {read[0]}'s phrases more specific", "warning"))
+        elif sample.capability in read:
+            other = next(c for c in read if c != sample.capability)
+            out.append(Finding(
+                "shadowed-phrase", sample.capability,
+                f"{sample.capability}'s phrase {sample.phrase!r} ({sample.text!r}) reads as "
+                f"{other} equally well, so the robot asks which: reword one of them",
+                "warning"))
     logger.info("read phrase samples back (%.2f s)", time.perf_counter() - start)
     verbs = {m.split()[0] for members in SYNSETS.values() for m in members}
     # capability -> the first verb words of its name and description templates, in order

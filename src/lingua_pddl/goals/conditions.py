@@ -132,6 +132,10 @@ def find_condition(parse: Parse, stated: bool = False,
         condition.explained.add(i)
     condition.negated = negated
     condition.relations = [m for m in parse.mentions if m is not subject and m.start > copula]
+    if len(condition.relations) > 1 and condition.relations[0].pronoun == "back":
+        # "keg 4 is back in the cold room": where it is again, the place said after "back"
+        back = condition.relations.pop(0)
+        condition.explained.update(range(back.start, back.end))
     condition.quantities = [q for q in parse.quantities if q.start > copula]
     inside = {i for q in condition.quantities for i in range(q.start, q.end)}
     condition.words = [(i, w) for i, w in condition.words if i not in inside]

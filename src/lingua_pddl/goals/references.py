@@ -87,6 +87,8 @@ def narrow(scene: Scene, objects: tuple[str, ...], turn: TurnState) -> tuple[str
     # it merely happens to stand says nothing of which one is meant.
     went = turn.named_place or turn.place
     if went is not None and went == turn.location:
+        if went in objects:
+            return (went,)  # "go to fermenter 2 and measure the gravity": of fermenter 2
         here = {o for f in turn.facts if len(f.args) == 2 and went in f.args
                 for o in f.args if o in objects and o != went}
         if len(here) == 1:

@@ -23,7 +23,7 @@ from collections import OrderedDict
 
 from lingua_pddl.constraints import Constraints
 from lingua_pddl.domain import VALUE_TYPES, Domain
-from lingua_pddl.facts import Literal
+from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.goals import references
 from lingua_pddl.goals.clauses import (
     Clause,
@@ -164,6 +164,7 @@ class RulesReader:
         turn = self.first_turn(context)
         pending: tuple[Literal, ...] = ()  # what must still hold when the next stage is reached
         waiting: tuple[Literal, ...] = ()  # what must not happen until the next stage is reached
+        kept = False  # the pending facts are kept ("keep ... until"), not only reached
         waiting_text = ""
         k = 0
         while k < len(clauses):
@@ -193,16 +194,25 @@ class RulesReader:
                 held = self._holding(clause, start, end, turn)
                 if held is not None:
                     turn, pending = held
+                    kept = clause.words[start] in ("keep", "leave", "hold")
                     continue
             before = len(turn.stages)
             turn, k = self._step(clause, start, end, turn, clauses, k)
             if pending and len(turn.stages) > before:
-                # "keep the arm folded until you're in the bedroom": both hold together there.
+                # "keep the arm folded until you're in the bedroom": both hold together there;
+                # "keep the beacon on until you switch it off" ends with the stage.
                 first = turn.stages[before]
+                held_too = [lit for lit in pending if Literal(lit.atom, not lit.positive)
+                            not in first.literals]
                 joined = dataclasses.replace(first, literals=tuple(dict.fromkeys(
-                    (*first.literals, *pending))))
+                    (*first.literals, *held_too))))
                 turn = dataclasses.replace(turn, stages=(*turn.stages[:before], joined,
                                                          *turn.stages[before + 1:]))
+                if kept and held_too:
+                    # ... and it is never changed on the way there
+                    turn = dataclasses.replace(turn, constraints=turn.constraints.merged(
+                        Constraints(until=tuple((lit, before + 1)
+                                                for lit in negate(held_too)))))
                 pending = ()
             if waiting and len(turn.stages) > before:
                 turn = self._after_until(turn, waiting, waiting_text)
@@ -212,14 +222,13 @@ class RulesReader:
                 Constraints(never=waiting)))
         return self._result(turn)
 
-    @staticmethod
-    def _after_until(turn: Turn, waiting: tuple[Literal, ...], text: str) -> Turn:
+    def _after_until(self, turn: Turn, waiting: tuple[Literal, ...], text: str) -> Turn:
         """The turn after "don't X until Y": X is not done before Y is reached, then it is."""
         reached = len(turn.stages)
         draft = turn.draft()
         draft.constraints = draft.constraints.merged(Constraints(until=tuple(
             (lit, reached) for lit in waiting)))
-        _add_stage(draft, list(waiting), text)
+        _add_stage(draft, list(waiting), text, self.scene.vocab.robot_at or "")
         draft.explanation.append(f"{text!r}: not until stage {reached} is reached, then "
                                  f"done -> {', '.join(map(str, waiting))}")
         return draft.done()
@@ -253,8 +262,9 @@ class RulesReader:
             split = self._split_in_two(clause, start, end, turn)
             if split is not None:
                 return split, k
-            if (k < len(clauses) or turn.stages or turn.constraints) and self._is_statement(
-                    clause, start, end, turn):
+            if (k < len(clauses) or turn.stages or turn.constraints) and \
+                    not clause.subordinate and self._is_statement(clause, start, end, turn):
+                # (what "until" or "once" waits for is a state to reach, never context)
                 return self._statement(clause, start, end, turn), k
         return read, k
 
@@ -550,18 +560,25 @@ class RulesReader:
         return bool(words[start] in STOP_WORDS or (words[start] == "emergency" and
                                                    "stop" in words[start:end])) and not rest[1:]
 
-    def capability_for(self, text: str, context: DialogueContext | None = None) -> str | None:
-        """The capability the first clause of `text` reads as (None: no capability reading)."""
+    def capabilities_for(self, text: str,
+                         context: DialogueContext | None = None) -> tuple[str, ...]:
+        """The capabilities the first clause of `text` reads as.
+
+        One when it reads as one; the two the robot would ask between when two read it equally
+        well; none when it reads as no capability.
+        """
         context = context or DialogueContext(world=self.scene.world)
         clauses = split_instruction(text, self.scene.vocab.is_verb, self.scene.joined)
         if not clauses:
-            return None
+            return ()
         words = clauses[0].words
         start, end = strip_edges(words, 0, len(words))
         if start >= end:
-            return None
+            return ()
         turn = self.read_clause(clauses[0], start, end, self.first_turn(context))
-        return turn.previous.capability if turn.previous is not None else None
+        if turn.previous is not None:
+            return (turn.previous.capability,)
+        return next((a.candidates for a in turn.ambiguous if a.mention == "request"), ())
 
     # -- one clause ---------------------------------------------------------------------
 
@@ -834,7 +851,7 @@ class RulesReader:
                 if turn.holding:
                     turn.pending.extend(literals)
                     return True
-                _add_stage(turn, literals, text)
+                _add_stage(turn, literals, text, self.scene.vocab.robot_at or "")
                 turn.explanation.append(f"{text!r}: condition -> "
                                         f"{', '.join(str(x) for x in literals)}")
                 return True
@@ -876,18 +893,17 @@ class RulesReader:
             if turn.holding:
                 turn.pending.extend(literals)
                 return True
-            _add_stage(turn, literals, text)
+            _add_stage(turn, literals, text, self.scene.vocab.robot_at or "")
             turn.explanation.append(f"{text!r}: condition {word!r} is what {best.capability} "
                                     f"makes true -> {', '.join(str(x) for x in literals)}")
             return True
         return False
 
-    @staticmethod
-    def _keep(literals: list[Literal], text: str, turn: Draft) -> None:
+    def _keep(self, literals: list[Literal], text: str, turn: Draft) -> None:
         """Keep facts as they are ("keep the fan off"): never changed, and true from the start."""
         unmet = [lit for lit in literals if (lit.atom in turn.facts) != lit.positive]
         if unmet:  # it does not hold now: make it so first
-            _add_stage(turn, unmet, text)
+            _add_stage(turn, unmet, text, self.scene.vocab.robot_at or "")
         turn.forbid(negate(literals), text)
 
     def _denominal(self, parse: Parse, resolve: Resolve) -> list[Reading]:
@@ -1000,7 +1016,7 @@ def _noun_forms(verb: str) -> list[str]:
     return list(dict.fromkeys(out))
 
 
-def _add_stage(turn: Draft, literals: list[Literal], text: str) -> None:
+def _add_stage(turn: Draft, literals: list[Literal], text: str, robot_at: str = "") -> None:
     """Add a stage a condition asks for; the world after it is what the next clause reads.
 
     "as soon as the Garcias are seated at table 1, take their order": their table.
@@ -1011,3 +1027,10 @@ def _add_stage(turn: Draft, literals: list[Literal], text: str) -> None:
             turn.facts.add(lit.atom)
         else:
             turn.facts.discard(lit.atom)
+    moved = [lit.atom.args[0] for lit in literals if robot_at and lit.positive and
+             lit.atom.predicate == robot_at and len(lit.atom.args) == 1]
+    if moved:  # "(until) you're at fermenter 2, then measure the gravity": of fermenter 2
+        if turn.location is not None:
+            turn.facts.discard(Atom(robot_at, (turn.location,)))
+        turn.location = turn.named_place = moved[-1]
+        turn.place = turn.place or moved[-1]
