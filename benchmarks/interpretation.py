@@ -135,7 +135,7 @@ def judge_dialogue(case: dict) -> tuple[bool, str]:
 
 def interpreter_ms(cases: list[dict], data: Path) -> dict[str, float]:
     """Median milliseconds per instruction of the rules interpreter, per domain (after one
-    warm-up pass; each instruction read 5 times)."""
+    warm-up pass; each instruction read 5 times): the dev domains and the fresh robots."""
     texts = {name: [c["text"] for c in cases if c["domain"] == name]
              for name in ("humanoid", "household")}
     sources: dict[str, str | Path] = {"humanoid": "humanoid", "household": "household"}
@@ -144,6 +144,13 @@ def interpreter_ms(cases: list[dict], data: Path) -> dict[str, float]:
         texts[name] = [json.loads(line)["text"] for line in path.read_text().splitlines()
                        if line.strip()]
         sources[name] = data / "newdomains" / f"{name}.yaml"
+    # the robots written fresh from the README, round by round: longer, harder instructions
+    for domain_file in sorted((data / "fresh").glob("round*/*.yaml")):
+        cases_file = domain_file.with_name(f"{domain_file.stem}_cases.jsonl")
+        if cases_file.exists():
+            texts[domain_file.stem] = [json.loads(line)["text"] for line in
+                                       cases_file.read_text().splitlines() if line.strip()]
+            sources[domain_file.stem] = domain_file
     out = {}
     for name, lines in texts.items():
         bundle = load_domain(sources[name])

@@ -31,6 +31,22 @@ def test_a_dialogue_carries_the_world_the_mentions_and_the_last_place_over(human
     assert robot_at(humanoid.world) == start  # the bundle's world is left alone
 
 
+@pytest.mark.parametrize("put", ["put it down", "set it down please", "put the cup down"])
+def test_put_it_down_after_a_pick_puts_it_where_the_robot_is(put):
+    """The textbook's dialogue: "put it down" asks nothing; the place is where the robot is."""
+    household = load_domain("household")
+    session = Session(household.domain, household.world, PlanSettings(planner="pyperplan"))
+    picked = session.instruct("pick up the white cup")
+    assert picked.plan.planned
+    here = robot_at(session.world)
+    down = session.instruct(put.replace("the cup", "the white cup"))
+    assert down.spec.status.value == "planned", down.spec.reason
+    assert [[str(g) for g in stage] for stage in down.task.stages] == [
+        [f"item_at(white_cup,{here})"]]
+    assert [s.capability for s in down.plan.steps] == ["place"]
+    assert robot_at(session.world) == here
+
+
 def test_one_shot_sessions_keep_nothing(humanoid):
     session = Session(humanoid.domain, humanoid.world, dialogue=False)
     assert session.context is None

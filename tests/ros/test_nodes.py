@@ -307,3 +307,37 @@ def test_a_step_past_its_timeout_is_cancelled_on_the_server(nodes, client):
     assert "did not finish in time; goal cancelled" in execution["reason"]
     wait_for(lambda: "cancel requested: stabilize_robot" in nodes.log("robot"),
              what="the cancel on the action server")
+
+
+def test_the_planning_node_never_plans_a_prohibited_act(nodes, client):
+    """'don't ...' over ROS: the negated act is never planned, never sent to the robot; a goal
+    that needs it is unsolvable with the reason; the executor keeps the prohibition."""
+    start_all(nodes)
+    wait_for(registered(client), what="the mock robot's registration")
+    alone = client.call(PLAN, PlanRequest(text="don't pick up the bottle"), 30)
+    assert alone.ok, alone.error
+    assert alone.data["result"]["status"] == "planned" and alone.data["result"]["steps"] == []
+    assert alone.data["result"]["constraints"]["never"] == ["holding(bottle)"]
+    final = client.follow(alone.data["plan_id"], lambda e: None, 30)  # a plan of no steps
+    assert final is not None and final.report["status"] == "completed"
+    assert "holding(bottle)" not in final.report["final_state"]
+    done = nodes.send("go to the table, but don't pick up the bottle", "--json")
+    assert done.returncode == 0, done.stderr + nodes.log("executor")
+    obj = json.loads(done.stdout)
+    assert [s["capability"] for s in obj["steps"]] == ["stabilize_robot", "navigate_to_location"]
+    assert obj["constraints"]["never"] == ["holding(bottle)"]
+    assert obj["execution"]["status"] == "completed"
+    assert "pick_up_object" not in nodes.log("robot")
+    wait_for(lambda: "robot_at(table)" in world_facts(client), what="the world update")
+    assert "holding(bottle)" not in world_facts(client)
+    # Given as goals with the prohibition as a field: no plan, and the reason names it.
+    refused = client.call(PLAN, PlanRequest(goals=[["holding(bottle)"]],
+                                            never=["holding(bottle)"], execute=False), 30)
+    assert refused.ok, refused.error
+    assert refused.data["result"]["status"] == "unsolvable"
+    assert "holding(bottle)" in refused.data["result"]["reason"]
+    avoided = client.call(PLAN, PlanRequest(text="pick up the bottle", execute=False,
+                                            avoid=["pick_up_object(object_name=bottle)"]), 30)
+    assert avoided.ok, avoided.error
+    assert avoided.data["result"]["status"] == "unsolvable"
+    assert "pick_up_object" not in nodes.log("robot")
