@@ -23,6 +23,7 @@ from lingua_pddl.goals.lexicon import (
     POLITE_OPENERS,
     PROHIBITION_OPENERS,
     SAME_STATE,
+    SPANS,
 )
 from lingua_pddl.goals.vocabulary import opposite_verbs
 from lingua_pddl.goals.words import Token, tokenize
@@ -119,6 +120,18 @@ def strip_edges(words: list[str], start: int, end: int) -> tuple[int, int]:
                 end, changed = end - n, True
                 break
     return start, end
+
+
+def strip_span(words: list[str], start: int, end: int) -> int:
+    """The end of a clause without how long it holds ("... off the whole way")."""
+    for phrase in sorted(SPANS, key=len, reverse=True):
+        n = len(phrase)
+        if end - n > start + 1 and tuple(words[end - n:end]) == phrase:
+            end -= n
+            while end > start + 1 and words[end - 1] in (",", "-"):
+                end -= 1
+            return end
+    return end
 
 
 def _respelt(tokens: list[Token]) -> list[Token]:
@@ -241,6 +254,7 @@ def split_instruction(text: str, is_verb: Callable[[str], bool],
 
 def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], bool],
                     joined: Callable[[list[str], int], bool] | None = None) -> list[Clause]:
+    tokens = list(tokens)
     words = [t.word for t in tokens]
     # "after you open the vent, mist the zone": the part before the comma comes first;
     # "before you leave, close the door": it comes last.
@@ -269,6 +283,17 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
             accompanying.add(i + 1)
             start, sequenced, prohibited = state + 1, False, False
             i = state + 1
+            continue
+        if words[i] in _KEEPING and i > 1 and i + 2 < len(words) and words[i - 1] not in (
+                "by", "without", "stop", "avoid", "about", "before", "after", "of", "for",
+                "when", "while", "until"):
+            # "drive to the dock, keeping the beacon off": kept along the way, as "keep ...".
+            tokens[i] = dataclasses.replace(tokens[i], word=_KEEPING[words[i]])
+            words[i] = tokens[i].word
+            if i > start:
+                pieces.append((start, i, sequenced, prohibited))
+                start, sequenced, prohibited = i, False, False
+            i += 1
             continue
         if words[i] == "without" and i > start and i + 1 < len(words) and \
                 words[i + 1].endswith("ing") and is_verb(words[i + 1]):
@@ -320,6 +345,9 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
                       accompanying=a in accompanying)
                for a, b, seq, banned in pieces if b > a]
     return _reorder(_shared(clauses, is_verb), is_verb)
+
+
+_KEEPING = {"keeping": "keep", "leaving": "leave"}
 
 
 def _accompanying_state(words: list[str], i: int) -> int | None:
@@ -397,6 +425,30 @@ def merge(first: Clause, second: Clause) -> Clause | None:
     a, b = first.span[0], second.span[1]
     return Clause(first.sentence[a:b], first.text, first.sequenced, first.sentence, (a, b),
                   prohibition=first.prohibition)
+
+
+def borrow_object(first: Clause, second: Clause, is_verb: Callable[[str], bool]
+                  ) -> Clause | None:
+    """A lone verb given the object of the verb after it ("check and record the temperature").
+
+    "pick up and bring spare 3 to the cage": "pick up spare 3" (the object ends where a
+    preposition starts the destination). None unless `first` is a verb alone (with a
+    particle) that "and" joins to `second`, which starts with a verb and names something.
+    """
+    words = first.words
+    lone = len(words) == 1 or (len(words) == 2 and words[1] in PARTICLES)
+    if not lone or not is_verb(words[0]) or merge(first, second) is None:
+        return None
+    later = second.words
+    if not later or not is_verb(later[0]):
+        return None
+    j = 1 + (len(later) > 1 and later[1] in PARTICLES)
+    end = next((i for i in range(j, len(later)) if later[i] in _GAP_PREPOSITIONS
+                or later[i] in (",", "and", "then")), len(later))
+    if end <= j:
+        return None
+    return dataclasses.replace(first, tokens=(*first.tokens, *second.tokens[j:end]),
+                               span=None)
 
 
 def split_at(clause: Clause, i: int) -> tuple[Clause, Clause]:

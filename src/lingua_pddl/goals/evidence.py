@@ -68,9 +68,19 @@ def referenced_objects(scene: Scene, text: str, context: DialogueContext | None 
     world = context.world if context is not None else scene.world
     facts = frozenset(world.facts)
     relations = Relations.of(facts, scene.types)
-    out: set[str] = {c.name for c in scene.domain.constants}
+    out: set[str] = set()
     pronoun = False
-    for clause in split_instruction(text, scene.vocab.is_verb, scene.joined):
+    clauses = split_instruction(text, scene.vocab.is_verb, scene.joined)
+    # A constant a capability's effects name is referred to by a word that asks for that
+    # capability ("go home" for go_home: robot_at(home)); any other only by its name.
+    asked = {e.template.capability for clause in clauses for w in clause.words
+             for e in scene.vocab.entries(w)}
+    constants = {c.name for c in scene.domain.constants}
+    for cap in scene.domain.capabilities:
+        if cap.name in asked:
+            out |= {a for atom in (*cap.add_effects, *cap.delete_effects) for a in atom.args
+                    if a in constants}
+    for clause in clauses:
         words = clause.words
         if any(w in SELF_WORDS or w in ("i", "you") for w in words) and scene.user:
             out.add(scene.user)

@@ -71,7 +71,6 @@ class ModelInterpreter:
                   deadline: float | None = None) -> GoalSpec:
         """See Interpreter."""
         from lingua_pddl.goals.backend import GoalBackend, get_backend, interpret_with_model
-        from lingua_pddl.goals.evidence import unreferenced_objects
 
         context = context or DialogueContext(world=world)
         engine = self._engine
@@ -87,7 +86,14 @@ class ModelInterpreter:
                 self._engine = engine
         spec = interpret_with_model(cast(GoalBackend, engine), text, domain, world,
                                     repairs=self.repairs, context=context, deadline=deadline)
-        spec = dataclasses.replace(spec, interpreter=self.name)
+        return self.against_words(text, domain, world, context,
+                                  dataclasses.replace(spec, interpreter=self.name))
+
+    def against_words(self, text: str, domain: Domain, world: World,
+                      context: DialogueContext, spec: GoalSpec) -> GoalSpec:
+        """A model's reading of `text`, checked against the words (see the class)."""
+        from lingua_pddl.goals.evidence import unreferenced_objects
+
         if spec.status is not GoalStatus.PLANNED:
             return spec
         reader = self.rules.reader(domain, world)

@@ -270,6 +270,11 @@ QUALITY_NOUNS: dict[str, tuple[str, ...]] = {
     "stocked": ("stock", "inventory"), "busy": ("occupancy",), "crowded": ("occupancy",),
 }
 
+# Nouns of a measurement or check, said after what it is of ("a gravity reading", "the
+# temperature check on rack 1"): the act of the capability that makes that noun's fact.
+ACT_NOUNS = frozenset({"reading", "readings", "measurement", "measurements", "check",
+                       "checks", "test", "tests", "sample", "samples", "level", "levels",
+                       "value", "values", "inspection", "count", "survey"})
 # Light verbs with a noun that names the act: "make an announcement" announces.
 LIGHT_VERBS = frozenset({"make", "do", "give", "send", "take", "have", "run", "perform",
                          "carry", "conduct", "issue", "put", "place", "what", "how"})
@@ -340,6 +345,18 @@ EXCEPTIONS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "except for", "except", "but not", "other than", "apart from", "aside from", "excluding",
     "not including", "save for", "leaving out", "leave out", "besides", "but",
 ))
+
+# How long a state is kept or a prohibition holds, said at the end of its clause ("keep the
+# beacon off the whole way"): the whole plan, which is what keeping and forbidding mean.
+SPANS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
+    "the whole way", "the whole time", "the whole while", "all the way", "all the time",
+    "at all times", "the entire time", "the entire way", "throughout", "on the way",
+    "on your way", "along the way", "the whole way there", "all the way there", "meanwhile",
+    "in the meantime", "as you go", "while you are at it", "while you're at it",
+    "for the whole trip", "for the entire trip", "during the trip", "on the way there",
+))
+KEEPING_VERBS = frozenset({"keep", "leave", "hold", "stay", "keeping", "leaving", "holding",
+                           "staying"})
 
 POLITE_CLOSERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "please", "pls", "plz", "thx", "cheers", "ta", "ok thanks", "thanks a lot",

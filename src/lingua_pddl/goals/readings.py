@@ -19,6 +19,7 @@ from lingua_pddl.domain import ArgValue, Capability, Domain, Param
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.goals.clauses import Clause
 from lingua_pddl.goals.lexicon import (
+    ACT_NOUNS,
     FUNCTION_WORDS,
     LIGHT_VERBS,
     NOMINAL_SUFFIXES,
@@ -111,15 +112,29 @@ def match_verbs(parse: Parse, vocab: Vocabulary) -> list[tuple[VerbEntry, tuple[
     for entry in vocab.entries(words[p]):
         positions = _verb_positions(entry.words, words, p, parse.end, taken_by_mentions)
         if positions is not None:
-            out.append((entry, positions))
+            out.append((entry, _with_act_noun(entry, positions, words, parse.end,
+                                              taken_by_mentions)))
     # "make an announcement", "run a thermal check", "do a load test": a light verb and the
-    # noun of the act, maybe after a word or two that say how.
-    if words[p] in LIGHT_VERBS:
+    # noun of the act, maybe after a word or two that say how; "(I need) a gravity reading
+    # from fermenter 1": the noun phrase of what a capability makes, said alone.
+    if words[p] in LIGHT_VERBS or words[p] in ("a", "an", "some", "another"):
         q = p + 1
         while q < parse.end and words[q] in ("a", "an", "the", "some", "quick", "short",
-                                             "new", "full", "final"):
+                                             "new", "full", "final", "fresh", "another",
+                                             "second"):
             q += 1
         for r in range(q, min(parse.end, q + 3)):
+            if words[p] not in LIGHT_VERBS and r > q:
+                break  # said alone, the noun comes first
+            for entry in vocab.entries(words[r]):
+                if entry.template.source == "product" and len(entry.words) == 1 and \
+                        r + 1 < parse.end and words[r + 1] in ACT_NOUNS and \
+                        not any(m.start <= r < m.end and m.candidates and
+                                m.words != (words[r],) for m in parse.mentions):
+                    out.append((VerbEntry(entry.words, entry.template, entry.weight - 0.5,
+                                          entry.synonym), (*range(p, r), r, r + 1)))
+            if words[p] not in LIGHT_VERBS:
+                continue
             found = []
             for entry in vocab.entries(words[r]):
                 positions = _verb_positions(entry.words, words, r, parse.end, taken_by_mentions)
@@ -136,6 +151,16 @@ def match_verbs(parse: Parse, vocab: Vocabulary) -> list[tuple[VerbEntry, tuple[
                 out.append((weighted, (p, *range(q, r), *positions) if r == q else
                             (p, *positions)))
     return out
+
+
+def _with_act_noun(entry: VerbEntry, positions: tuple[int, ...], words: list[str], end: int,
+                   taken: set[int]) -> tuple[int, ...]:
+    """A product noun's positions with the noun of the act after it ("gravity reading")."""
+    after = positions[-1] + 1
+    if entry.template.source == "product" and after < end and words[after] in ACT_NOUNS and \
+            after not in taken:
+        return (*positions, after)
+    return positions
 
 
 def _verb_stems(noun: str) -> list[str]:

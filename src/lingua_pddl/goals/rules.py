@@ -27,11 +27,13 @@ from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.goals import references
 from lingua_pddl.goals.clauses import (
     Clause,
+    borrow_object,
     merge,
     split_at,
     split_instruction,
     starts_with,
     strip_edges,
+    strip_span,
 )
 from lingua_pddl.goals.conditions import (
     condition_literals,
@@ -44,6 +46,7 @@ from lingua_pddl.goals.lexicon import (
     AGAIN,
     COPULAS,
     FUNCTION_WORDS,
+    KEEPING_VERBS,
     PARTICLES,
     PREPOSITIONS_GOAL,
     PROHIBITED_PLACES,
@@ -170,6 +173,9 @@ class RulesReader:
         while k < len(clauses):
             clause = clauses[k]
             start, end = strip_edges(clause.words, 0, len(clause.words))
+            if start < end and (clause.words[start] in KEEPING_VERBS or clause.prohibition or
+                                starts_with(clause.words, start, PROHIBITION_OPENERS)):
+                end = strip_span(clause.words, start, end)  # "... off the whole way"
             k += 1
             if start >= end:
                 continue
@@ -250,6 +256,13 @@ class RulesReader:
                 clause.words[start] in COPULAS:
             start -= 1  # "(until) you are in the bedroom": the robot is the subject
         read = self.read_clause(clause, start, end, turn, again=again)
+        if read.failed_since(turn) and k < len(clauses):
+            # "check and record the temperature": the lone verb's object is the next one's
+            lent = borrow_object(clause, clauses[k], self.scene.vocab.is_verb)
+            if lent is not None:
+                both = self.read_clause(lent, 0, len(lent.words), turn, again=again)
+                if not both.failed_since(turn):
+                    return both, k
         if read.failed_since(turn) and k < len(clauses):
             # "phone Mr. Okafor and tell him ...": the clause was half of one request.
             merged = merge(clause, clauses[k])
@@ -902,7 +915,13 @@ class RulesReader:
     def _keep(self, literals: list[Literal], text: str, turn: Draft) -> None:
         """Keep facts as they are ("keep the fan off"): never changed, and true from the start."""
         unmet = [lit for lit in literals if (lit.atom in turn.facts) != lit.positive]
-        if unmet:  # it does not hold now: make it so first
+        if unmet and turn.stages and not turn.constraints.until and \
+                not any(s.repeat for s in turn.stages):
+            # "drive to the dock, keeping your arm folded": folded first, then kept so
+            turn.stages.insert(0, Stage(tuple(dict.fromkeys(unmet)), text))
+            turn.facts.update(lit.atom for lit in unmet if lit.positive)
+            turn.facts.difference_update(lit.atom for lit in unmet if not lit.positive)
+        elif unmet:  # it does not hold now: make it so first
             _add_stage(turn, unmet, text, self.scene.vocab.robot_at or "")
         turn.forbid(negate(literals), text)
 
