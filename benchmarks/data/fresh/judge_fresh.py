@@ -275,8 +275,25 @@ def split_fact(text: str):
     m = FACT.match(text)
     if not m:
         raise ValueError(f"bad fact {text!r}")
-    args = [a.strip() for a in m.group(3).split(",")] if m.group(3) and m.group(3).strip() else []
+    args = split_args(m.group(3)) if m.group(3) and m.group(3).strip() else []
     return m.group(1) is None, m.group(2), args
+
+
+def split_args(text: str) -> list:
+    """'a, "b, c"' -> ['a', '"b, c"']: a comma inside quotes belongs to the message."""
+    out, part, quote = [], "", None
+    for ch in text:
+        if quote is None and ch in "\"'" and not part.strip():
+            quote = ch
+        elif quote is not None and ch == quote:
+            quote = None
+        elif quote is None and ch == ",":
+            out.append(part.strip())
+            part = ""
+            continue
+        part += ch
+    out.append(part.strip())
+    return out
 
 
 class Domain:

@@ -562,8 +562,9 @@ class _Finder:
                 # "Mrs. Kim in 204": the one object whose name ends with that number.
                 named = sorted(n for n, e in index.entries.items()
                                if words_of(n)[-1:] == (words[i],))
-                if len(named) == 1:
-                    return Mention(i, i + 1, words[i], (named[0],), words=(words[i],))
+                if 0 < len(named) <= 4:
+                    # (several: "the soup to 204" is room 204, not dishes 204: the type decides)
+                    return Mention(i, i + 1, words[i], tuple(named), words=(words[i],))
             return None
         phrase = tuple(run[i:run_end])
         if all(w.isdigit() for w in phrase) and not index.exact(phrase):

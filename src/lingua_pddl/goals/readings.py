@@ -647,11 +647,19 @@ _TELLING = frozenset({"tell", "inform", "remind", "notify", "ask", "warn", "gree
 _INTRODUCERS = frozenset({"reading", "saying", "says", "titled", "called", "named", "labelled",
                           "labeled", "that", "with", "text", "words", "as", "message", "reads",
                           "read", "say", "stating", "states", "which", "word"})
-_RECIPIENT = re.compile(r"^(?:me|us|them|him|her|you|everyone|everybody|all|the (?:user|team|"
-                        r"people|guests|room|visitors?|customers?|staff|shop|store))\s+", re.I)
+# Who hears a message, said before it ("tell the cast fight call in five"): pronouns and the
+# English nouns of groups of people.
+_PEOPLE = (r"(?:user|users|team|people|guests?|room|visitors?|customers?|staff|shop|store|cast|"
+           r"crew|class|group|audience|kids|children|residents?|patients?|workers?|players?|"
+           r"students?|family|folks|guys|nurses?|doctors?|keepers?|owners?|managers?|boss|"
+           r"operators?|drivers?|public|crowd|room|floor|office|house|company|band|"
+           r"actors?|dancers?|musicians?|growers?|farmers?|pickers?|engineers?|technicians?|"
+           r"cooks?|chefs?|waiters?|servers?|cleaners?|pilots?|passengers?)")
+_RECIPIENT = re.compile(r"^(?:me|us|them|him|her|you|everyone|everybody|all|(?:the|all the|"
+                        r"your|our|my) " + _PEOPLE + r")\s+", re.I)
 _TRAILING_RECIPIENT = re.compile(r"\s+(?:to|for) (?:me|us|them|him|her|you|everyone|everybody|"
-                                 r"all|the (?:user|team|people|guests|room|visitors?|"
-                                 r"customers?|staff))$|\s+(?:out loud|aloud)$", re.I)
+                                 r"all|(?:the|all the|your|our|my) " + _PEOPLE +
+                                 r")$|\s+(?:out loud|aloud)$", re.I)
 
 
 def _text_value(parse: Parse, template: Template, reading: Reading,

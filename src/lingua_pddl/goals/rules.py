@@ -707,7 +707,13 @@ class RulesReader:
             if known is None or reading.score > known.score:
                 best_by_template[entry.template] = reading
         readings = list(best_by_template.values())
-        if not readings and turn.previous is not None and parse.mentions:
+        if not readings and end - start == 1:
+            readings += self._denominal(parse, resolve)  # "(then) dock": a verb of its own
+        # "(take crate 1 to row 2 and) crate 4 to the shed": the first word starts a name
+        named_first = any(m.start == start and m.end > start + 1 and m.candidates and
+                          not m.pronoun for m in parse.mentions)
+        if (not readings or (named_first and not clause.sequenced)) and \
+                turn.previous is not None and parse.mentions:
             # "go to the bedroom and then the kitchen": the verb carries over.
             entry = VerbEntry((), turn.previous.template, turn.previous.template.weight, False)
             reading = read_capability(parse, entry, (), self.scene.domain, self.scene.vocab,
@@ -951,6 +957,12 @@ class RulesReader:
         sub = Parse(clause=parse.clause, words=words, start=p, end=parse.end,
                     mentions=(named, *things), quantities=parse.quantities)
         out = []
+        if role == MOVE and not things:
+            # "(then) dock": what is done at a place of that kind, when one capability is
+            # done there (charge, whose place must be a dock), before merely going there.
+            done_at = self._done_at(places, sub, resolve)
+            if done_at:
+                return done_at
         for template in self.scene.vocab.templates:
             if template.role != role:
                 continue
@@ -963,6 +975,27 @@ class RulesReader:
                 self._own_place(reading, named)
             out.append(reading)
         return out
+
+    def _done_at(self, places: tuple[str, ...], sub: Parse, resolve: Resolve) -> list[Reading]:
+        """Readings of the one capability done at places of the noun's type ("dock")."""
+        types = {self.scene.types.get(name) for name in places}
+        if len(types) != 1 or None in types:
+            return []
+        kind = next(iter(types))
+        caps = [cap for cap in self.scene.domain.capabilities
+                if any(p.planning_only and p.type == kind for p in cap.parameters) and
+                all(p.planning_only or p.is_value for p in cap.parameters)]
+        if len(caps) != 1:
+            return []
+        out = []
+        for template in self.scene.vocab.templates:
+            if template.capability != caps[0].name or template.source not in ("phrase", "name"):
+                continue
+            reading = read_capability(sub, VerbEntry((), template, DESCRIPTION, True), (),
+                                      self.scene.domain, self.scene.vocab, resolve)
+            if reading is not None and reading.valid:
+                out.append(reading)
+        return rank(out)[:1] if out else []
 
     def _own_place(self, reading: Reading, named: Mention) -> None:
         """Of several places a noun names, the one a fact or attribute ties to the thing."""

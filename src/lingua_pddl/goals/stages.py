@@ -288,8 +288,13 @@ def record_stages(scene: Scene, reading: Reading, stages: list[tuple[Literal, ..
         turn.values.setdefault(cap.name, {}).update(fixed)
     roles = scene.vocab.roles.get(cap.name)
     if roles is not None and roles.put and roles.put[0] in reading.objects and \
-            turn.stages and turn.stages[-1].taken and set(turn.stages[-1].taken) <= set(
-                reading.objects[roles.put[0]]):
+            turn.stages and len(turn.stages[-1].taken) == 1 and set(turn.stages[-1].taken) <= set(
+                reading.objects[roles.put[0]]) and all(
+                set(lit.atom.args) <= set(turn.stages[-1].taken)
+                for lit in turn.stages[-1].literals):
+        # "pick up X and put it on Y": taking it is part of putting it (not "load X into the
+        # top compartment, then take it up to 204": where it was put was asked for; nor "pick
+        # up all the dishes and bring them down": all of them first)
         turn.stages.pop()
     for stage in stages:
         taken = reading.objects.get(roles.take, ()) if roles is not None and roles.take \

@@ -1,0 +1,101 @@
+"""Language classes found on the fresh robots (benchmarks/data/fresh), each on a robot the
+rule was not written for where possible: kept states and their span, a lone verb sharing the
+next one's object, a request said as the noun of what a capability makes, a verb made from a
+kind of place, who hears a message, and gapped pairs whose objects start with a verb's noun."""
+
+from pathlib import Path
+
+import pytest
+
+from lingua_pddl.goals.context import DialogueContext
+from lingua_pddl.goals.evidence import referenced_objects
+from lingua_pddl.goals.rules import RulesReader
+from lingua_pddl.goals.spec import GoalStatus
+from lingua_pddl.loading import load_domain
+
+FRESH = Path(__file__).resolve().parents[2] / "benchmarks" / "data" / "fresh"
+ROBOTS = {"brewery": "round3", "datacenter": "round3", "hotel": "round4", "theatre": "round4",
+          "orchard": "round4"}
+_readers: dict[str, RulesReader] = {}
+
+
+def read(domain: str, text: str):
+    if domain not in _readers:
+        bundle = load_domain(FRESH / ROBOTS[domain] / f"{domain}.yaml")
+        _readers[domain] = RulesReader(bundle.domain, bundle.world)
+    reader = _readers[domain]
+    return reader.read(text, DialogueContext(world=reader.scene.world))
+
+
+def stages(spec):
+    return [sorted(str(lit) for lit in stage) for stage in spec.stages]
+
+
+@pytest.mark.parametrize("text", [
+    "drive to the dock but keep your beacon off the whole way",
+    "drive to the dock, keeping the beacon off the whole time",
+    "keep the beacon off at all times and drive to the dock",
+])
+def test_a_kept_state_and_how_long_it_is_kept(text):
+    spec = read("brewery", text)
+    # driving needs the beacon on: the plan is refused later, but the words are all read
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert [str(lit) for lit in spec.constraints.never] == ["beacon_on"]
+
+
+def test_a_kept_state_that_does_not_hold_is_made_so_first():
+    spec = read("brewery", "drive to the dock keeping your arm folded")
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec)[0] == ["arm_folded"] and stages(spec)[-1] == ["robot_at(dock)"]
+    assert [str(lit) for lit in spec.constraints.never] == ["not arm_folded"]
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("brewery", "Check and record the cold room temperature.", [["temperature_logged(cold_room)"]]),
+    ("datacenter", "Pick up and bring spare 3 to the spares cage, please.",
+     [["item_at(spare_3,spares_cage)"]]),
+])
+def test_a_lone_verb_shares_the_next_verbs_object(domain, text, goal):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec)[-1] == goal[-1]
+
+
+@pytest.mark.parametrize("text", ["I need a gravity reading from fermenter 1.",
+                                  "a gravity reading from fermenter 1, please"])
+def test_the_noun_of_what_a_capability_makes_is_a_request(text):
+    spec = read("brewery", text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec) == [["gravity_measured(fermenter_1)"]]
+
+
+def test_a_verb_made_from_a_kind_of_place_does_what_is_done_there():
+    spec = read("hotel", "Drop the pillow off at 201, then dock.")
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec) == [["item_at(pillow,room_201)"], ["charging"]]  # never the pillow
+
+
+def test_who_hears_a_message_is_not_part_of_it():
+    spec = read("theatre", "tell the cast fight call in five minutes on stage")
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec) == [["announced(fight call in five minutes on stage)"]]
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("orchard", "take crate 1 to row 2 and crate 4 to the shed",
+     ["crate_at(crate_1,row_2)", "crate_at(crate_4,packing_shed)"]),
+    ("hotel", "Take the breakfast tray to 302 and the soup to 204.",
+     ["item_at(breakfast_tray,room_302)", "item_at(soup_tray,room_204)"]),
+])
+def test_gapped_pairs(domain, text, goal):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert sorted(lit for stage in stages(spec) for lit in stage) == goal
+
+
+def test_a_constant_is_referred_to_by_its_name_or_a_word_of_its_capability():
+    bundle = load_domain("humanoid")
+    scene = RulesReader(bundle.domain, bundle.world).scene
+    assert "home" not in referenced_objects(scene, "wave hello")
+    assert "home" in referenced_objects(scene, "go home")
+    assert "home" in referenced_objects(scene, "return to base")
