@@ -99,3 +99,13 @@ def test_a_constant_is_referred_to_by_its_name_or_a_word_of_its_capability():
     assert "home" not in referenced_objects(scene, "wave hello")
     assert "home" in referenced_objects(scene, "go home")
     assert "home" in referenced_objects(scene, "return to base")
+
+
+def test_a_state_kept_until_a_stage_is_never_changed_before_it():
+    spec = read("brewery", "Keep the beacon on until keg 4 is back in the cold room, then "
+                           "switch it off.")
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec) == [["beacon_on", "load_at(keg_4,cold_room)"], ["not beacon_on"]]
+    # switched off only after the first stage: "not beacon_on" is forbidden until stage 1
+    assert [(str(lit), k) for lit, k in spec.constraints.until] == [("not beacon_on", 1)]
+    assert spec.constraints.never == ()

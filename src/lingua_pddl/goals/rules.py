@@ -36,6 +36,7 @@ from lingua_pddl.goals.clauses import (
     strip_span,
 )
 from lingua_pddl.goals.conditions import (
+    Condition,
     condition_literals,
     find_condition,
     negate,
@@ -849,11 +850,8 @@ class RulesReader:
                                    turn)
         return tuple(literals or ())
 
-    def _condition(self, parse: Parse, condition: object, text: str, turn: Draft,
+    def _condition(self, parse: Parse, condition: Condition, text: str, turn: Draft,
                    resolve: object) -> bool:
-        from lingua_pddl.goals.conditions import Condition
-
-        assert isinstance(condition, Condition)
         found = condition_literals(condition, self.scene.domain, self.scene.vocab,
                                    lambda m, t: references.resolve(self.scene, m, t, turn))
         if found is not None:
@@ -861,18 +859,7 @@ class RulesReader:
             left = unexplained(condition, explained)
             if not left and literals:
                 note_bindings(condition.subject, turn)
-                if turn.forbidding:
-                    turn.forbid(literals, text)
-                    return True
-                if condition.kept and not turn.holding:
-                    self._keep(literals, text, turn)
-                    return True
-                if turn.holding:
-                    turn.pending.extend(literals)
-                    return True
-                _add_stage(turn, literals, text, self.scene.vocab.robot_at or "")
-                turn.explanation.append(f"{text!r}: condition -> "
-                                        f"{', '.join(str(x) for x in literals)}")
+                self._stated(condition, literals, text, turn, f"{text!r}: condition")
                 return True
         # A participle of a capability's verb: "the vent is closed" is what close_vent does.
         subject = condition.subject
@@ -903,20 +890,23 @@ class RulesReader:
             if condition.negated:
                 literals = negate(literals)
             note_bindings(subject, turn)
-            if turn.forbidding:
-                turn.forbid(literals, text)
-                return True
-            if condition.kept and not turn.holding:
-                self._keep(literals, text, turn)
-                return True
-            if turn.holding:
-                turn.pending.extend(literals)
-                return True
-            _add_stage(turn, literals, text, self.scene.vocab.robot_at or "")
-            turn.explanation.append(f"{text!r}: condition {word!r} is what {best.capability} "
-                                    f"makes true -> {', '.join(str(x) for x in literals)}")
+            self._stated(condition, literals, text, turn,
+                         f"{text!r}: condition {word!r} is what {best.capability} makes true")
             return True
         return False
+
+    def _stated(self, condition: Condition, literals: list[Literal], text: str, turn: Draft,
+                why: str) -> None:
+        """What a condition's facts become: forbidden, kept, held until later, or a stage."""
+        if turn.forbidding:
+            turn.forbid(literals, text)
+        elif condition.kept and not turn.holding:
+            self._keep(literals, text, turn)
+        elif turn.holding:
+            turn.pending.extend(literals)
+        else:
+            _add_stage(turn, literals, text, self.scene.vocab.robot_at or "")
+            turn.explanation.append(f"{why} -> {', '.join(str(x) for x in literals)}")
 
     def _keep(self, literals: list[Literal], text: str, turn: Draft) -> None:
         """Keep facts as they are ("keep the fan off"): never changed, and true from the start."""
