@@ -453,9 +453,13 @@ def _breaking_steps(domain: Domain, lit: Literal, objects: Mapping[str, str]
     return out
 
 
-def _unify(effect: Atom, fact: Atom, params: set[str], free: frozenset[str],
-           objects: Mapping[str, str]) -> dict[str, str] | None:
-    """The parameter values under which `effect` may be `fact` (None: never)."""
+def _unify(effect: Atom, fact: Atom, params: set[str], free: frozenset[str] = frozenset(),
+           objects: Mapping[str, str] | None = None) -> dict[str, str] | None:
+    """The parameter values under which `effect` may be `fact` (None: never).
+
+    A variable of `free` (or, given `objects`, a `?variable` that names no object: one a
+    quantified effect binds) matches any value; any other argument must be the value itself.
+    """
     if effect.predicate != fact.predicate or len(effect.args) != len(fact.args):
         return None
     binding: dict[str, str] = {}
@@ -463,7 +467,8 @@ def _unify(effect: Atom, fact: Atom, params: set[str], free: frozenset[str],
         if var in params:
             if binding.setdefault(var, value) != value:
                 return None
-        elif var in free or (var.startswith("?") and var not in objects):
+        elif var in free or (objects is not None and var.startswith("?") and
+                             var not in objects):
             continue
         elif var != value:
             return None
@@ -506,7 +511,7 @@ def _fresh_variants(domain: Domain, goals: Sequence[tuple[Atom, Atom]],
         matches: list[tuple[int, int, dict[str, str]]] = []  # (goal, effect, its binding)
         for g, (goal, _) in enumerate(goals):
             for n, effect in enumerate(cap.add_effects):
-                binding = _binding_for(effect, goal, params)
+                binding = _unify(effect, goal, params)
                 if binding is not None:
                     matches.append((g, n, binding))
         sets = tried = 0
@@ -533,19 +538,6 @@ def _fresh_variants(domain: Domain, goals: Sequence[tuple[Atom, Atom]],
                     "add_effects": (*cap.add_effects, *flags)}))
     return out
 
-
-def _binding_for(effect: Atom, goal: Atom, params: set[str]) -> dict[str, str] | None:
-    """The parameter values under which `effect` is `goal` (None: it never is)."""
-    if effect.predicate != goal.predicate or len(effect.args) != len(goal.args):
-        return None
-    binding: dict[str, str] = {}
-    for var, value in zip(effect.args, goal.args):
-        if var in params:
-            if binding.setdefault(var, value) != value:
-                return None
-        elif var != value:
-            return None
-    return binding
 
 
 def _merged(chosen: Sequence[tuple[int, int, dict[str, str]]], size: int
