@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Judge lingua-pddl's text interpretation on fresh robot domains (first runs).
 
-A copy of ../newdomains/judge_dev.py (its YAML reader and STRIPS simulator unchanged) with:
+Built on ../newdomains/judge_dev.py (its YAML reader, domain model and STRIPS simulator are
+imported from there, unchanged), with:
 - the domains found in a folder (`--dir DIR`: every `<name>.yaml` with a `<name>_cases.jsonl`);
 - two optional fields per case for prohibitions: `never` (facts that must not become true in
   any state the printed plan passes through) and `avoid` (steps that must not appear:
@@ -20,254 +21,19 @@ them. Standard library only; it never imports lingua_pddl.
 from __future__ import annotations
 
 import argparse
-import itertools
 import json
-import os
 import re
-import shlex
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-VALUE_TYPES = {"text", "int", "float", "bool"}
-VALUE_ALIASES = {"string": "text", "str": "text", "integer": "int", "number": "float",
-                 "double": "float", "boolean": "bool"}
-
-
-# --------------------------------------------------------------------------------------------
-# A reader for the YAML subset of the domain files: block mappings and sequences, one-line flow
-# mappings and sequences, quoted and plain scalars, comments.
-# --------------------------------------------------------------------------------------------
-
-class YamlError(ValueError):
-    pass
-
-
-def _strip_comment(line: str) -> str:
-    quote = None
-    for i, ch in enumerate(line):
-        if quote:
-            if ch == quote:
-                quote = None
-        elif ch in "\"'" and (i == 0 or line[i - 1] in " \t[{,:-"):
-            quote = ch
-        elif ch == "#" and (i == 0 or line[i - 1] in " \t"):
-            return line[:i].rstrip()
-    return line.rstrip()
-
-
-def _scalar(text: str):
-    text = text.strip()
-    if text in ("", "~", "null", "Null", "NULL"):
-        return None
-    if text in ("true", "True", "TRUE"):
-        return True
-    if text in ("false", "False", "FALSE"):
-        return False
-    if re.fullmatch(r"[-+]?\d+", text):
-        return int(text)
-    if re.fullmatch(r"[-+]?(\d+\.\d*|\.\d+|\d+)([eE][-+]?\d+)?", text):
-        return float(text)
-    return text
-
-
-def _quoted(s: str, i: int):
-    q = s[i]
-    i += 1
-    out = []
-    while i < len(s):
-        ch = s[i]
-        if q == "'" and ch == "'":
-            if i + 1 < len(s) and s[i + 1] == "'":
-                out.append("'")
-                i += 2
-                continue
-            return "".join(out), i + 1
-        if q == '"' and ch == "\\" and i + 1 < len(s):
-            out.append({"n": "\n", "t": "\t", '"': '"', "\\": "\\"}.get(s[i + 1], s[i + 1]))
-            i += 2
-            continue
-        if q == '"' and ch == '"':
-            return "".join(out), i + 1
-        out.append(ch)
-        i += 1
-    raise YamlError(f"unterminated quote in {s!r}")
-
-
-def _flow(s: str, i: int):
-    """Parse one flow value at s[i:]; return (value, next index)."""
-    while i < len(s) and s[i] == " ":
-        i += 1
-    if i >= len(s):
-        return None, i
-    ch = s[i]
-    if ch in "\"'":
-        return _quoted(s, i)
-    if ch == "[":
-        items, i = [], i + 1
-        while True:
-            while i < len(s) and s[i] == " ":
-                i += 1
-            if i < len(s) and s[i] == "]":
-                return items, i + 1
-            value, i = _flow(s, i)
-            items.append(value)
-            while i < len(s) and s[i] == " ":
-                i += 1
-            if i < len(s) and s[i] == ",":
-                i += 1
-            elif i < len(s) and s[i] == "]":
-                return items, i + 1
-            else:
-                raise YamlError(f"bad flow sequence in {s!r}")
-    if ch == "{":
-        mapping, i = {}, i + 1
-        while True:
-            while i < len(s) and s[i] == " ":
-                i += 1
-            if i < len(s) and s[i] == "}":
-                return mapping, i + 1
-            if s[i] in "\"'":
-                key, i = _quoted(s, i)
-            else:
-                j = i
-                while j < len(s) and not (s[j] == ":" and (j + 1 == len(s) or s[j + 1] in " ,}")):
-                    j += 1
-                key, i = s[i:j].strip(), j
-            if i >= len(s) or s[i] != ":":
-                raise YamlError(f"bad flow mapping in {s!r}")
-            value, i = _flow(s, i + 1)
-            mapping[key] = value
-            while i < len(s) and s[i] == " ":
-                i += 1
-            if i < len(s) and s[i] == ",":
-                i += 1
-            elif i < len(s) and s[i] == "}":
-                return mapping, i + 1
-            else:
-                raise YamlError(f"bad flow mapping in {s!r}")
-    j = i
-    while j < len(s) and s[j] not in ",]}":
-        j += 1
-    return _scalar(s[i:j]), j
-
-
-def _value(text: str):
-    text = text.strip()
-    if text[:1] in ("[", "{", '"', "'"):
-        value, end = _flow(text, 0)
-        if text[end:].strip():
-            raise YamlError(f"trailing text after {text!r}")
-        return value
-    return _scalar(text)
-
-
-def _split_key(content: str):
-    """Return (key, rest) when `content` starts a mapping entry, else None."""
-    if content[:1] in "\"'":
-        key, end = _quoted(content, 0)
-        rest = content[end:]
-        if rest.startswith(":") and (len(rest) == 1 or rest[1] == " "):
-            return key, rest[1:].strip()
-        return None
-    if content[:1] in "[{":
-        return None
-    m = re.match(r"([^:]+?):(\s+|$)", content)
-    if not m:
-        return None
-    return m.group(1).strip(), content[m.end():].strip()
-
-
-def load_yaml(text: str):
-    lines = []
-    for raw in text.splitlines():
-        if "\t" in raw[: len(raw) - len(raw.lstrip())]:
-            raise YamlError("tabs in indentation")
-        line = _strip_comment(raw)
-        if line.strip() and line.strip() != "---":
-            lines.append([len(line) - len(line.lstrip()), line.strip()])
-
-    def block(i: int, indent: int):
-        if lines[i][1].startswith("- ") or lines[i][1] == "-":
-            return sequence(i, indent)
-        return mapping(i, indent)
-
-    def child(i: int, indent: int, seq_ok: bool):
-        """The value of a key whose text was empty: the block on the following lines."""
-        if i < len(lines) and (lines[i][0] > indent or (
-                seq_ok and lines[i][0] == indent and lines[i][1].startswith("-"))):
-            return block(i, lines[i][0])
-        return None, i
-
-    def mapping(i: int, indent: int):
-        out = {}
-        while i < len(lines) and lines[i][0] == indent and not lines[i][1].startswith("- "):
-            entry = _split_key(lines[i][1])
-            if entry is None:
-                raise YamlError(f"expected 'key: value', got {lines[i][1]!r}")
-            key, rest = entry
-            if rest:
-                out[key] = _value(rest)
-                i += 1
-            else:
-                out[key], i = child(i + 1, indent, True)
-        return out, i
-
-    def sequence(i: int, indent: int):
-        out = []
-        while i < len(lines) and lines[i][0] == indent and (
-                lines[i][1].startswith("- ") or lines[i][1] == "-"):
-            content = lines[i][1][1:].strip()
-            if not content:
-                value, i = child(i + 1, indent, False)
-                out.append(value)
-                continue
-            if _split_key(content) is not None:
-                lines[i] = [indent + 2, content]
-                value, i = mapping(i, indent + 2)
-                out.append(value)
-                continue
-            out.append(_value(content))
-            i += 1
-        return out, i
-
-    if not lines:
-        return None
-    value, end = block(0, lines[0][0])
-    if end != len(lines):
-        raise YamlError(f"unexpected line {lines[end][1]!r}")
-    return value
-
-
-# --------------------------------------------------------------------------------------------
-# The domain and a STRIPS simulator (negative preconditions, delete effects, equalities).
-# --------------------------------------------------------------------------------------------
-
-def norm_text(value) -> str:
-    s = " ".join(str(value).split()).lower()
-    s = s.strip(" \"'“”‘’")
-    s = s.rstrip(".!?,;:").strip(" \"'“”‘’")
-    return s
-
-
-def canon(value, vtype: str) -> str:
-    """The canonical text of an argument of type `vtype` (an object type or a value type)."""
-    if vtype in ("int", "float"):
-        try:
-            number = float(value)
-        except (TypeError, ValueError):
-            return norm_text(value)
-        return str(int(number)) if number.is_integer() else repr(number)
-    if vtype == "bool":
-        return "true" if str(value).lower() == "true" else "false"
-    if vtype == "text":
-        return norm_text(value)
-    return str(value).strip()
-
-
-FACT = re.compile(r"^\s*(not\s+)?([A-Za-z_][\w-]*)\s*(?:\((.*)\))?\s*$", re.S)
+# The YAML reader, the domain model and the STRIPS simulator are the new-domain judge's, kept
+# unchanged there (a copy of the shared data); what differs here is below.
+sys.path.insert(0, str(HERE.parent / "newdomains"))
+import judge_dev  # noqa: E402
+from judge_dev import FACT, Domain, fact_text, norm_text, run_tool, tool_command  # noqa: E402
 
 
 def split_fact(text: str):
@@ -296,169 +62,7 @@ def split_args(text: str) -> list:
     return out
 
 
-class Domain:
-    def __init__(self, path: Path) -> None:
-        data = load_yaml(path.read_text(encoding="utf-8"))
-        self.name = data.get("name", path.stem)
-        self.parent = {}
-        for name, spec in (data.get("types") or {}).items():
-            self.parent[name] = (spec or {}).get("parent", "object") if isinstance(spec, dict) \
-                else "object"
-        self.predicates = {}
-        for name, spec in (data.get("predicates") or {}).items():
-            args = (spec or {}).get("args", []) if isinstance(spec, dict) else []
-            if isinstance(args, dict):
-                args = list(args.values())
-            self.predicates[name] = [VALUE_ALIASES.get(a, a) for a in args]
-        self.objects = {}
-        for name, t in (data.get("constants") or {}).items():
-            self.objects[name] = t if isinstance(t, str) else t["type"]
-        world = data.get("world") or {}
-        for name, spec in (world.get("objects") or {}).items():
-            self.objects[name] = spec if isinstance(spec, str) else spec["type"]
-        self.capabilities = {}
-        for cap in data.get("capabilities") or []:
-            params = cap.get("parameters") or {}
-            if isinstance(params, list):
-                params = {p["name"]: p for p in params}
-            norm = {}
-            for pname, spec in params.items():
-                spec = {"type": spec} if isinstance(spec, str) else dict(spec)
-                spec["type"] = VALUE_ALIASES.get(spec["type"], spec["type"])
-                norm[pname] = spec
-            pre = [str(p) for p in cap.get("preconditions") or []]
-            eff = [str(e) for e in cap.get("effects") or []]
-            self.capabilities[cap["name"]] = {"params": norm, "pre": pre, "eff": eff}
-        init = [self.literal(str(f)) for f in world.get("facts") or []]
-        if any(not positive for positive, _ in init):
-            raise ValueError(f"{path.name}: world facts must be positive")
-        self.init = frozenset(atom for _, atom in init)
-
-    def is_a(self, t: str, want: str) -> bool:
-        seen = set()
-        while t and t not in seen:
-            if t == want or want == "object":
-                return True
-            seen.add(t)
-            t = self.parent.get(t)
-        return False
-
-    def literal(self, text: str, bind=None):
-        positive, name, args = split_fact(text)
-        types = self.predicates.get(name)
-        if types is None or len(types) != len(args):
-            raise ValueError(f"undeclared predicate or wrong arity in {text!r}")
-        out = []
-        for a, t in zip(args, types):
-            if bind is not None and a in bind:
-                a = bind[a]
-            out.append(canon(a, t))
-        return positive, (name, *out)
-
-    def check_value(self, spec, value):
-        t = spec["type"]
-        try:
-            if t == "int":
-                if float(value) != int(float(value)):
-                    return None, f"{value!r} is not an int"
-                v = int(float(value))
-            elif t == "float":
-                v = float(value)
-            elif t == "bool":
-                if str(value).lower() not in ("true", "false"):
-                    return None, f"{value!r} is not a bool"
-                v = str(value).lower() == "true"
-            else:
-                v = str(value)
-        except (TypeError, ValueError):
-            return None, f"{value!r} is not a {t}"
-        if spec.get("choices") is not None and v not in spec["choices"] and \
-                str(v) not in [str(c) for c in spec["choices"]]:
-            return None, f"{value!r} is not one of {spec['choices']}"
-        if t in ("int", "float"):
-            lo, hi = spec.get("min"), spec.get("max")
-            if lo is not None and (v <= lo if spec.get("exclusive_min") else v < lo):
-                return None, f"{value!r} is below {lo}"
-            if hi is not None and (v >= hi if spec.get("exclusive_max") else v > hi):
-                return None, f"{value!r} is above {hi}"
-        return v, None
-
-    def candidates(self, spec, state):
-        t = spec["type"]
-        if t in VALUE_TYPES:
-            if spec.get("default") is not None:
-                return [spec["default"]]
-            if spec.get("choices") is not None:
-                return list(spec["choices"])
-            values = set()
-            for atom in state:
-                for a, at in zip(atom[1:], self.predicates.get(atom[0], [])):
-                    if at == t:
-                        values.add(a)
-            return sorted(values)
-        return sorted(o for o, ot in self.objects.items() if self.is_a(ot, t))
-
-    def _satisfied(self, cap, bind, state):
-        for cond in cap["pre"]:
-            m = re.fullmatch(r"\s*([\w-]+)\s*(!=|==)\s*([\w-]+)\s*", cond)
-            if m:
-                left = str(bind.get(m.group(1), m.group(1)))
-                right = str(bind.get(m.group(3), m.group(3)))
-                if (left == right) != (m.group(2) == "=="):
-                    return f"{cond} is false"
-                continue
-            positive, atom = self.literal(cond, bind)
-            if (atom in state) != positive:
-                return f"{fact_text(atom)} is {'false' if positive else 'true'}"
-        return None
-
-    def apply(self, state, capability, args):
-        """Return (next state, None) or (None, why the step is not applicable)."""
-        cap = self.capabilities.get(capability)
-        if cap is None:
-            return None, f"unknown capability {capability!r}"
-        args = dict(args or {})
-        fixed, missing = {}, []
-        for pname, spec in cap["params"].items():
-            if pname in args and args[pname] is not None:
-                value = args[pname]
-                if spec["type"] in VALUE_TYPES:
-                    v, err = self.check_value(spec, value)
-                    if err:
-                        return None, f"parameter {pname}: {err}"
-                    fixed[pname] = v
-                else:
-                    value = str(value)
-                    if value not in self.objects:
-                        return None, f"parameter {pname}: unknown object {value!r}"
-                    if not self.is_a(self.objects[value], spec["type"]):
-                        return None, f"parameter {pname}: {value} is a {self.objects[value]}, " \
-                                     f"not a {spec['type']}"
-                    fixed[pname] = value
-            else:
-                missing.append(pname)
-        for extra in set(args) - set(cap["params"]):
-            return None, f"unknown parameter {extra!r}"
-        pools = [self.candidates(cap["params"][p], state) for p in missing]
-        first_err = None
-        for combo in itertools.product(*pools):
-            bind = {**fixed, **dict(zip(missing, combo))}
-            err = self._satisfied(cap, bind, state)
-            if err is None:
-                adds, dels = set(), set()
-                for e in cap["eff"]:
-                    positive, atom = self.literal(e, bind)
-                    (adds if positive else dels).add(atom)
-                return frozenset((state - dels) | adds), None
-            first_err = first_err or err
-        if not missing:
-            return None, first_err
-        return None, (f"no value of the unsent {', '.join(missing)} makes it applicable"
-                      + (f" (first try: {first_err})" if first_err else ""))
-
-
-def fact_text(atom) -> str:
-    return atom[0] if len(atom) == 1 else f"{atom[0]}({', '.join(atom[1:])})"
+judge_dev.split_fact = split_fact  # world facts with a comma inside a quoted message too
 
 
 STEP = re.compile(r"^\s*([A-Za-z_][\w-]*)\s*(?:\((.*)\))?\s*$", re.S)
@@ -483,7 +87,7 @@ def check_plan(domain: Domain, steps, stages, never=(), avoid=()):
     """Simulate `steps`; return None when they reach `stages` in order, else the reason."""
     state = domain.init
     goals = [[domain.literal(f) for f in stage] for stage in stages]
-    forbidden = [domain.literal(f)[1] for f in never]
+    forbidden = [domain.literal(f) for f in never]  # (True, atom): never made true
     avoided = [parse_avoid(a) for a in avoid]
     became_true = {}
     reached = []
@@ -504,19 +108,20 @@ def check_plan(domain: Domain, steps, stages, never=(), avoid=()):
     advance(state, 0)
     for index, step in enumerate(steps, 1):
         args = step.get("args") or {}
+        said = f"step {index} {step.get('capability')}" \
+               f"({', '.join(f'{k}={v}' for k, v in args.items())})"
         for name, want in avoided:
             if step.get("capability") == name and all(
                     norm_text(args.get(k)) == norm_text(v) for k, v in want.items()):
-                return f"step {index} {name}({', '.join(f'{k}={v}' for k, v in args.items())})" \
-                       " was to be avoided"
+                return f"{said} was to be avoided"
         nxt, err = domain.apply(state, step.get("capability"), args)
         if nxt is None:
-            text = ", ".join(f"{k}={v}" for k, v in args.items())
-            return f"step {index} {step.get('capability')}({text}) is not applicable: {err}"
+            return f"{said} is not applicable: {err}"
         for atom in nxt - state:
             became_true[atom] = index
-            if atom in forbidden:
-                return f"step {index} {step.get('capability')} makes {fact_text(atom)} true, " \
+        for positive, atom in forbidden:
+            if atom in (nxt - state if positive else state - nxt):
+                return f"{said} makes {fact_text(atom)} {'true' if positive else 'false'}, " \
                        "which was never to happen"
         state = nxt
         advance(state, index)
@@ -535,26 +140,6 @@ def check_plan(domain: Domain, steps, stages, never=(), avoid=()):
 # --------------------------------------------------------------------------------------------
 # Running the tool.
 # --------------------------------------------------------------------------------------------
-
-def tool_command() -> list[str]:
-    return shlex.split(os.environ.get("LINGUA_PLAN", "lingua-plan"))
-
-
-def run_tool(argv, timeout):
-    try:
-        proc = subprocess.run(tool_command() + argv, capture_output=True, text=True,
-                              timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return {"status": "judge_timeout", "reason": f"no answer in {timeout} s"}
-    except FileNotFoundError as e:
-        sys.exit(f"cannot run {os.environ.get('LINGUA_PLAN', 'lingua-plan')!r}: {e} "
-                 "(install the project or set LINGUA_PLAN)")
-    try:
-        return json.loads(proc.stdout)
-    except json.JSONDecodeError:
-        tail = (proc.stderr or proc.stdout).strip().splitlines()[-3:]
-        return {"status": "no_json", "reason": f"exit {proc.returncode}: {' | '.join(tail)}"}
-
 
 def tool_takes_constraints() -> bool:
     try:
