@@ -373,3 +373,43 @@ def test_untagged_capabilities_are_under_other(browser: Browser):
         expect(groups.locator(".capability")).to_have_count(4)
         assert page.errors == []  # type: ignore[attr-defined]
         page.context.close()
+
+
+# -- runs the page did not see start or end -------------------------------------------------------
+
+
+def test_a_run_that_ends_before_the_page_follows_it(browser: Browser):
+    """Steps of no duration: the run is over before its events reach the page, which must
+    still show how it ended, from the execution itself."""
+    with serve(*HUMANOID, "--step-duration", "0") as server:
+        page = open_page(browser, server)
+        plan(page, TEXT)
+        page.click("#execute")
+        expect(page.locator("#execution-status")).to_have_text("completed")
+        expect_all_steps(page, "succeeded", 3)
+        expect(page.locator("#world-facts > li", has_text="holding(bottle)")).to_have_count(1)
+        assert page.errors == []  # type: ignore[attr-defined]
+        page.context.close()
+
+
+def test_a_page_opened_late_shows_the_runs_it_missed(browser: Browser):
+    """A page opened after a plan ran (through the API) shows the plan, how its run ended and
+    the world it left; one opened while a run goes on follows it to its end."""
+    with serve(*HUMANOID, "--step-duration", "0.5") as server:
+        status, obj = server.request("POST", "/api/plan", {"text": TEXT})
+        assert status == 200 and obj["status"] == "planned", obj
+        status, run = server.request("POST", "/api/executions", {"plan_id": obj["id"]})
+        assert status == 200, run
+        # opened while it runs
+        during = open_page(browser, server)
+        expect(during.locator("#execution-status")).to_have_text("completed")
+        expect_all_steps(during, "succeeded", 3)
+        # opened after it ended
+        after = open_page(browser, server)
+        expect(after.locator("#history > li")).to_have_count(1)
+        expect(after.locator("#execution-status")).to_have_text("completed")
+        expect_all_steps(after, "succeeded", 3)
+        expect(after.locator("#world-facts > li", has_text="holding(bottle)")).to_have_count(1)
+        for tab in (during, after):
+            assert tab.errors == []  # type: ignore[attr-defined]
+            tab.context.close()

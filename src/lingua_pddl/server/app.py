@@ -148,6 +148,10 @@ def _routes(app: FastAPI, hub: Hub) -> None:
         fail = hub.check_fail(body.fail) if body.fail else None
         return _json(hub.execute(body.plan_id, fail))
 
+    @app.get("/api/executions", summary="Every run kept, oldest first")
+    def executions() -> Response:
+        return _json({"executions": hub.executions_json()})
+
     @app.get("/api/executions/{execution_id}", summary="A run: status, events, final state")
     def execution(execution_id: str) -> Response:
         return _json(hub.execution_json(execution_id))

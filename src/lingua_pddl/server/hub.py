@@ -181,6 +181,11 @@ class Hub(abc.ABC):
         """One plan object."""
         return self._plan(plan_id)[0]
 
+    def executions_json(self) -> list[dict[str, Any]]:
+        """Every run kept, oldest first (a page opened late shows the last)."""
+        with self._lock:
+            return [e.to_json() for e in self._executions.values()]
+
     def execution_json(self, execution_id: str) -> dict[str, Any]:
         """One execution object."""
         execution = self._find(execution_id)

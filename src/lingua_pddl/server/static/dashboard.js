@@ -735,12 +735,18 @@
     rebuildLog();
   }
 
-  /** Merge an execution object from the API or the stream into its record. */
+  const ENDED = new Set(["completed", "failed", "cancelled"]);
+
+  /** Merge an execution object from the API or the stream into its record.
+
+  A run that has ended stays ended: an answer written before its end (the POST that started a
+  run of quick steps arrives after the stream told the end) changes only its events. */
   function mergeExecution(execution) {
     if (!execution || !execution.id) return null;
     const record = executionRecord(execution.id);
+    const stale = ENDED.has(record.status) && !ENDED.has(execution.status);
     for (const key of ["plan_id", "status", "reason", "replans", "final_state"]) {
-      if (execution[key] !== undefined) record[key] = execution[key];
+      if (execution[key] !== undefined && (!stale || key === "plan_id")) record[key] = execution[key];
     }
     // The server's list is complete up to its answer (ours may have missed events during a
     // reconnect); what the stream brought after it follows.
@@ -836,11 +842,30 @@
 
   // ---- the event stream -------------------------------------------------------------------
 
+  /** A run this page did not see start (opened late, or the stream came back): its start,
+  plan and events so far come from the API, once. */
+  async function catchUpExecution(id) {
+    try {
+      const merged = mergeExecution(await api("GET", `/api/executions/${encodeURIComponent(id)}`));
+      if (!merged || state.currentExecutionId !== id) return;
+      const planId = merged.record.plan_id;
+      if (planId && state.plans.has(planId) && state.shownPlanId !== planId) {
+        state.shownPlanId = planId;
+        renderHistory();
+      }
+      rebuildLog();
+    } catch (error) {
+      report(error);
+    }
+  }
+
   function onExecutorEvent(event) {
     if (!event || typeof event.event !== "string") return;
     const id = event.execution;
     if (!id) return;
+    const unseen = !state.executions.has(id);
     const record = executionRecord(id);
+    if (unseen) catchUpExecution(id);
     const key = eventKey(event);
     if (record.keys.has(key)) return; // an API answer brought it already
     record.keys.add(key);
@@ -998,14 +1023,18 @@
   // ---- start ------------------------------------------------------------------------------
 
   async function load() {
-    const [domain, world, plans] = await Promise.all([
+    const [domain, world, plans, executions] = await Promise.all([
       api("GET", "/api/domain"), api("GET", "/api/world"), api("GET", "/api/plans"),
+      api("GET", "/api/executions"),
     ]);
     renderDomain(domain);
     renderWorld(world);
     for (const plan of plans.plans || []) addPlan(plan);
     const planned = [...state.plans.values()].filter((plan) => plan.status === "planned");
     if (!state.shownPlanId && planned.length) state.shownPlanId = planned[planned.length - 1].id;
+    // The runs before this page opened: it follows the last (the one running, if any).
+    const runs = (executions.executions || []).map(mergeExecution).filter(Boolean);
+    if (runs.length && !state.currentExecutionId) follow(runs[runs.length - 1].record.id);
     renderHistory();
     renderPlan();
     document.body.dataset.ready = "true"; // the domain, the world and the conversation are in
