@@ -15,13 +15,14 @@ from lingua_pddl.loading import load_domain
 
 FRESH = Path(__file__).resolve().parents[2] / "benchmarks" / "data" / "fresh"
 ROBOTS = {"brewery": "round3", "datacenter": "round3", "hotel": "round4", "theatre": "round4",
-          "orchard": "round4"}
+          "orchard": "round4", "library": "round5", "ferry": "round5"}
 _readers: dict[str, RulesReader] = {}
 
 
 def read(domain: str, text: str):
     if domain not in _readers:
-        bundle = load_domain(FRESH / ROBOTS[domain] / f"{domain}.yaml")
+        folder = FRESH / ROBOTS[domain] if domain in ROBOTS else FRESH.parent / "moredomains"
+        bundle = load_domain(folder / f"{domain}.yaml")
         _readers[domain] = RulesReader(bundle.domain, bundle.world)
     reader = _readers[domain]
     return reader.read(text, DialogueContext(world=reader.scene.world))
@@ -109,3 +110,32 @@ def test_a_state_kept_until_a_stage_is_never_changed_before_it():
     # switched off only after the first stage: "not beacon_on" is forbidden until stage 1
     assert [(str(lit), k) for lit, k in spec.constraints.until] == [("not beacon_on", 1)]
     assert spec.constraints.never == ()
+
+
+def test_what_acts_on_a_held_thing_is_no_take():
+    """check_in needs holding(book) and makes checked_in(book): a checked-in book is not held,
+    so it says nothing of which of two copies "the Hobbit" is."""
+    spec = read("library", "Put the Hobbit on shelf 2.")
+    assert spec.status is GoalStatus.AMBIGUOUS
+    assert {c for a in spec.ambiguous for c in a.candidates} == {"hobbit_1", "hobbit_2"}
+
+
+def test_who_is_told_before_that_is_no_part_of_the_message():
+    spec = read("ferry", "radio the bridge that lane 3 is clear")
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec) == [["reported(lane 3 is clear)"]]  # the bridge's radio, not the deck
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    # one hand: the pick-ups are part of putting, one at a time
+    ("kitchen", "take both carrots out of the fridge and put them on the prep counter",
+     [["item_at(carrot_1,counter_1)", "item_at(carrot_2,counter_1)"]]),
+    # compartments: all of them on board first, then down to the kitchen
+    ("hotel", "Pick up all the dirty dishes and bring them down to the kitchen.",
+     [["on_board(dishes_204)", "on_board(dishes_301)"],
+      ["item_at(dishes_204,kitchen)", "item_at(dishes_301,kitchen)"]]),
+])
+def test_taking_several_then_putting_them(domain, text, goal):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec) == goal

@@ -711,6 +711,14 @@ def _text_value(parse: Parse, template: Template, reading: Reading,
             after > lead and words[after - 1] in ("and", ","))):
         return ""  # "seal each box, but not the grey one": the rest says which, not what
     reading.text_from_rest = colon is None
+    verb_word = words[reading.verb[0]] if reading.verb else ""
+    # "radio the bridge that lane 3 is clear": who hears it, then the message after "that"
+    hearer = range(0)
+    if colon is None and verb_word in _TELLING:
+        that = next((i for i in range(after + 1, min(parse.end - 1, after + 5))
+                     if words[i] == "that"), None)
+        if that is not None:
+            hearer, after = range(after, that), that + 1
     reading.text_start = after
     stop = parse.end
     for i in range(parse.end - 1 if colon is None else after, after, -1):
@@ -720,7 +728,6 @@ def _text_value(parse: Parse, template: Template, reading: Reading,
             stop = i  # "... on your screen", "... on the board": where, not what
             break
     text = parse.clause.source(after, stop).strip()
-    verb_word = words[reading.verb[0]] if reading.verb else ""
     if verb_word in ("tell", "greet", "inform", "notify", "remind", "ask", "warn"):
         text = _RECIPIENT.sub("", text)
         # "remind Tom to call the plumber": the message is what to do.
@@ -729,7 +736,12 @@ def _text_value(parse: Parse, template: Template, reading: Reading,
     text = _TRAILING_RECIPIENT.sub("", text)
     text = text.strip(" \"'“”")
     if text:
-        reading.explained.update(range(lead, parse.end))
+        # A hearer the capability does not speak of is a word to account for ("the bridge"
+        # for an announcement to the passengers); a person named, or "the crew", is not.
+        named = {i for m in parse.mentions if m.candidates for i in range(m.start, m.end)}
+        reading.explained.update(i for i in range(lead, parse.end) if i not in hearer or (
+            i in named or words[i] in FUNCTION_WORDS or base_forms(words[i]) & own
+            or _RECIPIENT.match(f"the {words[i]} ")))
     return text
 
 

@@ -288,13 +288,15 @@ def record_stages(scene: Scene, reading: Reading, stages: list[tuple[Literal, ..
         turn.values.setdefault(cap.name, {}).update(fixed)
     roles = scene.vocab.roles.get(cap.name)
     if roles is not None and roles.put and roles.put[0] in reading.objects and \
-            turn.stages and len(turn.stages[-1].taken) == 1 and set(turn.stages[-1].taken) <= set(
+            turn.stages and turn.stages[-1].taken and (
+                len(turn.stages[-1].taken) == 1 or _one_at_a_time(scene, turn.stages[-1])) and \
+            set(turn.stages[-1].taken) <= set(
                 reading.objects[roles.put[0]]) and all(
                 set(lit.atom.args) <= set(turn.stages[-1].taken)
                 for lit in turn.stages[-1].literals):
         # "pick up X and put it on Y": taking it is part of putting it (not "load X into the
         # top compartment, then take it up to 204": where it was put was asked for; nor "pick
-        # up all the dishes and bring them down": all of them first)
+        # up all the dishes and bring them down" when the robot can hold them all at once)
         turn.stages.pop()
     for stage in stages:
         taken = reading.objects.get(roles.take, ()) if roles is not None and roles.take \
@@ -387,3 +389,15 @@ def explain_reading(reading: Reading, text: str, parse: Parse, turn: Draft) -> N
                                     f"{'+'.join(reading.objects[name])}")
     if reading.unknown:
         turn.explanation.append(f"  not understood: {', '.join(reading.unknown)}")
+
+
+def _one_at_a_time(scene: Scene, stage: Stage) -> bool:
+    """True when what a take stage makes true is held one thing at a time.
+
+    The capability that makes it uses up a state of the robot's own (`not hand_free`), so
+    "take both carrots out and put them on the counter" cannot hold both before putting.
+    """
+    made = {lit.atom.predicate for lit in stage.literals if lit.positive}
+    takes = [cap for cap in scene.domain.capabilities
+             if any(e.predicate in made for e in cap.add_effects)]
+    return bool(takes) and all(any(not d.args for d in cap.delete_effects) for cap in takes)

@@ -506,8 +506,19 @@ def build_vocabulary(domain: Domain) -> Vocabulary:
     robot_at: dict[str, int] = defaultdict(int)
     holding: set[str] = set()
     constants = frozenset(c.name for c in domain.constants)
+    all_roles = {cap.name: _roles(cap, constants) for cap in domain.capabilities}
+    # What a take makes true is holding; a capability that needs the thing held already acts
+    # on what the robot holds ("check in the book": holding(book) -> checked_in(book)): no take.
+    taken = {e.predicate for cap in domain.capabilities for e in cap.add_effects
+             if all_roles[cap.name].take and e.args == (all_roles[cap.name].take,)}
     for cap in domain.capabilities:
-        roles = _roles(cap, constants)
+        thing = all_roles[cap.name].take
+        if thing and any(pre.args == (thing,) and pre.predicate in taken and not any(
+                e.predicate == pre.predicate for e in cap.add_effects)
+                for pre in cap.preconditions):
+            all_roles[cap.name].take = None
+    for cap in domain.capabilities:
+        roles = all_roles[cap.name]
         vocab.roles[cap.name] = roles
         vocab.words[cap.name] = _capability_words(cap)
         _add_capability(vocab, cap, roles)
