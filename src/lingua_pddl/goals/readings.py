@@ -42,7 +42,7 @@ from lingua_pddl.goals.vocabulary import (
     Template,
     VerbEntry,
     Vocabulary,
-    product_nouns,
+    product_forms,
 )
 from lingua_pddl.goals.words import base_forms, same_word, words_of
 
@@ -296,7 +296,7 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
     _fill_values(parse, cap, template, reading, text=False, inherited=inherited)
     # The noun of what the capability makes, said with its verb, counts as a word of it
     # ("log the temperature": measure_temperature makes temperature_logged).
-    made = {f for n in product_nouns(cap) for f in base_forms(n)}
+    made = product_forms(cap)
     named = {i for m in parse.mentions if m.candidates and not m.pronoun and not all(
         w in vocab.part_nouns for w in m.words) for i in range(m.start, m.end)}
     for i in range(parse.start, parse.end):
@@ -755,7 +755,7 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
     # parameter only when no other mention does.
     # ... and so does a mention of only what the capability makes ("log the temperature": the
     # temperature is no place, though places have a temperature).
-    made = {f for n in product_nouns(cap) for f in base_forms(n)}
+    made = product_forms(cap)
     literal = [m.pronoun == "" and (any(i in reading.explained for i in range(m.start, m.end))
                                     or (bool(made) and all(base_forms(w) & made
                                                            for w in m.words)))

@@ -148,6 +148,7 @@ class RulesReader:
 
     def __init__(self, domain: Domain, world: World) -> None:
         self.scene = Scene(domain, world)
+        self._pools: dict[str, frozenset[str]] = {}  # type -> the objects of it
 
     def robot_location(self, world: World) -> str | None:
         """Where the robot is in `world`, or None when the domain does not say."""
@@ -636,6 +637,14 @@ class RulesReader:
         return Parse(clause=clause, words=list(words), start=start, end=end,
                      mentions=tuple(mentions), quantities=tuple(quantities))
 
+    def _of_type(self, type_name: str) -> frozenset[str]:
+        """The objects of a type (the scene's objects never change: kept)."""
+        found = self._pools.get(type_name)
+        if found is None:
+            found = self._pools[type_name] = frozenset(
+                n for n in self.scene.types if self.scene.is_type(n, type_name))
+        return found
+
     def _properties(self, turn: Draft) -> dict[str, frozenset[str]]:
         """State words and the objects they describe now.
 
@@ -653,7 +662,7 @@ class RulesReader:
             true = holds.get(pred.name, set())
             for word in words:
                 out.setdefault(word, set()).update(true)
-            pool = {n for n in self.scene.types if self.scene.is_type(n, pred.args[0])}
+            pool = self._of_type(pred.args[0])
             for word in self.scene.vocab.state_opposites.get(pred.name, frozenset()):
                 out.setdefault(word, set()).update(pool - true)
             for word in self.scene.vocab.part_words.get(pred.name, frozenset()):

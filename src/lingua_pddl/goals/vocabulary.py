@@ -385,6 +385,22 @@ def _add_capability(vocab: Vocabulary, cap: Capability, roles: Roles) -> None:
                     vocab.verbs[form].append(VerbEntry(said, template, ROLE, True))
 
 
+# id(capability) -> (the capability, its product forms): asked for every reading of a clause;
+# keyed by identity, since hashing a capability costs more than the forms themselves.
+_PRODUCT_FORMS: dict[int, tuple[Capability, frozenset[str]]] = {}
+
+
+def product_forms(cap: Capability) -> frozenset[str]:
+    """The base forms of a capability's product nouns."""
+    found = _PRODUCT_FORMS.get(id(cap))
+    if found is None or found[0] is not cap:
+        if len(_PRODUCT_FORMS) > 65536:
+            _PRODUCT_FORMS.clear()
+        found = _PRODUCT_FORMS[id(cap)] = (
+            cap, frozenset(f for n in product_nouns(cap) for f in base_forms(n)))
+    return found[1]
+
+
 def product_nouns(cap: Capability) -> tuple[str, ...]:
     """The nouns of what a capability makes.
 
