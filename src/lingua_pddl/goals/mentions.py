@@ -403,6 +403,9 @@ class _Finder:
         """
         words = self.words
         k = mention.end + (mention.end < len(words) and words[mention.end] == ",")
+        if k + 1 < len(words) and words[k] in PARTICLES and words[k + 1] in (
+                "except", "but", "apart", "other", "excluding", "besides"):
+            k += 1  # "fly everything out except the chandelier": the verb's particle
         n = max((len(p) for p in EXCEPTIONS if tuple(words[k:k + len(p)]) == p), default=0)
         if not n or not mention.candidates or (words[k] == "but" and words[k + 1:k + 2] != [
                 "not"] and not (mention.every or mention.words[:1] == ("everything",))):
@@ -425,6 +428,10 @@ class _Finder:
                     return dataclasses.replace(mention, end=inner.end)
         if not keep:
             return mention
+        if len(keep) == len(mention.candidates):
+            # "fly out all the lines except the chandelier": what it names is none of them;
+            # kept for the types to settle (its line), never dropped unsaid.
+            return dataclasses.replace(mention, end=inner.end, excluded=tuple(sorted(out)))
         return dataclasses.replace(mention, end=inner.end, candidates=keep, both=False,
                                    excluded=tuple(c for c in mention.candidates if c in out),
                                    members=())
@@ -557,7 +564,8 @@ class _Finder:
         if run_end == i:
             after = words[i + 1] if i + 1 < len(words) else ""
             if words[i].isdigit() and start == i and i > 0 and words[i - 1] in (
-                    "in", "at", "to", "into", "from", "near") and after not in UNITS and \
+                    "in", "at", "to", "into", "from", "near", "on", "except", "outside", "past"
+            ) and after not in UNITS and \
                     after not in ("and", "or", "percent", "%", "am", "pm", "o"):
                 # "Mrs. Kim in 204": the one object whose name ends with that number.
                 named = sorted(n for n, e in index.entries.items()

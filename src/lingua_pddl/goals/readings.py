@@ -108,7 +108,7 @@ def match_verbs(parse: Parse, vocab: Vocabulary) -> list[tuple[VerbEntry, tuple[
     if p >= parse.end:
         return []
     out: list[tuple[VerbEntry, tuple[int, ...]]] = []
-    taken_by_mentions = {i for m in parse.mentions for i in range(m.start, m.end)}
+    taken_by_mentions = {i for m in parse.mentions for i in span_of(m, words)}
     for entry in vocab.entries(words[p]):
         positions = _verb_positions(entry.words, words, p, parse.end, taken_by_mentions)
         if positions is not None:
@@ -150,7 +150,38 @@ def match_verbs(parse: Parse, vocab: Vocabulary) -> list[tuple[VerbEntry, tuple[
                                      entry.synonym)
                 out.append((weighted, (p, *range(q, r), *positions) if r == q else
                             (p, *positions)))
+    out += _given_act(parse, vocab, taken_by_mentions)
     return out
+
+
+def _given_act(parse: Parse, vocab: Vocabulary, taken: set[int]
+               ) -> list[tuple[VerbEntry, tuple[int, ...]]]:
+    """"give room 202 a knock", "give the van a wash": the act done to what is named."""
+    words, p = parse.words, parse.start
+    if words[p] != "give":
+        return []
+    out: list[tuple[VerbEntry, tuple[int, ...]]] = []
+    for r in range(p + 3, min(parse.end, p + 9)):
+        if words[r - 1] not in ("a", "an") or r in taken or not any(
+                m.start == p + 1 and m.end == r - 1 and m.candidates for m in parse.mentions):
+            continue
+        for stem in _verb_stems(words[r]):
+            for entry in vocab.entries(stem):
+                if same_word(entry.words[0], stem) and all(
+                        w in PREPOSITIONS_GOAL or w in PARTICLES for w in entry.words[1:]):
+                    out.append((VerbEntry(entry.words[:1], entry.template, entry.weight - 0.5,
+                                          entry.synonym), (p, r - 1, r)))
+    return out
+
+
+def span_of(mention: Mention, words: Sequence[str]) -> list[int]:
+    """The positions a mention's words take.
+
+    Without a particle inside an exception: in "fly everything out except the chandelier",
+    "out" is the verb's.
+    """
+    return [i for i in range(mention.start, mention.end) if not (
+        mention.excluded and words[i] in PARTICLES and words[i] not in mention.words)]
 
 
 def _with_act_noun(entry: VerbEntry, positions: tuple[int, ...], words: list[str], end: int,
@@ -750,7 +781,7 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
     params = [p for p in cap.parameters if not p.is_value]
     absorbed = vocab.words.get(cap.name, frozenset())
     mentions = [m for m in parse.mentions
-                if not any(i in reading.verb for i in range(m.start, m.end))]
+                if not any(i in reading.verb for i in span_of(m, parse.words))]
     # Words of a literal ("refill the water tank", "put the lids on"): such a mention fills a
     # parameter only when no other mention does.
     # ... and so does a mention of only what the capability makes ("log the temperature": the
@@ -826,8 +857,12 @@ def _slot_score(mention: Mention, param: Param, literal: bool, cap: Capability,
     expected = _expected_class(cap, param, template, vocab)
     got = _prep_class(mention.prep)
     if expected is None and param.planning_only and (mention.prep in (
-            "to", "into", "onto", "towards", "toward") or not mention.prep):
-        score -= 1.5  # where the robot does it is no "to the bench", nor "(get) me"
+            "to", "into", "onto", "towards", "toward") or not mention.prep) and not (
+            not mention.prep and not mention.pronoun and any(
+                param.name in a.args for a in cap.add_effects)):
+        # Where the robot does it is no "to the bench", nor "(get) me"; but what the act
+        # makes a fact of may be its object: "fog the stage" fogs where the robot is.
+        score -= 1.5
     if mention.pronoun == "back" and expected != "goal":
         return None  # "back" is where the robot or an object goes
     if mention.pronoun in ("there", "here", "back"):

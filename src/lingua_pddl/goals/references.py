@@ -59,6 +59,16 @@ def resolve(scene: Scene, mention: Mention, type_name: str, turn: TurnState
     if mention.pronoun:
         return ()
     objects = tuple(c for c in mention.candidates if scene.is_type(c, type_name))
+    other = tuple(c for c in mention.excluded if not scene.is_type(c, type_name))
+    if other and objects and not any(scene.is_argument(c) for c in other):
+        # "fly everything out except the chandelier": not the chandelier's line. Such an
+        # exception that ties to nothing of this type leaves nothing meant (never dropped
+        # unsaid); one of another capability's kind is another clause's ("feed the reef tank
+        # the shrimp, but not the seahorse tank").
+        out = carriers(scene, other, type_name, turn)
+        if not out:
+            return ()
+        objects = tuple(c for c in objects if c not in out)
     if not objects and mention.prep in PREPOSITIONS_GOAL and len(mention.candidates) == 1 \
             and type_name == scene.place_type and not scene.is_type(mention.candidates[0],
                                                                     type_name):
@@ -68,7 +78,29 @@ def resolve(scene: Scene, mention: Mention, type_name: str, turn: TurnState
                    and scene.is_type(a, type_name)}
         if len(related) == 1:
             return (related.pop(),)
+    if not objects and mention.candidates and not any(
+            scene.is_argument(c) for c in mention.candidates):
+        # "fly out the chandelier": no capability takes a chandelier, so it is named for the
+        # line a fixed fact hangs it on (two backdrops on two lines: a question).
+        return carriers(scene, mention.candidates, type_name, turn)
     return objects
+
+
+def carriers(scene: Scene, candidates: tuple[str, ...], type_name: str, turn: TurnState
+              ) -> tuple[str, ...]:
+    """The objects of `type_name` that fixed binary facts tie each candidate to.
+
+    () when one candidate has none: "the chandelier" is line 2, the one it hangs on.
+    """
+    found: set[str] = set()
+    for candidate in candidates:
+        tied = {a for f in turn.facts if len(f.args) == 2 and f.predicate in
+                scene.static_predicates and candidate in f.args for a in f.args
+                if a != candidate and scene.is_type(a, type_name)}
+        if not tied:
+            return ()
+        found |= tied
+    return tuple(sorted(found))
 
 
 def narrow(scene: Scene, objects: tuple[str, ...], turn: TurnState) -> tuple[str, ...]:

@@ -676,8 +676,10 @@ class RulesReader:
             start += 2  # "go and get the cup" asks for the cup
         if words[start] in ("go", "come", "run", "hurry") and start + 1 < end and \
                 self.scene.vocab.is_verb(words[start + 1]) and words[start + 1] not in (
-                    "back", "home", "to", "over", "up", "down", "in", "out"):
-            start += 1  # "go get the cup"
+                    "back", "home", "to", "over", "up", "down", "in", "out") and not any(
+                    self.scene.index.exact(words[start + 1:start + k]) for k in range(
+                        3, min(end - start, 5) + 1)):
+            start += 1  # "go get the cup" (but "go cue 12" goes to what cue 12 names)
         parse = self._parse(clause, start, end, turn)
         text = clause.source(start, end)
         turn.down_here = words[start] in _PUT_DOWN or "down" in words[start + 1:end]

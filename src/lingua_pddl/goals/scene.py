@@ -60,6 +60,14 @@ class Scene:
         taken = (self.param_type(cap, roles.take) for cap, roles in self.vocab.roles.items()
                  if roles.take is not None)
         self.taken_types = frozenset(t for t in taken if t is not None)
+        # The types some capability takes, and the predicates no capability changes.
+        self._param_types = frozenset(p.type for cap in domain.capabilities
+                                      for p in cap.parameters)
+        changed = {a.predicate for cap in domain.capabilities
+                   for a in (*cap.add_effects, *cap.delete_effects,
+                             *(x for e in cap.conditional_effects for x in (*e.add, *e.delete)))}
+        self.static_predicates = frozenset(
+            p.name for p in domain.predicates if p.name not in changed)
 
     def robot_location(self, facts: Iterable[Atom]) -> str | None:
         """Where the robot is in these facts, or None when the domain does not say."""
@@ -95,6 +103,10 @@ class Scene:
             if tuple(words[i - at:i - at + len(phrase)]) == phrase:
                 return True
         return False
+
+    def is_argument(self, name: str) -> bool:
+        """True when some capability can take object `name` as an argument."""
+        return any(self.is_type(name, t) for t in self._param_types)
 
     def param_type(self, capability: str, param: str) -> str | None:
         """The type of a capability's parameter (None: no such capability or parameter)."""

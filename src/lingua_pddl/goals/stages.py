@@ -17,6 +17,7 @@ from collections.abc import Mapping
 
 from lingua_pddl.domain import ArgValue, Capability, value_label
 from lingua_pddl.facts import Atom, Literal
+from lingua_pddl.goals import references
 from lingua_pddl.goals.mentions import Mention
 from lingua_pddl.goals.readings import Parse, Reading
 from lingua_pddl.goals.scene import Scene
@@ -77,14 +78,30 @@ def _forbid_excepted(scene: Scene, cap: Capability, reading: Reading, turn: Draf
         if not mention.excluded or param is None:
             continue
         words = {n: o[0] for n, o in reading.objects.items() if o}
-        found: list[Literal] = []
+        excepted: list[tuple[str, str]] = []  # (parameter, object)
         for obj in mention.excluded:
-            if not scene.is_type(obj, param.type):
+            if scene.is_type(obj, param.type):
+                excepted.append((name, obj))
                 continue
-            literals, _ = goal_effects(scene, cap, {**words, name: obj}, reading.values, turn)
+            # "feed the reef tank the shrimp, but not the seahorse tank": another parameter's
+            other = next((p.name for p in cap.parameters if p.name in words and
+                          p.name != name and scene.is_type(obj, p.type)), None)
+            if other is not None:
+                excepted.append((other, obj))
+                continue
+            tied = () if scene.is_argument(obj) else references.carriers(
+                scene, (obj,), param.type, turn)  # "except the chandelier": its line
+            if not tied:
+                turn.problems.append(f"{cap.name} has no parameter for the exception {obj!r}")
+            excepted += [(name, o) for o in tied]
+        found: list[Literal] = []
+        for parameter, obj in excepted:
+            literals, _ = goal_effects(scene, cap, {**words, parameter: obj}, reading.values,
+                                       turn)
             found += literals or []
         if found:
             turn.forbid(found, mention.text)
+
 
 def goal_effects(scene: Scene, cap: Capability, words: Mapping[str, str],
              values: Mapping[str, ArgValue], turn: Draft
