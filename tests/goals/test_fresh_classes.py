@@ -14,8 +14,9 @@ from lingua_pddl.goals.spec import GoalStatus
 from lingua_pddl.loading import load_domain
 
 FRESH = Path(__file__).resolve().parents[2] / "benchmarks" / "data" / "fresh"
-ROBOTS = {"brewery": "round3", "datacenter": "round3", "hotel": "round4", "theatre": "round4",
-          "orchard": "round4", "library": "round5", "ferry": "round5"}
+ROBOTS = {"brewery": "round3", "datacenter": "round3", "aquarium": "round3", "hotel": "round4",
+          "theatre": "round4", "orchard": "round4", "library": "round5", "ferry": "round5",
+          "station": "round6", "zoo": "round6", "laundry": "round6"}
 _readers: dict[str, RulesReader] = {}
 
 
@@ -139,3 +140,105 @@ def test_taking_several_then_putting_them(domain, text, goal):
     spec = read(domain, text)
     assert spec.status is GoalStatus.PLANNED, spec.reason
     assert stages(spec) == goal
+
+
+def test_an_object_no_capability_takes_is_named_for_what_holds_it():
+    """No capability takes a flown piece: "the chandelier" is the line it hangs on."""
+    spec = read("theatre", "fly out the chandelier")
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec) == [["not line_in(line_2)"]]
+    two = read("theatre", "lower the backdrop")  # two backdrops on two lines
+    assert two.status is GoalStatus.AMBIGUOUS
+    assert {c for a in two.ambiguous for c in a.candidates} == {"line_5", "line_6"}
+
+
+@pytest.mark.parametrize("text", ["Fly everything out except the chandelier.",
+                                  "Fly out all the lines except the chandelier"])
+def test_an_exception_by_what_it_holds(text):
+    spec = read("theatre", text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert "not line_in(line_2)" not in stages(spec)[0]
+    assert [str(lit) for lit in spec.constraints.never] == ["not line_in(line_2)"]
+
+
+def test_an_exception_that_fits_nothing_is_never_dropped():
+    spec = read("theatre", "fly out all the lines except the red lantern")
+    assert spec.status is GoalStatus.NOT_UNDERSTOOD
+    assert "red_lantern" in spec.reason
+
+
+def test_but_not_another_of_the_verbs_objects():
+    spec = read("aquarium", "Feed the reef tank 30 g of brine shrimp, but not the seahorse tank.")
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec) == [["fed(reef_tank,brine_shrimp)"]]
+    assert [str(lit) for lit in spec.constraints.never] == ["fed(seahorse_tank,brine_shrimp)"]
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    # release_fog(at) makes fogged(at, duration): the place is what the act is about
+    ("theatre", "fog SL for half a minute", [["fogged(stage_left_wing,30)"]]),
+    ("theatre", "go cue 12", [["cue_run(cue_12)"]]),
+    ("hotel", "Give room 202 a knock, please.", [["knocked(room_202)"]]),
+    # bag_1's `room: room_204` is no name: "to 204" is the room
+    ("laundry", "Deliver the blue bag to 204 and the green one to 305.",
+     [["delivered(bag_1,room_204)", "item_at(bag_1,room_204)"],
+      ["delivered(bag_2,room_305)", "item_at(bag_2,room_305)"]]),
+    ("station", "uh, could you go to node two and, um, check the air quality there",
+     [["robot_in(node_2)"], ["air_reading(node_2)"]]),
+    ("station", "When you get a moment, could you fly over to the galley? Thanks a lot.",
+     [["robot_in(galley)"]]),
+    ("station", "Turn the floodlight on, then off, then on again.",
+     [["floodlight_on"], ["not floodlight_on"], ["floodlight_on"]]),
+    ("station", "I'd like a photo of the airlock, please.", [["photo_of(airlock)"]]),
+    ("station", "I need an inventory list for node 2.", [["inventory_list(node_2)"]]),
+    ("station", "read the air in the galley", [["air_reading(galley)"]]),
+    ("zoo", "take the blue bucket to the penguins", [["food_at(fish_bucket,penguin_pool)"]]),
+])
+def test_requests_of_the_sixth_round(domain, text, goal):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec) == goal
+
+
+def test_a_unit_after_a_choice_and_a_speed_with_a_slash():
+    wash = read("laundry", "wash the king-size sheet at 60 °C")
+    assert wash.status is GoalStatus.PLANNED, wash.reason
+    assert "washed_at(sheet_2,60)" in stages(wash)[0]
+    fly = read("station", "Fly to the lab at 15 cm/s.")
+    assert fly.status is GoalStatus.PLANNED, fly.reason
+    assert fly.values["fly_to"]["speed"] == pytest.approx(0.15)
+
+
+@pytest.mark.parametrize(("domain", "text", "avoided"), [
+    ("laundry", "Wash the king-size sheet at 60°C without using washer 2.",
+     "start_wash(washer=washer_2)"),
+    ("hotel", "go to room 201 but don't use the lift", "ride_lift"),  # no object is "the lift"
+])
+def test_what_is_not_to_be_used(domain, text, avoided):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert avoided in [str(p) for p in spec.constraints.avoid]
+
+
+def test_the_lion_one_is_the_enclosure():
+    spec = read("zoo", "Clean the dirty enclosures, but not the lion one.")
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec) == [["cleaned(giraffe_paddock)", "cleaned(penguin_pool)"]]
+    assert [str(lit) for lit in spec.constraints.never] == ["cleaned(lion_enclosure)"]
+
+
+def test_a_state_in_two_words():
+    spec = read("laundry", "Keep the folding table packed away while you iron the shirt.")
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert [str(lit) for lit in spec.constraints.never] == ["table_deployed"]
+
+
+@pytest.mark.parametrize(("domain", "text", "typed", "meant"), [
+    ("laundry", "Fold each of the pilowcases.", "pilowcases", "pillowcases"),
+    ("zoo", "Check on all the girafes except the calf.", "girafes", "giraffes"),
+    ("orchard", "Check all the traps exept the fly trap.", "exept", "except"),
+])
+def test_a_mistyped_word_is_read_and_said_so(domain, text, typed, meant):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert f"{typed!r} read as {meant!r}" in spec.explanation

@@ -12,7 +12,7 @@ clause, "pick up the cup and put it down" two). "X before Y" and "before Y, X" k
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 from lingua_pddl.goals.lexicon import (
@@ -134,18 +134,30 @@ def strip_span(words: list[str], start: int, end: int) -> int:
     return end
 
 
-def _respelt(tokens: list[Token]) -> list[Token]:
-    """Words read as they are meant though mistyped.
+def _respelt(tokens: list[Token], respell: Mapping[str, str]) -> list[Token]:
+    """Words read as they are meant though mistyped, without the hesitations of speech.
 
-    Connectives with two letters swapped ("whlie", "utnil"), and "please" one letter off
-    ("plese").
+    Connectives with two letters swapped ("whlie", "utnil"), "please" one letter off
+    ("plese"), and the words in `respell`; "um" and "uh" (with the comma after them) are
+    left out: "go to node two and, um, check the air".
     """
-    out = []
+    out: list[Token] = []
+    skip_comma = False
     for t in tokens:
-        word = _SWAPPED.get(t.word) or ("please" if t.kind == "word" and _one_off(
-            t.word, "please") else None)
+        if t.kind == "word" and t.word in _HESITATIONS:
+            skip_comma = True
+            continue
+        if skip_comma and t.kind == "punct" and t.word == ",":
+            skip_comma = False
+            continue
+        skip_comma = False
+        word = respell.get(t.word) or _SWAPPED.get(t.word) or (
+            "please" if t.kind == "word" and _one_off(t.word, "please") else None)
         out.append(dataclasses.replace(t, word=word) if word and t.kind == "word" else t)
     return out
+
+
+_HESITATIONS = frozenset({"um", "umm", "uh", "uhm", "erm", "hmm", "mmm"})
 
 
 def _one_off(a: str, b: str) -> bool:
@@ -232,16 +244,19 @@ def _colon_message(tokens: list[Token], text: str, is_verb: Callable[[str], bool
 
 
 def split_instruction(text: str, is_verb: Callable[[str], bool],
-                      joined: Callable[[list[str], int], bool] | None = None) -> list[Clause]:
+                      joined: Callable[[list[str], int], bool] | None = None,
+                      respell: Mapping[str, str] | None = None) -> list[Clause]:
     """The clauses of an instruction in the order they are to be reached.
 
     `is_verb` says whether a word can start a request (the domain's and the lexicon's verbs);
-    `joined(words, i)` whether the "and" at words[i] is inside a name ("lost and found").
+    `joined(words, i)` whether the "and" at words[i] is inside a name ("lost and found");
+    `respell` words to read as others (mistyped ones, spelling.py).
     Token offsets, and `Clause.text`, are those of `text` as typed.
     """
     out: list[Clause] = []
     sentence: list[Token] = []
-    tokens = _colon_message(_shouted(_respelt(tokenize(text)), text), text, is_verb)
+    tokens = _colon_message(_shouted(_respelt(tokenize(text), respell or {}), text), text,
+                            is_verb)
     for token in [*tokens, None]:
         if token is None or (token.kind == "punct" and token.word in ".;!?\n"):
             if sentence:
@@ -256,6 +271,11 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
                     joined: Callable[[list[str], int], bool] | None = None) -> list[Clause]:
     tokens = list(tokens)
     words = [t.word for t in tokens]
+    aside = starts_with(words, 0, POLITE_OPENERS) if words[:1] in (
+        ["when"], ["if"], ["whenever"]) else 0
+    if aside and words[aside:aside + 1] == [","]:
+        # "When you get a moment, could you ...": an aside that asks for nothing, no condition
+        return _split_sentence(tokens[aside + 1:], text, is_verb, joined)
     # "after you open the vent, mist the zone": the part before the comma comes first;
     # "before you leave, close the door": it comes last.
     lead = starts_with(words, 0, _SUBORDINATE) if not starts_with(words, 0, _SEQUENCE) else 0
@@ -296,7 +316,8 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
             i += 1
             continue
         if words[i] == "without" and i > start and i + 1 < len(words) and \
-                words[i + 1].endswith("ing") and is_verb(words[i + 1]):
+                words[i + 1].endswith("ing") and (is_verb(words[i + 1]) or
+                                                  words[i + 1] == "using"):
             # "serve the soup without raising the tray": what follows is not to be done.
             pieces.append((start, i, sequenced, prohibited))
             start, sequenced, prohibited = i + 1, False, True
@@ -401,6 +422,18 @@ def _shared(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Claus
                                                            *clause.tokens[gap + 1:]),
                                            span=None, sequenced=True))
             continue
+        lone = [i for i, w in enumerate(words) if w not in ("again", "back", ",")]
+        if out and len(lone) == 1 and words[lone[0]] in PARTICLES:
+            # "turn the light on, then off, then on again": the request before, with this
+            # particle for its own
+            before = out[-1].tokens
+            at = next((i for i in range(len(before) - 1, 0, -1)
+                       if before[i].word in PARTICLES), None)
+            if at is not None and before[at].word != words[lone[0]]:
+                out.append(dataclasses.replace(clause, tokens=(
+                    *before[:at], tokens[lone[0]], *before[at + 1:], *tokens[lone[0] + 1:]),
+                    span=None))
+                continue
         n = len(words)
         if n >= 4 and words[-2] == "and" and words[-1] in PARTICLES and words[-3] in \
                 PARTICLES and words[-1] != words[-3] and is_verb(words[0]):

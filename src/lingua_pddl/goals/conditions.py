@@ -87,7 +87,7 @@ def find_condition(parse: Parse, stated: bool = False,
     if copula is None and (kept or implied) and parse.end - body >= 2:
         # "keep the lights off", "keep reefer 201 plugged in": the state is the last words
         copula = parse.end - 2 if words[parse.end - 1] in ("in", "on", "up", "down", "off",
-                                                           "out") and words[
+                                                           "out", "away") and words[
             parse.end - 2].endswith("ed") else parse.end - 1
         copula -= 1  # the word before the state stands for the copula
     if copula is None:
@@ -126,7 +126,8 @@ def find_condition(parse: Parse, stated: bool = False,
             if any(m.start <= i < m.end for m in parse.mentions if m is not subject):
                 continue
             if w not in FUNCTION_WORDS or w in ("on", "off", "open", "up", "down", "in", "out",
-                                                "free", "full", "empty", "clear", "holding"):
+                                                "free", "full", "empty", "clear", "holding",
+                                                "away"):
                 condition.words.append((i, w))
                 continue
         condition.explained.add(i)
@@ -159,6 +160,11 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
     the condition's participle is.
     """
     words = [w for _, w in condition.words]
+    # "packed away", "switched off": a state said in two words
+    pairs = {(i, condition.words[k + 1][0]): f"{w} {condition.words[k + 1][1]}"
+             for k, (i, w) in enumerate(condition.words[:-1])
+             if f"{w} {condition.words[k + 1][1]}" in _SAME}
+    words += list(pairs.values())
     wanted = {f for w in words for s in _SAME.get(w, (w,)) for f in base_forms(s)}
     opposite = {f for w in words for s in _SAME.get(w, (w,)) for o in _OPPOSITE.get(s, ())
                 for f in base_forms(o)}
@@ -186,6 +192,10 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
                                if base_forms(w) & pwords or (
                                    {f for o in _OPPOSITE.get(w, ()) for f in base_forms(o)}
                                    & pwords)}
+        for at, pair in pairs.items():
+            if {f for s in _SAME[pair] for x in (s, *_OPPOSITE.get(s, ()))
+                    for f in base_forms(x)} & pwords:
+                explained.update(at)
         score = float(max(hits, flips))
         if not pred.args:
             # "the tank should be full": the subject's words belong to the predicate's name;

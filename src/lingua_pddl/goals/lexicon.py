@@ -226,7 +226,9 @@ OPPOSITES: tuple[tuple[str, str], ...] = (
 STATE_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("up", "raised", "lifted", "high", "elevated"), ("down", "lowered", "low", "dropped"),
     ("shut", "closed"), ("on", "lit", "switched on", "turned on"),
-    ("off", "switched off", "turned off", "out"), ("folded", "retracted", "stowed", "tucked"),
+    ("off", "switched off", "turned off", "out"), ("folded", "retracted", "stowed", "tucked",
+                                                   "packed away", "put away", "tucked away",
+                                                   "folded away", "tucked in"),
     ("unfolded", "extended", "deployed", "out"), ("full", "filled"), ("empty", "emptied"),
     ("charged", "full"), ("plugged", "connected", "powered"), ("unplugged", "disconnected"),
 )
@@ -274,7 +276,8 @@ QUALITY_NOUNS: dict[str, tuple[str, ...]] = {
 # temperature check on rack 1"): the act of the capability that makes that noun's fact.
 ACT_NOUNS = frozenset({"reading", "readings", "measurement", "measurements", "check",
                        "checks", "test", "tests", "sample", "samples", "level", "levels",
-                       "value", "values", "inspection", "count", "survey"})
+                       "value", "values", "inspection", "count", "survey", "report",
+                       "reports", "record", "records", "log", "scan", "scans"})
 # Light verbs with a noun that names the act: "make an announcement" announces.
 LIGHT_VERBS = frozenset({"make", "do", "give", "send", "take", "have", "run", "perform",
                          "carry", "conduct", "issue", "put", "place", "what", "how"})
@@ -292,16 +295,21 @@ POLITE_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "finally", "lastly", "afterwards", "after that", "then please", "and then", "to start",
     "to begin", "second", "secondly", "third", "thirdly", "robot", "let's", "lets",
     "let us", "be sure to", "remember to", "try to", "i need", "quickly", "carefully",
+    "i'd like", "i would like", "we need", "we'd like", "we would like", "can i have",
+    "could i have", "can i get", "could i get", "can we get", "could we get",
     "immediately", "right away",
     # fillers of speech
     "um", "uh", "er", "erm", "hmm", "well", "oh", "right", "alright", "all right",
     # greetings and thanks said before or as a request
     "good morning", "morning", "good afternoon", "afternoon", "good evening", "evening",
     "hi", "hello", "hello there", "hey there", "thanks", "thank you", "cheers", "pls", "plz",
+    "thanks a lot", "thanks so much", "thank you so much", "thanks very much", "many thanks",
+    "thank you very much", "much appreciated",
     # asides that ask for nothing
-    "when you get a sec", "when you get a second", "when you get a chance",
-    "when you get a minute", "when you have a moment", "when you have a minute",
-    "if you get a chance", "if you have a moment", "when you can", "at some point",
+    *(f"{when} you {get} a {moment}" for when in ("when", "if", "whenever")
+      for get in ("get", "have", "find") for moment in (
+          "moment", "sec", "second", "minute", "min", "chance", "mo")),
+    "when you can", "at some point",
     "whatever you do", "whatever happens", "no matter what", "if you would",
     # the robot as the one who is to do it ("could it bring ...", "she needs to ...")
     *(f"{who} {modal}" for who in ("it", "she", "he", "the robot", "we")

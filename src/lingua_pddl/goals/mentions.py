@@ -414,6 +414,14 @@ class _Finder:
         if inner is None:
             return mention
         inner = self.coordination(self.post_modifiers(inner))
+        if words[inner.end - 1] in ("one", "ones") and mention.words and not set(
+                inner.candidates) & set(mention.candidates):
+            # "the dirty enclosures, but not the lion one": the lion enclosure, not the lions
+            said = [w for w in words[k + n:inner.end - 1] if w not in _DETERMINERS]
+            meant = best(self.index.describe((*said, mention.words[-1]))) if said else ()
+            meant = tuple(c for c in meant if c in mention.candidates) or meant
+            if meant:
+                inner = dataclasses.replace(inner, candidates=meant)
         out = set(inner.candidates)
         keep = tuple(c for c in mention.candidates if c not in out)
         if len(keep) == len(mention.candidates) and before:
@@ -561,22 +569,11 @@ class _Finder:
                 j += 1
                 continue
             break
-        if run_end == i:
-            after = words[i + 1] if i + 1 < len(words) else ""
-            if words[i].isdigit() and start == i and i > 0 and words[i - 1] in (
-                    "in", "at", "to", "into", "from", "near", "on", "except", "outside", "past"
-            ) and after not in UNITS and \
-                    after not in ("and", "or", "percent", "%", "am", "pm", "o"):
-                # "Mrs. Kim in 204": the one object whose name ends with that number.
-                named = sorted(n for n, e in index.entries.items()
-                               if words_of(n)[-1:] == (words[i],))
-                if 0 < len(named) <= 4:
-                    # (several: "the soup to 204" is room 204, not dishes 204: the type decides)
-                    return Mention(i, i + 1, words[i], tuple(named), words=(words[i],))
-            return None
         phrase = tuple(run[i:run_end])
-        if all(w.isdigit() for w in phrase) and not index.exact(phrase):
-            return None  # "print 12 copies": a number, not the object with 12 in its name
+        if run_end == i or (all(w.isdigit() for w in phrase) and not index.exact(phrase)):
+            # "print 12 copies": a number, not the object with 12 in its name (nor the bag
+            # whose `room: room_204` says 204), unless a preposition makes it a place
+            return self.bare_number(i) if start == i else None
         if all(w in index.key_words and not index.exact((w,)) and w not in index.values_words
                for w in phrase):
             return None  # "log the temperature": what places have, not a place
@@ -626,6 +623,20 @@ class _Finder:
         return Mention(start, run_end, " ".join(words[start:run_end]), candidates,
                        every=every or (plural and len(candidates) > 1 and not count),
                        both=both, words=tuple(run[i:run_end]), possessor=possessor)
+
+    def bare_number(self, i: int) -> Mention | None:
+        """"Mrs. Kim in 204", "deliver the bag to 204": the object whose name ends with it."""
+        words = self.words
+        after = words[i + 1] if i + 1 < len(words) else ""
+        if not words[i].isdigit() or i == 0 or words[i - 1] not in (
+                "in", "at", "to", "into", "from", "near", "on", "except", "outside", "past") or \
+                after in UNITS or after in ("and", "or", "percent", "%", "am", "pm", "o"):
+            return None
+        named = sorted(n for n in self.index.entries if words_of(n)[-1:] == (words[i],))
+        if not 0 < len(named) <= 4:
+            return None
+        # (several: "the soup to 204" is room 204, not dishes 204: the type decides)
+        return Mention(i, i + 1, words[i], tuple(named), words=(words[i],))
 
     def coordination(self, mention: Mention) -> Mention:
         """One mention for "the book and the bottle", its members in the order said."""
@@ -723,6 +734,9 @@ class _Finder:
                 self.relations.related((c,), g) for g in groups))
         else:
             narrowed = self.relations.related(mention.candidates, inner.candidates)
+            itself = tuple(c for c in inner.candidates if c in mention.candidates)
+            if itself and mention.words and all(w in self.nouns for w in mention.words):
+                narrowed = itself  # "the air in the galley": the galley's, no neighbour's
             if mention.words == ("everything",) or mention.words[:2] == ("the", "rest"):
                 # "everything in stack A": what is there, not stack A itself
                 narrowed = tuple(c for c in narrowed if c not in inner.candidates)

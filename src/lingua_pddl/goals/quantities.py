@@ -161,6 +161,11 @@ def find_quantities(words: list[str], skip: frozenset[int] = frozenset()) -> lis
             if dimension == "length" and per_dimension == "time":
                 dimension, factor = "speed", factor / per_factor  # metres per second
             j += 2
+        elif dimension == "length" and j < len(words) and words[j] in (
+                "s", "sec", "min", "h", "hr"):
+            # "15 cm/s" (the slash is no word): a length per a time
+            dimension, factor = "speed", factor / UNITS[words[j]][1]
+            j += 1
         out.append(Quantity(i, j, value, unit, dimension, factor))
         i = j
     return out

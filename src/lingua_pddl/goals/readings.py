@@ -123,6 +123,8 @@ def match_verbs(parse: Parse, vocab: Vocabulary) -> list[tuple[VerbEntry, tuple[
                                              "new", "full", "final", "fresh", "another",
                                              "second"):
             q += 1
+        if words[p] not in LIGHT_VERBS and q < parse.end:
+            out += _product_alone(parse, vocab, q)
         for r in range(q, min(parse.end, q + 3)):
             if words[p] not in LIGHT_VERBS and r > q:
                 break  # said alone, the noun comes first
@@ -151,6 +153,34 @@ def match_verbs(parse: Parse, vocab: Vocabulary) -> list[tuple[VerbEntry, tuple[
                 out.append((weighted, (p, *range(q, r), *positions) if r == q else
                             (p, *positions)))
     out += _given_act(parse, vocab, taken_by_mentions)
+    return out
+
+
+def _product_alone(parse: Parse, vocab: Vocabulary, q: int
+                   ) -> list[tuple[VerbEntry, tuple[int, ...]]]:
+    """What a capability makes, said alone: "(I'd like) a photo of the airlock".
+
+    Before what it is of or for, or at the end: "an inventory list for node 2".
+    """
+    words, end = parse.words, parse.end
+    # (a word of what objects have names none: "an inventory" of inventory_list(module))
+    in_objects = {i for m in parse.mentions if m.candidates and not m.pronoun and not all(
+        w in vocab.part_nouns for w in m.words) for i in range(m.start, m.end)}
+    out: list[tuple[VerbEntry, tuple[int, ...]]] = []
+    for entry in vocab.entries(words[q]):
+        if entry.template.source != "product" or len(entry.words) != 1 or q in in_objects:
+            continue
+        cap = vocab.domain.capability(entry.template.capability)
+        made = product_forms(cap) if cap is not None else frozenset()
+        r = q + 1
+        if r < end and r not in in_objects and base_forms(words[r]) & made:
+            r += 1  # "an inventory list": both words name what it makes
+        if r == q + 1 and r < end and words[r] in ACT_NOUNS:
+            continue  # "a gravity reading": the act noun's own reading
+        if r < end and words[r] not in ("of", "for", "on", "from", "in", "at", ","):
+            continue
+        out.append((VerbEntry(entry.words, entry.template, entry.weight - 0.5, entry.synonym),
+                    (*range(parse.start, q), *range(q, r))))
     return out
 
 
@@ -505,6 +535,12 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
                 span, choice = found
                 reading.values[param.name] = choice
                 explained.update(span)
+                unit = next((q for q in parse.quantities if q.start == span.start and
+                             q.end > span.stop), None)
+                if unit is not None and param.type in ("int", "float") and \
+                        convert(unit, param) == choice:
+                    explained.update(range(unit.start, unit.end))  # "at 60 °C"
+                    used_quantities.add(unit.start)
                 reading.score += FILLED
                 continue
         elif param.type in ("int", "float"):

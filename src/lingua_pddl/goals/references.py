@@ -69,13 +69,20 @@ def resolve(scene: Scene, mention: Mention, type_name: str, turn: TurnState
         if not out:
             return ()
         objects = tuple(c for c in objects if c not in out)
-    if not objects and mention.prep in PREPOSITIONS_GOAL and len(mention.candidates) == 1 \
-            and type_name == scene.place_type and not scene.is_type(mention.candidates[0],
-                                                                    type_name):
-        # "go to the cup", "fly to the tower": the place a fact relates it to.
-        related = {a for f in turn.facts if len(f.args) == 2 and mention.candidates[0] in
-                   f.args for a in f.args if a != mention.candidates[0]
-                   and scene.is_type(a, type_name)}
+    if not objects and mention.prep in PREPOSITIONS_GOAL and mention.candidates and \
+            scene.place_type is not None and scene.domain.is_subtype(
+                type_name, scene.place_type) and not any(scene.is_type(c, scene.place_type)
+                                                      for c in mention.candidates):
+        # "go to the cup", "fly to the tower", "the bucket to the penguins": the one place
+        # facts relate it (or all of them) to.
+        related: set[str] = set()
+        for candidate in mention.candidates:
+            here = {a for f in turn.facts if len(f.args) == 2 and candidate in f.args
+                    for a in f.args if a != candidate and scene.is_type(a, type_name)}
+            if not here:
+                related = set()
+                break
+            related |= here
         if len(related) == 1:
             return (related.pop(),)
     if not objects and mention.candidates and not any(

@@ -20,8 +20,9 @@ from __future__ import annotations
 
 import dataclasses
 from collections import OrderedDict
+from collections.abc import Mapping
 
-from lingua_pddl.constraints import Constraints
+from lingua_pddl.constraints import Constraints, StepPattern
 from lingua_pddl.domain import VALUE_TYPES, Domain
 from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.goals import references
@@ -68,6 +69,7 @@ from lingua_pddl.goals.readings import (
 )
 from lingua_pddl.goals.scene import Scene
 from lingua_pddl.goals.spec import Ambiguity, GoalSpec, GoalStatus
+from lingua_pddl.goals.spelling import Speller
 from lingua_pddl.goals.stages import (
     explain_reading,
     goal_effects,
@@ -78,7 +80,7 @@ from lingua_pddl.goals.stages import (
 )
 from lingua_pddl.goals.turn import Draft, Stage, Turn
 from lingua_pddl.goals.vocabulary import DESCRIPTION, MOVE, PUT, Template, VerbEntry
-from lingua_pddl.goals.words import base_forms
+from lingua_pddl.goals.words import base_forms, words_of
 from lingua_pddl.world import World
 
 # A verb right after one of these is not a new request ("to wait", "the pick", "not stop").
@@ -149,6 +151,7 @@ class RulesReader:
     def __init__(self, domain: Domain, world: World) -> None:
         self.scene = Scene(domain, world)
         self._pools: dict[str, frozenset[str]] = {}  # type -> the objects of it
+        self._speller: Speller | None = None  # built the first time a word is unknown
 
     def robot_location(self, world: World) -> str | None:
         """Where the robot is in `world`, or None when the domain does not say."""
@@ -159,11 +162,31 @@ class RulesReader:
     def read(self, text: str, context: DialogueContext | None = None) -> GoalSpec:
         """Interpret one instruction.
 
+        A reading that leaves mistyped words unknown is read again with them corrected
+        (spelling.py), and kept only when it then understands every word.
+
         Returns:
             A GoalSpec: planned stages, or ambiguous / not_understood / stop with a reason.
         """
+        spec = self._read(text, context)
+        if spec.status is not GoalStatus.NOT_UNDERSTOOD or not spec.unknown:
+            return spec
+        if self._speller is None:
+            self._speller = Speller(self.scene.known_words())
+        fixes = self._speller.corrections(spec.unknown)
+        if not fixes:
+            return spec
+        again = self._read(text, context, fixes)
+        if again.status not in (GoalStatus.PLANNED, GoalStatus.AMBIGUOUS):
+            return spec
+        read_as = tuple(f"{typed!r} read as {meant!r}" for typed, meant in fixes.items())
+        return dataclasses.replace(again, explanation=(*read_as, *again.explanation))
+
+    def _read(self, text: str, context: DialogueContext | None,
+              respell: Mapping[str, str] | None = None) -> GoalSpec:
         context = context or DialogueContext(world=self.scene.world)
-        clauses = split_instruction(text, self.scene.vocab.is_verb, self.scene.joined)
+        clauses = split_instruction(text, self.scene.vocab.is_verb, self.scene.joined,
+                                    respell)
         if not clauses:
             return GoalSpec(status=GoalStatus.NOT_UNDERSTOOD, reason="the instruction is empty")
         turn = self.first_turn(context)
@@ -407,13 +430,56 @@ class RulesReader:
             return None  # "not the red one": a correction, read with the rest of the clause
         draft = turn.draft()
         draft.forbidding = True
-        if opener in PROHIBITED_PLACES and not (words[body].endswith("ing") and
-                                                is_verb(words[body])):
+        if words[body] in ("use", "using") and body + 1 < end:
+            self._forbid_use(clause, body + 1, end, draft)
+        elif opener in PROHIBITED_PLACES and not (words[body].endswith("ing") and
+                                                  is_verb(words[body])):
             self._keep_away(clause, body, end, draft)
         else:
             self._clause(clause, body, end, draft)
         draft.forbidding = False
         return draft.done()
+
+    def _forbid_use(self, clause: Clause, start: int, end: int, turn: Draft) -> None:
+        """No step that uses what is named ("without using washer 2", "don't use the lift").
+
+        An object: no step with it as an argument; a word no object has: no step of the
+        capabilities whose name or tags have it (`ride_lift`, `call_lift` for "the lift").
+        """
+        parse = self._parse(clause, start, end, turn)
+        text = clause.source(start, end)
+        capabilities = self.scene.domain.capabilities
+
+        def named_for(word: str) -> list[StepPattern]:
+            forms = base_forms(word)
+            return [StepPattern(cap.name) for cap in capabilities
+                    if forms & {f for w in (*words_of(cap.name), *cap.tags)
+                                for f in base_forms(w)}]
+
+        # "the lift" when no object is called that (only "lift lobby 1"): the lift's acts
+        named = [m for m in parse.mentions if m.candidates and not m.pronoun and (
+            self.scene.index.exact(m.words) or not all(named_for(w) for w in m.words))]
+        covered = {i for m in named for i in range(m.start, m.end)}
+        rest = [w for i, w in enumerate(parse.words[start:end], start)
+                if i not in covered and w not in FUNCTION_WORDS and w not in (",", "and")]
+        patterns: list[StepPattern] = []
+        for mention in named:
+            for obj in mention.candidates:
+                patterns += [StepPattern(cap.name, ((p.name, obj),))
+                             for cap in capabilities for p in cap.parameters
+                             if not p.is_value and self.scene.is_type(obj, p.type)]
+        for word in rest:
+            found = named_for(word)
+            if not found:
+                turn.unknown.append(word)
+            patterns += found
+        if not patterns:
+            turn.problems.append(f"no step uses {text!r}")
+            return
+        turn.constraints = turn.constraints.merged(Constraints(avoid=tuple(
+            dict.fromkeys(patterns))))
+        turn.explanation.append(f"{text!r}: not to be used -> avoid "
+                                f"{', '.join(map(str, dict.fromkeys(patterns)))}")
 
     def _keep_away(self, clause: Clause, start: int, end: int, turn: Draft) -> None:
         """Never go to the places named ("stay away from stack A")."""

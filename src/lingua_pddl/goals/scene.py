@@ -13,6 +13,7 @@ from collections.abc import Iterable
 
 from lingua_pddl.domain import Capability, Domain
 from lingua_pddl.facts import Atom
+from lingua_pddl.goals.lexicon import EXCEPTIONS, QUANTIFIERS_ALL
 from lingua_pddl.goals.mentions import ObjectIndex
 from lingua_pddl.goals.vocabulary import Vocabulary, build_vocabulary, robot_location
 from lingua_pddl.world import World, WorldObject
@@ -107,6 +108,19 @@ class Scene:
     def is_argument(self, name: str) -> bool:
         """True when some capability can take object `name` as an argument."""
         return any(self.is_type(name, t) for t in self._param_types)
+
+    def known_words(self) -> set[str]:
+        """Every word the domain and world use (what a mistyped word may be meant as).
+
+        With the lexicon's words of quantity and exception ("exept" is "except").
+        """
+        words = {w for phrase in self.index.phrases for w in phrase}
+        words.update(self.vocab.verbs)
+        for forms in (*self.vocab.words.values(), *self.vocab.predicate_words.values()):
+            words.update(forms)
+        words.update(w for phrase in EXCEPTIONS for w in phrase)
+        words.update(QUANTIFIERS_ALL)
+        return words
 
     def param_type(self, capability: str, param: str) -> str | None:
         """The type of a capability's parameter (None: no such capability or parameter)."""
