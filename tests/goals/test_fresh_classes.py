@@ -242,3 +242,22 @@ def test_a_mistyped_word_is_read_and_said_so(domain, text, typed, meant):
     spec = read(domain, text)
     assert spec.status is GoalStatus.PLANNED, spec.reason
     assert f"{typed!r} read as {meant!r}" in spec.explanation
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("aquarium", "Clean the glass on quarantine tank 2 and fold your arm away when you're "
+     "finished.", [["glass_clean(quarantine_tank_2)"], ["arm_folded"]]),
+    # both states made sure of, together, before the drive
+    ("datacenter", "Make sure the light is off and the mast is down before you head to the dock.",
+     [["not light_on", "not mast_raised"], ["robot_at(loading_dock)"]]),
+    # one state of two doors: no split at "and"
+    ("hospital", "make sure the doors of room 12 and room 22 are closed before you go back to "
+     "the dock", [["not door_open(door_12)", "not door_open(door_22)"], ["robot_at(dock)"]]),
+    # the exception said after the destination
+    ("brewery", "Load all the kegs in the cold room onto the truck except the black one.",
+     [["on_truck(keg_1)", "on_truck(keg_2)"]]),
+])
+def test_closers_conjoined_states_and_late_exceptions(domain, text, goal):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec) == goal

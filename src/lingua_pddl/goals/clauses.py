@@ -291,6 +291,7 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
     # (start, end, sequenced, prohibition) of each clause
     pieces: list[tuple[int, int, bool, bool]] = []
     accompanying: set[int] = set()  # the starts of "with its arm out" pieces
+    inherited: dict[int, tuple[int, int]] = {}  # a piece's start -> the opener it shares
     start = 0
     sequenced = prohibited = False
     i = 0
@@ -358,17 +359,39 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
                 start, sequenced, prohibited = j, False, False
                 i = j
                 continue
+            opened = starts_with(words, start, CONDITION_OPENERS)
+            if opened and words[start] not in ("leave", "keep") and _states(words, j) and \
+                    any(w in _COPULAS for w in words[start:i]):
+                # "make sure the light is off and the mast is down": both are made sure of
+                pieces.append((start, i, sequenced, prohibited))
+                inherited[j] = (start, start + opened)
+                start, sequenced, prohibited = j, False, False
+                i = j
+                continue
         i += 1
     if start < len(words):
         pieces.append((start, len(words), sequenced, prohibited))
     sentence = tuple(tokens)
-    clauses = [Clause(tuple(tokens[a:b]), text, seq, sentence, (a, b), prohibition=banned,
-                      accompanying=a in accompanying)
+    clauses = [Clause((*(tokens[slice(*inherited[a])] if a in inherited else ()),
+                       *tokens[a:b]), text, seq, sentence,
+                      None if a in inherited else (a, b), prohibition=banned,
+                      accompanying=a in accompanying or a in inherited)
                for a, b, seq, banned in pieces if b > a]
     return _reorder(_shared(clauses, is_verb), is_verb)
 
 
 _KEEPING = {"keeping": "keep", "leaving": "leave"}
+_COPULAS = frozenset({"is", "are", "stays", "remains"})
+
+
+def _states(words: list[str], j: int) -> bool:
+    """True when words[j:] start with a short subject and its copula ("the mast is down")."""
+    for k in range(j + 1, min(len(words), j + 5)):
+        if words[k] in _COPULAS:
+            return True
+        if words[k] in (",", "and", "then", "before", "after", "when", "once"):
+            return False
+    return False
 
 
 def _accompanying_state(words: list[str], i: int) -> int | None:
@@ -565,7 +588,11 @@ def _reorder(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Clau
             continue
         for k, (part, seq) in enumerate(((first, clause.sequenced), (second, True))):
             if part:
-                done = _reorder([_fresh(part, clause, seq)], is_verb)
+                fresh = _fresh(part, clause, seq)
+                if part is head and clause.accompanying:
+                    # "(make sure X and) the mast is down before you go": still with X
+                    fresh = dataclasses.replace(fresh, accompanying=True)
+                done = _reorder([fresh], is_verb)
                 if k == 0 and sub_first:
                     done = [dataclasses.replace(c, subordinate=True) for c in done]
                 out += done

@@ -311,6 +311,9 @@ POLITE_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
           "moment", "sec", "second", "minute", "min", "chance", "mo")),
     "when you can", "at some point",
     "whatever you do", "whatever happens", "no matter what", "if you would",
+    # "(drive to the dock, and) once you're there ...": after the clause before, as it is
+    *(f"{when} {there}" for when in ("once", "when") for there in (
+        "you are there", "you get there", "you arrive", "there")),
     # the robot as the one who is to do it ("could it bring ...", "she needs to ...")
     *(f"{who} {modal}" for who in ("it", "she", "he", "the robot", "we")
       for modal in ("can", "could", "will", "would", "should", "must", "needs to",
@@ -372,6 +375,10 @@ POLITE_CLOSERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "afterwards", "after that", "afterward", "at the end", "at the same time", "first",
     "next", "then", "later",
     "if possible", "for me", "right now", "now", "asap", "as soon as possible", "again",
+    # "... when you're finished": after the rest, as the clause already is
+    *(f"{when} {done}" for when in ("when", "once", "after") for done in (
+        "you are finished", "you are done", "you have finished", "you are through",
+        "finished", "done", "that is done", "you have done that")),
     "when you can", "quickly", "carefully", "right away", "too", "as well", "immediately",
     "at once", "straight away", "ok", "okay",
 ))

@@ -74,6 +74,9 @@ class Mention:
     members: tuple[Mention, ...] = ()  # "the book and the bottle", "shelves 1 and 2": in order
     possessor: tuple[str, ...] = ()  # "Ms. Novak's luggage", "her suitcase": whose
     excluded: tuple[str, ...] = ()  # "every box except box 3", "a torch but not the big one"
+    # "load all the kegs onto the truck except the black one": the exception's words, said
+    # after another mention
+    detached: tuple[int, int] | None = None
 
 
 @dataclass(slots=True)
@@ -380,6 +383,18 @@ class _Finder:
                 i = end
                 prep = ""
                 continue
+            if w in ("except", "excluding") and out:
+                target = next((k for k in range(len(out) - 1, -1, -1) if out[k].every), None)
+                if target is not None and out[target].end < i:
+                    # "all the kegs ... onto the truck except the black one"
+                    probe = self.exception(dataclasses.replace(out[target], end=i))
+                    if probe.end > i:
+                        out[target] = dataclasses.replace(
+                            probe, start=out[target].start, end=out[target].end,
+                            detached=(i, probe.end))
+                        i = probe.end
+                        prep = ""
+                        continue
             mention = self.noun_phrase(i)
             if mention is None:
                 if w not in _DETERMINERS and w not in QUANTIFIERS_ALL:

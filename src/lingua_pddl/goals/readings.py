@@ -860,6 +860,8 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
             reading.every.add(param.name)
         reading.score += score
         reading.explained.update(range(mention.start, mention.end))
+        if mention.detached is not None:
+            reading.explained.update(range(*mention.detached))
         if mention.start > 0 and parse.words[mention.start - 1] in (
                 "to", "into", "onto", "from", "for", "with", "at", "on", "in", "by", "inside",
                 "of"):
