@@ -16,7 +16,8 @@ from lingua_pddl.loading import load_domain
 FRESH = Path(__file__).resolve().parents[2] / "benchmarks" / "data" / "fresh"
 ROBOTS = {"brewery": "round3", "datacenter": "round3", "aquarium": "round3", "hotel": "round4",
           "theatre": "round4", "orchard": "round4", "library": "round5", "ferry": "round5",
-          "station": "round6", "zoo": "round6", "laundry": "round6"}
+          "station": "round6", "zoo": "round6", "laundry": "round6", "bakery": "round7",
+          "classroom": "round7", "firestation": "round7"}
 _readers: dict[str, RulesReader] = {}
 
 
@@ -261,3 +262,54 @@ def test_closers_conjoined_states_and_late_exceptions(domain, text, goal):
     spec = read(domain, text)
     assert spec.status is GoalStatus.PLANNED, spec.reason
     assert stages(spec) == goal
+
+
+def test_a_plural_that_names_each_one_is_a_question():
+    """Each slide set is called "... slides": "the slides" is one of them, not all three."""
+    spec = read("classroom", "Show the slides, please.")
+    assert spec.status is GoalStatus.AMBIGUOUS
+    every = read("classroom", "Show all the slides")
+    assert every.status is GoalStatus.PLANNED and len(stages(every)[0]) == 3
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("bakery", "Once it's at oven 2, it should set the temperature to 210 °C.",
+     [["robot_at(oven_2)"], ["oven_temperature(oven_2,210)"]]),
+    ("firestation", 'Once she\'s in bay 1, she should tell Marcus "Pump ladder\'s kit is loaded."',
+     [["robot_at(engine_bay_1)"], ['told(marcus,"Pump ladder\'s kit is loaded.")']]),
+    # "it" is what the condition named
+    ("bakery", "As soon as the baguette tray is in oven 1, start a 25 min timer on it.",
+     [["inside(baguette_tray,oven_1)"], ["timer_running(oven_1,25)"]]),
+    ("classroom", "Give the fern 150ml of water.", [["given_water(fern,150)", "watered(fern)"]]),
+    ("classroom", "Show the phonics slides on the board, then switch your projector off.",
+     [["showing(phonics_slides)"], ["not projector_on"]]),
+    ("classroom", "write homework due friday on the whiteboard",
+     [["written(homework due friday)"]]),
+    ("firestation", "I'd like a thermal image of bay 2, please.",
+     [["thermal_image_read(engine_bay_2)"]]),
+    ("firestation", "Reel in hose 3.", [["hose_rolled(hose_3)"]]),
+    ("classroom", "Hand back the marked maths worksheets, but not Chloe's.",
+     [["has(amir,maths_sheet_1)", "has(bella,maths_sheet_2)"]]),
+    ("bakery", "mix the baguete dough for 12 mins", [["mixed(baguette_dough,12)"]]),
+])
+def test_requests_of_the_seventh_round(domain, text, goal):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert [sorted(s) for s in stages(spec)] == [sorted(s) for s in goal]
+
+
+@pytest.mark.parametrize(("domain", "text", "never", "avoid"), [
+    ("classroom", "Take tablet 2 to the blue table without touching the other tablets.",
+     ["on_tray(tablet_1)", "on_tray(tablet_3)"], []),
+    ("classroom", "Set a 10 minute timer and put the weather slides up, but leave the blinds "
+     "alone.", [], ["open(opening=blinds)", "close(opening=blinds)"]),
+    ("firestation", "Keep the bell silent while you load the spreader onto the rescue tender.",
+     ["alarm_ringing"], []),
+    ("classroom", "Hand back the marked maths worksheets, but not Chloe's.",
+     ["has(chloe,maths_sheet_3)"], []),
+])
+def test_what_the_seventh_round_forbids(domain, text, never, avoid):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert sorted(str(lit) for lit in spec.constraints.never) == sorted(never)
+    assert sorted(str(p) for p in spec.constraints.avoid) == sorted(avoid)

@@ -352,7 +352,10 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
             told = words[i] == "," and j + 1 < len(words) and words[j] in (
                 "i", "we", "it", "that", "there", "she", "he", "they") and words[j + 1] in (
                 "am", "is", "are", "was", "were", "feel", "think", "have", "will")
-            stated = starts_with(words, j, CONDITION_OPENERS) and words[j] != "leave"
+            stated = starts_with(words, j, CONDITION_OPENERS) and (words[j] != "leave" or any(
+                w in ("alone",) for w in words[j:next((x for x in range(j, len(words))
+                                                       if words[x] in (",", "and")),
+                                                      len(words))]))
             if k < len(words) and (is_verb(words[k]) or starts_with(words, j, _SEQUENCE) or
                                    negated or stated or told) and not _in_list(words, i):
                 pieces.append((start, i, sequenced, prohibited))
@@ -423,7 +426,7 @@ def _shared(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Claus
     out: list[Clause] = []
     for k, clause in enumerate(clauses):
         tokens = clause.tokens
-        while tokens and tokens[-1].kind == "punct":
+        while tokens and tokens[-1].kind == "punct" and tokens[-1].word != "'s":
             tokens = tokens[:-1]  # "..., and then": the comma before the connective
         clause = dataclasses.replace(clause, tokens=tokens)
         words = clause.words

@@ -64,14 +64,15 @@ class Condition:
 
 
 def find_condition(parse: Parse, stated: bool = False,
-                   own: frozenset[str] = frozenset(), implied: bool = False
-                   ) -> Condition | None:
+                   own: frozenset[str] = frozenset(), implied: bool = False,
+                   robot_pronoun: bool = False) -> Condition | None:
     """The condition a clause states, or None when it is not one.
 
     With `stated`, a plain statement counts too ("once the tank is filled, ..."). `own` are
     the words of the robot's own parts and states (Vocabulary.own_words): "make sure the
     lights are off" is about the robot's lights, no object of the world. With `implied`, the
-    copula is not said: "(with) its arm out".
+    copula is not said: "(with) its arm out". With `robot_pronoun` (nothing was named before
+    it), "it" or "she" is the robot: "once it's at oven 2, ...".
     """
     words, p = parse.words, parse.start
     n = 0
@@ -102,12 +103,17 @@ def find_condition(parse: Parse, stated: bool = False,
             and not _is_state(words, parse.end - 1, parse.end):
         return None  # "leave the book on the table" puts it there; "leave it unlocked" is a state
     subject = next((m for m in parse.mentions if body <= m.start < copula), None)
+    if subject is not None and robot_pronoun and subject.pronoun in ("it", "person") and \
+            subject.start == body:
+        subject = None  # "once it's at oven 2": the robot, where it is
+        robot_word = True
+    else:
+        robot_word = robot_pronoun and subject is None and words[body] in ("she", "he")
     parts = [(i, words[i]) for i in range(body, copula + (kept or implied)) if words[i] not in
              FUNCTION_WORDS and base_forms(words[i]) & own and (
                  subject is None or not subject.start <= i < subject.end)]
-    if subject is None and not parts and not any(words[i] in ("you", "robot", "yourself",
-                                                              "it")
-                                                 for i in range(body, copula + 1)):
+    if subject is None and not parts and not robot_word and not any(
+            words[i] in ("you", "robot", "yourself", "it") for i in range(body, copula + 1)):
         return None
     negated = False
     condition = Condition(body=body, subject=subject, negated=False, parts=parts, kept=kept)

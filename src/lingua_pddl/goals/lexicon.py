@@ -125,6 +125,8 @@ SYNSETS: dict[str, tuple[str, ...]] = {
     "fold": ("fold", "fold up", "crease", "retract", "tuck", "tuck in", "stow", "pull in",
              "fold away", "fold in"),
     "print": ("print", "print out"),
+    "roll": ("roll", "roll up", "reel in", "wind in", "wind up", "coil", "coil up"),
+    "unroll": ("unroll", "roll out", "reel out", "unwind", "uncoil", "lay out", "run out"),
     "deliver": ("deliver", "bring", "drop off", "hand over", "distribute", "dispatch"),
     "restock": ("restock", "shelve", "put back", "replenish", "refill", "stock"),
     "mark": ("mark", "label", "tag", "flag", "sign"),
@@ -219,7 +221,8 @@ OPPOSITES: tuple[tuple[str, str], ...] = (
     ("sealed", "unsealed"), ("packed", "unpacked"), ("filled", "empty"), ("labeled", "unlabeled"),
     ("safe", "unsafe"), ("secure", "insecure"), ("visible", "hidden"), ("available", "unavailable"),
     ("armed", "disarmed"), ("balanced", "unbalanced"), ("flying", "landed"),
-    ("holding", "free"),
+    ("holding", "free"), ("ringing", "silent"), ("ringing", "quiet"), ("sounding", "silent"),
+    ("loud", "quiet"), ("noisy", "quiet"),
 )
 
 # Words for one state: "the hoist is up" is what `hoist_raised` says.

@@ -336,10 +336,11 @@ class _Finder:
     properties: Properties
     nouns: frozenset[str] = frozenset()
     last: tuple[str, ...] = ()  # the objects of the mention found last in this clause
+    found: list[Mention] = field(default_factory=list)  # the mentions found so far
 
     def run(self, start: int) -> list[Mention]:
         words = self.words
-        out: list[Mention] = []
+        out: list[Mention] = self.found
         i = start
         prep = ""
         while i < len(words):
@@ -429,6 +430,12 @@ class _Finder:
         if inner is None:
             return mention
         inner = self.coordination(self.post_modifiers(inner))
+        if inner.end < len(words) and words[inner.end] == "'s" and (
+                inner.end + 1 >= len(words) or words[inner.end + 1] in (",", "and", "then")):
+            # "the marked worksheets, but not Chloe's": hers of them
+            owned = self.owned(mention.candidates, inner.candidates)
+            if owned:
+                inner = dataclasses.replace(inner, end=inner.end + 1, candidates=owned)
         if words[inner.end - 1] in ("one", "ones") and mention.words and not set(
                 inner.candidates) & set(mention.candidates):
             # "the dirty enclosures, but not the lion one": the lion enclosure, not the lions
@@ -556,6 +563,11 @@ class _Finder:
                 possessor = self.last or self.refs.get(words[i], ()) or self.refs.get(
                     "their", ()) or self.refs.get("its", ())
             i += 1
+        other = i < len(words) and words[i] in ("other", "others") and i > start and \
+            words[i - 1] in ("the", "all", "every", "both")
+        if other and i + 1 < len(words) and words[i] == "other":
+            i += 1  # "the other tablets": those not named before
+            every = True
         if i >= len(words) or i in self.taken:
             return None
         if start == i and not index.objects_of_word(words[i]) and not words[i].isdigit():
@@ -626,13 +638,20 @@ class _Finder:
         # A plural names several objects only when it is an object's own word: "the vitals
         # of the patient" is one patient.
         plural = is_plural(phrase[-1]) and phrase not in index.phrases and bool(
-            index.objects_of_word(phrase[-1]))
+            index.objects_of_word(phrase[-1])) and not (len(candidates) > 1 and all(
+                any(phrase[-1] in named for named in index.entries[c].phrases)
+                for c in candidates if c in index.entries))
+        # ("the slides" of the fractions slides and the phonics slides: one of them, which?)
         if (every or plural) and not count and not possessor:
             # "all the cans": every object the noun names (by name, alias, kind or type), not
             # only the ones that have it as their own word.
             named = sorted(n for n, s in index.exact(phrase).items() if s >= KIND)
             if set(candidates) < set(named):
                 candidates = tuple(named)
+        if other:
+            earlier = set(self.refs.get("earlier", ())) | {
+                c for m in self.found for c in m.candidates}
+            candidates = tuple(c for c in candidates if c not in earlier) or candidates
         if count and count != len(candidates):
             every = False  # "the two green crates" when three fit: which two?
         return Mention(start, run_end, " ".join(words[start:run_end]), candidates,

@@ -93,6 +93,7 @@ class Reading:
     ambiguous: list[Ambiguity] = field(default_factory=list)
     verb: tuple[int, ...] = ()  # positions of the verb's words
     text_start: int = 1 << 30  # where a message starts (its words are not checked)
+    text_end: int = 1 << 30  # where it ends ("... on the whiteboard" is where, not what)
     literal_at: dict[int, str] = field(default_factory=dict)  # position -> literal it matched
     text_from_rest: bool = False  # the message is what was left, not a quote or after ":"
 
@@ -179,8 +180,12 @@ def _product_alone(parse: Parse, vocab: Vocabulary, q: int
             continue  # "a gravity reading": the act noun's own reading
         if r < end and words[r] not in ("of", "for", "on", "from", "in", "at", ","):
             continue
+        inside = any(m.start <= q and r <= m.end and m.narrowed_by is not None
+                     for m in parse.mentions if m.candidates)
+        # ("a thermal image of bay 2" names bay 2 as what has a thermal image: its words
+        # are the mention's)
         out.append((VerbEntry(entry.words, entry.template, entry.weight - 0.5, entry.synonym),
-                    (*range(parse.start, q), *range(q, r))))
+                    () if inside else (*range(parse.start, q), *range(q, r))))
     return out
 
 
@@ -191,6 +196,19 @@ def _given_act(parse: Parse, vocab: Vocabulary, taken: set[int]
     if words[p] != "give":
         return []
     out: list[tuple[VerbEntry, tuple[int, ...]]] = []
+    # "give the fern 150 ml of water": what is given, after how much of it
+    given = next((m for m in parse.mentions if m.start == p + 1 and m.candidates), None)
+    amount = next((q for q in parse.quantities if given is not None and q.start == given.end),
+                  None)
+    if amount is not None:
+        r = amount.end + (amount.end < parse.end and words[amount.end] == "of")
+        alone = r not in taken or any(m.start == r and m.end == r + 1 for m in parse.mentions)
+        if r < parse.end and alone and (r + 1 == parse.end or words[r + 1] in (
+                ",", "please", "now")):
+            for entry in vocab.entries(words[r]):
+                if len(entry.words) == 1:
+                    out.append((VerbEntry(entry.words, entry.template, entry.weight - 0.5,
+                                          entry.synonym), (p, *range(amount.end, r + 1))))
     for r in range(p + 3, min(parse.end, p + 9)):
         if words[r - 1] not in ("a", "an") or r in taken or not any(
                 m.start == p + 1 and m.end == r - 1 and m.candidates for m in parse.mentions):
@@ -557,7 +575,8 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
             # "print a customs declaration for the green box": what is written down is no
             # request about the world's objects (a verb of saying may tell of them).
             about = reading.text_from_rest and not saying and any(
-                m.candidates and not m.pronoun and m.start >= reading.text_start
+                m.candidates and not m.pronoun and reading.text_start <= m.start <
+                reading.text_end
                 for m in parse.mentions)
             if message and reading.text_from_rest and (about or (not writing and (
                     synonym or (template.source == "phrase" and not slotted)))):
@@ -746,7 +765,14 @@ def _text_value(parse: Parse, template: Template, reading: Reading,
                 k -= 1
             return parse.clause.tokens[i].text.strip()
     used = {i for m in reading.mentions.values() for i in range(m.start, m.end)}
-    after = max((*reading.verb, *used, *reading.literal_at), default=parse.start - 1) + 1
+    # after the verb and what it took next to it (a literal or an object said after the
+    # message, "write homework due friday on the whiteboard", is no start of it)
+    took = used | set(reading.literal_at)
+    k = after = max(reading.verb, default=parse.start - 1) + 1
+    while k < parse.end and (k in took or words[k] in FUNCTION_WORDS or words[k] in (",", ":")):
+        if k in took:
+            after = k + 1
+        k += 1
     colon = next((i for i in range(parse.start, parse.end) if words[i] == ":"), None)
     if colon is not None:
         after = colon + 1
@@ -794,6 +820,7 @@ def _text_value(parse: Parse, template: Template, reading: Reading,
                 w in FUNCTION_WORDS or base_forms(w) & own for w in words[i + 1:parse.end]):
             stop = i  # "... on your screen", "... on the board": where, not what
             break
+    reading.text_end = stop
     text = parse.clause.source(after, stop).strip()
     if verb_word in ("tell", "greet", "inform", "notify", "remind", "ask", "warn"):
         text = _RECIPIENT.sub("", text)
@@ -846,7 +873,7 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
             reading.explained.update(range(mention.start, mention.end))
             continue
         if j is None:
-            _leave(mention, literal[k], parse, reading, absorbed)
+            _leave(mention, literal[k], parse, reading, absorbed, template)
             continue
         param = params[j]
         entry = scores[k][j]
@@ -963,11 +990,21 @@ def _best_assignment(scores: list[list[tuple[float, tuple[str, ...]] | None]],
 
 
 def _leave(mention: Mention, literal: bool, parse: Parse, reading: Reading,
-           absorbed: frozenset[str]) -> None:
-    """A mention no parameter takes: explained by the capability's words, or unused."""
+           absorbed: frozenset[str], template: Template | None = None) -> None:
+    """A mention no parameter takes: explained by the capability's words, or unused.
+
+    Also the one object a word of the phrase names: "show the slides on the board" of "show
+    the {slideshow} on the whiteboard".
+    """
     if mention.pronoun in ("there", "here", "back"):
         reading.explained.update(range(mention.start, mention.end))
         reading.score -= 0.5
+        return
+    if template is not None and len(mention.candidates) == 1 and not mention.pronoun and {
+            f for w in words_of(mention.candidates[0]) for f in base_forms(w)} <= {
+            f for w in template.literals for f in base_forms(w)}:
+        reading.explained.update(range(mention.start, mention.end))
+        reading.score += ABSORBED
         return
     if literal or all(i in reading.explained or _absorbed(parse.words[i], absorbed)
                       or parse.words[i] in FUNCTION_WORDS

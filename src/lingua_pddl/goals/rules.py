@@ -80,7 +80,7 @@ from lingua_pddl.goals.stages import (
 )
 from lingua_pddl.goals.turn import Draft, Stage, Turn
 from lingua_pddl.goals.vocabulary import DESCRIPTION, MOVE, PUT, Template, VerbEntry
-from lingua_pddl.goals.words import base_forms, words_of
+from lingua_pddl.goals.words import base_forms, tokenize, words_of
 from lingua_pddl.world import World
 
 # A verb right after one of these is not a new request ("to wait", "the pick", "not stop").
@@ -169,15 +169,23 @@ class RulesReader:
             A GoalSpec: planned stages, or ambiguous / not_understood / stop with a reason.
         """
         spec = self._read(text, context)
-        if spec.status is not GoalStatus.NOT_UNDERSTOOD or not spec.unknown:
+        better: tuple[GoalStatus, ...]
+        if spec.status is GoalStatus.NOT_UNDERSTOOD and spec.unknown:
+            unknown, better = list(spec.unknown), (GoalStatus.PLANNED, GoalStatus.AMBIGUOUS)
+        elif spec.status is GoalStatus.AMBIGUOUS:
+            # "mix the baguete dough": a descriptor nothing matched left two doughs
+            unknown = [t.word for t in tokenize(text) if t.kind == "word" and len(t.word) >= 6
+                       and t.word not in FUNCTION_WORDS]
+            better = (GoalStatus.PLANNED,)
+        else:
             return spec
         if self._speller is None:
             self._speller = Speller(self.scene.known_words())
-        fixes = self._speller.corrections(spec.unknown)
+        fixes = self._speller.corrections(unknown)
         if not fixes:
             return spec
         again = self._read(text, context, fixes)
-        if again.status not in (GoalStatus.PLANNED, GoalStatus.AMBIGUOUS):
+        if again.status not in better:
             return spec
         read_as = tuple(f"{typed!r} read as {meant!r}" for typed, meant in fixes.items())
         return dataclasses.replace(again, explanation=(*read_as, *again.explanation))
@@ -416,6 +424,11 @@ class RulesReader:
         instruction `not_understood`, never a plan that drops the prohibition.
         """
         words = clause.words
+        if words[start] == "leave" and words[end - 1] in ("alone", "be") and end - start > 2:
+            # "leave the blinds alone": no step does anything with them
+            draft = turn.draft()
+            self._forbid_use(clause, start + 1, end - 1, draft)
+            return draft.done()
         n = starts_with(words, start, PROHIBITION_OPENERS)
         if not n and not clause.prohibition:
             return None
@@ -772,7 +785,8 @@ class RulesReader:
         readings: list[Reading] = []
         condition = find_condition(parse, stated=clause.subordinate,
                                    own=self.scene.vocab.own_words,
-                                   implied=clause.accompanying)
+                                   implied=clause.accompanying,
+                                   robot_pronoun=not turn.recent and not turn.nearby)
         if condition is not None and self._condition(parse, condition, text, turn, resolve):
             return
         best_by_template: dict[Template, Reading] = {}
@@ -936,6 +950,10 @@ class RulesReader:
             left = unexplained(condition, explained)
             if not left and literals:
                 note_bindings(condition.subject, turn)
+                for related in condition.relations:  # "... is in oven 1, time it": oven 1
+                    if related.candidates and not related.pronoun and any(
+                            a in related.candidates for lit in literals for a in lit.atom.args):
+                        note_bindings(related, turn)
                 self._stated(condition, literals, text, turn, f"{text!r}: condition")
                 return True
         # A participle of a capability's verb: "the vent is closed" is what close_vent does.

@@ -88,10 +88,10 @@ class Scene:
         """The object of `type_name` that an attribute of `obj` ties it to, if any.
 
         The attribute is named after the parameter or the type: `recipient: lena`,
-        `table: table_5`.
+        `table: table_5`; or it is the owner, when the owner is of that type.
         """
         named = self.attributes.get(obj, {})
-        for key in (parameter, type_name):
+        for key in (parameter, type_name, "owner"):  # "hand back the worksheets": to whose
             target = named.get(key, "").lower().replace(" ", "_")
             if target and self.is_type(target, type_name):
                 return target
