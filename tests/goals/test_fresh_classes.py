@@ -17,7 +17,8 @@ FRESH = Path(__file__).resolve().parents[2] / "benchmarks" / "data" / "fresh"
 ROBOTS = {"brewery": "round3", "datacenter": "round3", "aquarium": "round3", "hotel": "round4",
           "theatre": "round4", "orchard": "round4", "library": "round5", "ferry": "round5",
           "station": "round6", "zoo": "round6", "laundry": "round6", "bakery": "round7",
-          "classroom": "round7", "firestation": "round7"}
+          "classroom": "round7", "firestation": "round7", "dental": "round8",
+          "postoffice": "round8", "skirental": "round8"}
 _readers: dict[str, RulesReader] = {}
 
 
@@ -313,3 +314,44 @@ def test_what_the_seventh_round_forbids(domain, text, never, avoid):
     assert spec.status is GoalStatus.PLANNED, spec.reason
     assert sorted(str(lit) for lit in spec.constraints.never) == sorted(never)
     assert sorted(str(p) for p in spec.constraints.avoid) == sorted(avoid)
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("dental", "Tuck your arm in and make sure the suction is off.",
+     [["arm_folded"], ["not suction_running"]]),
+    ("dental", "make sure the light is off in surgery 1", [["not light_on(light_1)"]]),
+    ("dental", "turn the lights off in surgery 1", [["not light_on(light_1)"]]),
+    ("dental", "Keep the operating light in surgery 3 off while you raise the chair there to "
+     "70 cm.", [["chair_height(chair_3,70)"]]),
+    ("postoffice", "Before you bin it, stamp the brown letter.",
+     [["stamped(letter_3)"], ["in_bin(letter_3,south_bin)"]]),
+    ("postoffice", "Make sure her warning beacon is on before she drives to van bay 1.",
+     [["beacon_on"], ["robot_at(bay_1)"]]),
+    ("postoffice", "before she drives to van bay 1, make sure her beacon is on",
+     [["beacon_on"], ["robot_at(bay_1)"]]),
+    ("postoffice", "Put the letter for Mr Ahmed in box 101 and the one for Mrs Lee in box 102.",
+     [["in_po_box(letter_1,box_101)"], ["in_po_box(letter_2,box_102)"]]),
+    ("skirental", "give the blue skis a fresh coat of wax", [["waxed(blue_skis)"]]),
+    ("skirental", "rack the yellow skis", [["item_at(yellow_skis,ski_racks)"]]),
+    ("skirental", "shelve the black helmet", [["item_at(black_helmet,helmet_shelf)"]]),
+])
+def test_requests_of_the_eighth_round(domain, text, goal):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert [sorted(s) for s in stages(spec)] == [sorted(s) for s in goal]
+
+
+@pytest.mark.parametrize(("domain", "text"), [
+    ("dental", "lights off in surgery one"),  # never "switch on the suction"
+    ("dental", "lights on"),
+    ("postoffice", "make sure the beacon is on before the robot drives to van bay 1"),
+])
+def test_no_plan_that_drops_or_turns_around_words(domain, text):
+    spec = read(domain, text)
+    assert spec.status is not GoalStatus.PLANNED, stages(spec)
+
+
+def test_she_is_a_person_when_one_is_named():
+    spec = read("skirental", "Give Anna her skis before she leaves.")
+    assert not (spec.status is GoalStatus.PLANNED and any(
+        "robot_at" in lit for stage in stages(spec) for lit in stage)), stages(spec)

@@ -12,7 +12,7 @@ clause, "pick up the cup and put it down" two). "X before Y" and "before Y, X" k
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 from lingua_pddl.goals.lexicon import (
@@ -282,7 +282,8 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
     if lead and "," in words[lead:]:
         comma = words.index(",", lead)
         sub = [dataclasses.replace(c, subordinate=words[0] not in ("while", "whilst"))
-               for c in _split_sentence(tokens[lead:comma], text, is_verb, joined)]
+               for c in _split_sentence(list(_robot_subject(tokens[lead:comma], tokens,
+                                                            is_verb)), text, is_verb, joined)]
         main = _split_sentence(tokens[comma + 1:], text, is_verb, joined)
         if words[0] == "before":
             return [*main, *sub]
@@ -569,6 +570,7 @@ def _reorder(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Clau
         word = " ".join(words[cut:cut + n])
         tokens = clause.tokens
         head, tail = tokens[:cut], tokens[cut + n:]
+        tail = _robot_subject(tail, tokens, is_verb)
         comma = next((k for k, t in enumerate(tail) if t.word == ","), None)
         later = word in ("before",)  # the part after the cut comes last
         keep_order = word in ("while", "whilst")
@@ -602,6 +604,19 @@ def _reorder(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Clau
     return out
 
 
+def _robot_subject(part: Sequence[Token], sentence: Sequence[Token],
+                   is_verb: Callable[[str], bool]) -> tuple[Token, ...]:
+    """A subordinate part without its "she"/"he" when that is the robot, as "you" would be.
+
+    "... before she drives to bay 1"; not when the sentence names a person "she" may be.
+    """
+    if len(part) > 1 and part[0].word in ("she", "he") and is_verb(part[1].word) and not any(
+            t.text[:1].isupper() for t in sentence[1:] if t.kind == "word"
+            and t.word not in ("she", "he", "i")):
+        return tuple(part[1:])
+    return tuple(part)
+
+
 def _fresh(tokens: tuple[Token, ...], clause: Clause, sequenced: bool | None = None) -> Clause:
     """A clause of some of `clause`'s tokens (its place in the sentence forgotten)."""
     return Clause(tuple(tokens), clause.text, clause.sequenced if sequenced is None
@@ -612,4 +627,4 @@ def _has_verb(tokens: tuple[Token, ...], is_verb: Callable[[str], bool]) -> bool
     words = [t.word for t in tokens]
     start, end = strip_edges(words, 0, len(words))
     return start < end and (is_verb(words[start]) or words[start] in (
-        "you", "we", "i", "it", "they", "the"))
+        "you", "we", "i", "it", "they", "the", "she", "he"))

@@ -11,7 +11,7 @@ words: "closed" is "not open") and, for participles, against the capabilities wh
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from lingua_pddl.domain import Domain, value_label
@@ -159,11 +159,15 @@ def _is_state(words: list[str], i: int, end: int) -> bool:
 
 
 def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
-                       resolve: Resolve) -> tuple[list[Literal], set[int]] | None:
+                       resolve: Resolve,
+                       related: Callable[[tuple[str, ...], tuple[str, ...]],
+                                         tuple[str, ...]] | None = None
+                       ) -> tuple[list[Literal], set[int]] | None:
     """Facts a condition asks for from the domain's predicates, and the words they explain.
 
-    Returns None when no predicate fits; the caller then tries the capabilities whose verb
-    the condition's participle is.
+    `related` gives the candidates a world fact ties to some of the others ("the light is
+    off in surgery 1": the light that hangs there). Returns None when no predicate fits; the
+    caller then tries the capabilities whose verb the condition's participle is.
     """
     words = [w for _, w in condition.words]
     # "packed away", "switched off": a state said in two words
@@ -173,7 +177,7 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
     words += list(pairs.values())
     wanted = {f for w in words for s in _SAME.get(w, (w,)) for f in base_forms(s)}
     opposite = {f for w in words for s in _SAME.get(w, (w,)) for o in _OPPOSITE.get(s, ())
-                for f in base_forms(o)}
+                for x in _SAME.get(o, (o,)) for f in base_forms(x)}
     if words and words[0].startswith("un") and len(words[0]) > 4:
         opposite |= base_forms(words[0][2:])
     best: tuple[float, list[Literal], set[int]] | None = None
@@ -196,8 +200,9 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
         literals: list[Literal] = []
         explained: set[int] = {i for i, w in condition.words
                                if base_forms(w) & pwords or (
-                                   {f for o in _OPPOSITE.get(w, ()) for f in base_forms(o)}
-                                   & pwords)}
+                                   {f for s in _SAME.get(w, (w,)) for o in (
+                                       s, *_OPPOSITE.get(s, ())) for x in _SAME.get(o, (o,))
+                                    for f in base_forms(x)} & pwords)}
         for at, pair in pairs.items():
             if {f for s in _SAME[pair] for x in (s, *_OPPOSITE.get(s, ()))
                     for f in base_forms(x)} & pwords:
@@ -223,8 +228,9 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
             if condition.relations:
                 # "the blinds are down in the huddle room": the room named after them
                 place = set(condition.relations[0].candidates)
-                if place & set(objects):
-                    objects = tuple(o for o in objects if o in place)
+                there = related(objects, tuple(place)) if related is not None else ()
+                if place & set(objects) or (there and len(there) < len(objects)):
+                    objects = tuple(o for o in objects if o in place) or there
                     explained |= set(range(condition.relations[0].start,
                                            condition.relations[0].end))
             literals += [Literal(Atom(pred.name, (o,)), positive=not negate) for o in objects]
@@ -293,8 +299,14 @@ def _value_literals(condition: Condition, domain: Domain, resolve: Resolve) -> l
 
 
 def unexplained(condition: Condition, explained: set[int]) -> list[str]:
-    """The condition's content words that nothing explains."""
-    return [w for i, w in condition.words if i not in explained and w not in FUNCTION_WORDS]
+    """The condition's content words that nothing explains.
+
+    "on" and "off" count when they say a state, not where: "the light is off in surgery 1"
+    is no fact of where the light hangs.
+    """
+    starts = {m.start for m in condition.relations}
+    return [w for i, w in condition.words if i not in explained and (
+        w not in FUNCTION_WORDS or (w in ("on", "off") and i + 1 not in starts))]
 
 
 def negate(literals: Sequence[Literal]) -> list[Literal]:

@@ -228,10 +228,10 @@ OPPOSITES: tuple[tuple[str, str], ...] = (
 # Words for one state: "the hoist is up" is what `hoist_raised` says.
 STATE_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("up", "raised", "lifted", "high", "elevated"), ("down", "lowered", "low", "dropped"),
-    ("shut", "closed"), ("on", "lit", "switched on", "turned on"),
-    ("off", "switched off", "turned off", "out"), ("folded", "retracted", "stowed", "tucked",
-                                                   "packed away", "put away", "tucked away",
-                                                   "folded away", "tucked in"),
+    ("shut", "closed"), ("on", "lit", "switched on", "turned on", "running"),
+    ("off", "switched off", "turned off", "out", "stopped"),
+    ("folded", "retracted", "stowed", "tucked", "packed away", "put away", "tucked away",
+     "folded away", "tucked in"),
     ("unfolded", "extended", "deployed", "out"), ("full", "filled"), ("empty", "emptied"),
     ("charged", "full"), ("plugged", "connected", "powered"), ("unplugged", "disconnected"),
 )

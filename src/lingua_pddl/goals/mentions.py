@@ -597,6 +597,18 @@ class _Finder:
                 continue
             break
         phrase = tuple(run[i:run_end])
+        if run_end == i and start < i and words[i] in ("one", "ones") and words[i - 1] in (
+                "the", "that", "this") and i + 1 < len(words) and words[i + 1] in (
+                "for", "from", "with", "by", "of", "in", "on", "at"):
+            # "(the letter for Mr Ahmed ...) and the one for Mrs Lee": of the kind named first
+            first = next((c for c in (*self.refs.get("earlier", ()),
+                                      *(c for m in self.found for c in m.candidates))
+                          if c in index.types), None)
+            if first is not None:
+                kind = index.types[first]
+                same = tuple(sorted(o for o, t in index.types.items() if t == kind))
+                return Mention(start, i + 1, " ".join(words[start:i + 1]), same,
+                               words=(words[i],))
         if run_end == i or (all(w.isdigit() for w in phrase) and not index.exact(phrase)):
             # "print 12 copies": a number, not the object with 12 in its name (nor the bag
             # whose `room: room_204` says 204), unless a preposition makes it a place
@@ -724,9 +736,11 @@ class _Finder:
                 return _narrow(mention, narrowed, (mention.end, inner.end), inner)
             return mention
         if k + 1 < len(words) and words[k] in ("out", "over", "up", "down", "right", "back",
-                                                "just") and words[k + 1] in \
-                PREPOSITIONS_RELATION and words[k + 1] not in ("of", "for", "with"):
-            k += 1  # "the big table out on the patio", "the lamp over by the window"
+                                                "just", "off", "on") and words[k + 1] in \
+                PREPOSITIONS_RELATION and words[k + 1] not in ("of", "for", "with") and (
+                words[k], words[k + 1]) != ("on", "on"):
+            k += 1  # "the big table out on the patio", "the lamp over by the window", "turn
+            # the lights off in surgery 1" (the ones there, when some are)
         if k >= len(words) or words[k] not in PREPOSITIONS_RELATION:
             return mention
         prep = words[k]

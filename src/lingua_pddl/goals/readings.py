@@ -110,7 +110,10 @@ def match_verbs(parse: Parse, vocab: Vocabulary) -> list[tuple[VerbEntry, tuple[
         return []
     out: list[tuple[VerbEntry, tuple[int, ...]]] = []
     taken_by_mentions = {i for m in parse.mentions for i in span_of(m, words)}
-    for entry in vocab.entries(words[p]):
+    # A request's verb is never in its -s form: "lights off" names the lights.
+    plural_noun = words[p].endswith("s") and words[p] not in vocab.verbs and any(
+        m.start == p and m.candidates and not m.pronoun for m in parse.mentions)
+    for entry in ([] if plural_noun else vocab.entries(words[p])):
         positions = _verb_positions(entry.words, words, p, parse.end, taken_by_mentions)
         if positions is not None:
             out.append((entry, _with_act_noun(entry, positions, words, parse.end,
@@ -213,12 +216,20 @@ def _given_act(parse: Parse, vocab: Vocabulary, taken: set[int]
         if words[r - 1] not in ("a", "an") or r in taken or not any(
                 m.start == p + 1 and m.end == r - 1 and m.candidates for m in parse.mentions):
             continue
-        for stem in _verb_stems(words[r]):
+        lead = [r - 1]
+        # "give the skis a fresh coat of wax": the act after how much of it
+        k = r + (words[r] in ("good", "fresh", "quick", "thorough", "light", "new", "final",
+                              "proper", "second"))
+        act = r
+        if k + 2 < parse.end and words[k + 1] == "of" and words[k] in (
+                "coat", "layer", "dose", "splash", "spray"):
+            lead, act = list(range(r - 1, k + 2)), k + 2
+        for stem in _verb_stems(words[act]):
             for entry in vocab.entries(stem):
                 if same_word(entry.words[0], stem) and all(
                         w in PREPOSITIONS_GOAL or w in PARTICLES for w in entry.words[1:]):
                     out.append((VerbEntry(entry.words[:1], entry.template, entry.weight - 0.5,
-                                          entry.synonym), (p, r - 1, r)))
+                                          entry.synonym), (p, *lead, act)))
     return out
 
 
@@ -469,10 +480,17 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
     # Words nothing explains.
     absorbed = vocab.words.get(cap.name, frozenset())
     adjacent_particle = verb[-1] + 1 if verb else -1
+    phrase_words = (*template.verb, *template.literals)
     for i in range(parse.start, parse.end):
         if i in explained:
             continue
         w = words[i]
+        if w in _PARTICLE_OPPOSITE and _PARTICLE_OPPOSITE[w] in phrase_words and \
+                w not in phrase_words and not any(m.start <= i < m.end for m in parse.mentions):
+            # "lights off" is no "switch on the suction": the phrase says the other way
+            reading.unknown.append(w)
+            reading.score += UNKNOWN
+            continue
         if w in FUNCTION_WORDS or w in (",", ":", '"', "'s") or w in SELF_WORDS:
             if i == adjacent_particle and w in PARTICLES and w not in ("up", "down", "back",
                                                                        "over", "out", "in"):
@@ -486,6 +504,11 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
         reading.score += UNKNOWN
     _particle_states(parse, cap, reading)
     return reading
+
+
+# A particle said against the opposite one in a phrase ("switch on ..." read from "... off").
+_PARTICLE_OPPOSITE = {"on": "off", "off": "on", "up": "down", "down": "up", "in": "out",
+                      "out": "in"}
 
 
 def _particle_states(parse: Parse, cap: Capability, reading: Reading) -> None:

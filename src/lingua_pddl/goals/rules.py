@@ -59,6 +59,7 @@ from lingua_pddl.goals.lexicon import (
 from lingua_pddl.goals.mentions import Mention, Relations, find_mentions
 from lingua_pddl.goals.quantities import find_quantities
 from lingua_pddl.goals.readings import (
+    ABSORBED,
     Parse,
     Reading,
     Resolve,
@@ -790,17 +791,27 @@ class RulesReader:
         if condition is not None and self._condition(parse, condition, text, turn, resolve):
             return
         best_by_template: dict[Template, Reading] = {}
+        borrowed = True  # every verb reading is the lexicon's sense, none the domain's words
         for entry, verb in match_verbs(parse, self.scene.vocab):
             reading = read_capability(parse, entry, verb, self.scene.domain, self.scene.vocab,
                                       resolve, belongs=self.scene.belongs)
             if reading is None:
                 continue
+            borrowed = borrowed and (entry.synonym or entry.template.source not in (
+                "phrase", "name"))
             known = best_by_template.get(entry.template)
             if known is None or reading.score > known.score:
                 best_by_template[entry.template] = reading
         readings = list(best_by_template.values())
         if not readings and end - start == 1:
             readings += self._denominal(parse, resolve)  # "(then) dock": a verb of its own
+        elif readings and borrowed and any(self.scene.index.exact((noun,))
+                                           for noun in _noun_forms(parse.words[start])):
+            # "bin the letter": the domain's bins say more than the lexicon's "discard",
+            # when a fact or attribute says which bin
+            readings += [r for r in self._denominal(parse, resolve) if any(
+                m.start == start and len(r.objects.get(name, ())) == 1
+                for name, m in r.mentions.items())]
         # "(take crate 1 to row 2 and) crate 4 to the shed": the first word starts a name
         named_first = any(m.start == start and m.end > start + 1 and m.candidates and
                           not m.pronoun for m in parse.mentions)
@@ -944,7 +955,8 @@ class RulesReader:
     def _condition(self, parse: Parse, condition: Condition, text: str, turn: Draft,
                    resolve: object) -> bool:
         found = condition_literals(condition, self.scene.domain, self.scene.vocab,
-                                   lambda m, t: references.resolve(self.scene, m, t, turn))
+                                   lambda m, t: references.resolve(self.scene, m, t, turn),
+                                   Relations.of(turn.facts, self.scene.types).related)
         if found is not None:
             literals, explained = found
             left = unexplained(condition, explained)
@@ -954,11 +966,15 @@ class RulesReader:
                     if related.candidates and not related.pronoun and any(
                             a in related.candidates for lit in literals for a in lit.atom.args):
                         note_bindings(related, turn)
+                self._note_place(condition, turn)
                 self._stated(condition, literals, text, turn, f"{text!r}: condition")
                 return True
         # A participle of a capability's verb: "the vent is closed" is what close_vent does.
         subject = condition.subject
         for index, word in condition.words:
+            if any(i < index and (w not in FUNCTION_WORDS or w in ("on", "off"))
+                   for i, w in condition.words):
+                break  # "her beacon is on before she drives": "on" would be lost
             sub = Parse(clause=parse.clause, words=parse.words, start=index,
                         end=parse.end, mentions=tuple(m for m in (subject, *condition.relations)
                                                       if m is not None),
@@ -989,6 +1005,22 @@ class RulesReader:
                          f"{text!r}: condition {word!r} is what {best.capability} makes true")
             return True
         return False
+
+    def _note_place(self, condition: Condition, turn: Draft) -> None:
+        """The one place a condition named is what "there" means next.
+
+        "Keep the light in surgery 3 off while you raise the chair there".
+        """
+        place_type = self.scene.place_type
+        if place_type is None:
+            return
+        subject = condition.subject
+        for mention in (subject.relation if subject is not None else None,
+                        *condition.relations):
+            if mention is not None and len(mention.candidates) == 1 and \
+                    not mention.pronoun and self.scene.is_type(mention.candidates[0],
+                                                               place_type):
+                turn.place = mention.candidates[0]
 
     def _stated(self, condition: Condition, literals: list[Literal], text: str, turn: Draft,
                 why: str) -> None:
@@ -1058,6 +1090,12 @@ class RulesReader:
                 continue
             if role == PUT:
                 self._own_place(reading, named)
+                roles = self.scene.vocab.roles.get(reading.capability)
+                cap = self.scene.domain.capability(reading.capability)
+                if roles is not None and roles.put is not None and cap is not None and any(
+                        nouns & set(words_of(a.predicate)) and set(roles.put) <= set(a.args)
+                        for a in cap.add_effects):
+                    reading.score += ABSORBED  # "bin the letter": in_bin, not merely put
             out.append(reading)
         return out
 
@@ -1150,6 +1188,7 @@ def _noun_forms(verb: str) -> list[str]:
             out.append(form[:-2] + "f")  # shelve -> shelf
         if form.startswith("re") and len(form) > 5:
             out.append(form[2:])  # refuel -> fuel
+    out += [f"{form}s" for form in out if not form.endswith("s")]  # rack -> (ski) racks
     return list(dict.fromkeys(out))
 
 
