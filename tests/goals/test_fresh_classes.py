@@ -18,7 +18,8 @@ ROBOTS = {"brewery": "round3", "datacenter": "round3", "aquarium": "round3", "ho
           "theatre": "round4", "orchard": "round4", "library": "round5", "ferry": "round5",
           "station": "round6", "zoo": "round6", "laundry": "round6", "bakery": "round7",
           "classroom": "round7", "firestation": "round7", "dental": "round8",
-          "postoffice": "round8", "skirental": "round8"}
+          "postoffice": "round8", "skirental": "round8", "carwash": "round9",
+          "florist": "round9", "observatory": "round9"}
 _readers: dict[str, RulesReader] = {}
 
 
@@ -355,3 +356,59 @@ def test_she_is_a_person_when_one_is_named():
     spec = read("skirental", "Give Anna her skis before she leaves.")
     assert not (spec.status is GoalStatus.PLANNED and any(
         "robot_at" in lit for stage in stages(spec) for lit in stage)), stages(spec)
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("carwash", "can u go and grab the leather cream", [["holding(leather_conditioner)"]]),
+    ("florist", "wrap teh tiny bouquet in cellophane", [["wrapped_in(bouquet_2,cellophane)"]]),
+    ("florist", "head to the cold room, drop the temp to 5 deg C and grab the white lily",
+     [["robot_at(cold_room)"], ["cold_room_temp(5)"], ["holding(white_lily)"]]),
+    ("florist", "go to the cold room and set it to 4 degrees",
+     [["robot_at(cold_room)"], ["cold_room_temp(4)"]]),
+    ("carwash", "hoover the white saloon", [["vacuumed(white_saloon)"]]),
+    ("carwash", "um, grab the glass cleaner and, er, leave it in valet bay three",
+     [["stocked_at(glass_cleaner,valet_bay_3)"]]),
+    ("observatory", "put the red filter in the north dome and the blue one in the south dome",
+     [["item_at(red_filter,north_dome)"], ["item_at(blue_filter,south_dome)"]]),
+    ("observatory", "make sure the light is off", [["not headlamp_on"]]),
+    ("carwash", "As soon as the van's washed, message Dave \"All done - see you at the till.\"",
+     [["washed(blue_van)"], ["messaged(dave,All done - see you at the till.)"]]),
+])
+def test_requests_of_the_ninth_round(domain, text, goal):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert [sorted(s) for s in stages(spec)] == [sorted(s) for s in goal]
+
+
+def test_a_state_said_with_her_part_goes_with_the_request():
+    spec = read("florist", "Can she drive to the front door with her arm tucked in?")
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec)[-1] == ["not arm_raised", "robot_at(entrance)"]
+
+
+@pytest.mark.parametrize(("domain", "text"), [
+    # "it" is not the wax fetched: never the pick-up said again
+    ("carwash", "Before you wash the van, fetch the paste wax, and then wax it"),
+    ("carwash", "fetch the paste wax and then wax it"),
+    # a question is asked only when the rest of the words were read
+    ("vetclinic", "Feed Rex y luego limpia su jaula."),
+])
+def test_a_pronoun_nothing_takes_is_no_plan(domain, text):
+    if domain == "vetclinic":
+        bundle = load_domain(FRESH / "round2" / "vetclinic.yaml")
+        reader = RulesReader(bundle.domain, bundle.world)
+        spec = reader.read(text, DialogueContext(world=reader.scene.world))
+        assert spec.status is GoalStatus.NOT_UNDERSTOOD, spec.reason
+        return
+    spec = read(domain, text)
+    assert spec.status is not GoalStatus.PLANNED, stages(spec)
+
+
+def test_the_er_of_a_place_is_no_hesitation():
+    from lingua_pddl.goals.clauses import split_instruction
+    said = [w for c in split_instruction("take the patient to the ER, then wait",
+                                         lambda w: w in ("take", "wait")) for w in c.words]
+    assert "er" in said
+    said = [w for c in split_instruction("take it and, er, wait",
+                                         lambda w: w in ("take", "wait")) for w in c.words]
+    assert "er" not in said

@@ -143,8 +143,11 @@ def _respelt(tokens: list[Token], respell: Mapping[str, str]) -> list[Token]:
     """
     out: list[Token] = []
     skip_comma = False
-    for t in tokens:
-        if t.kind == "word" and t.word in _HESITATIONS:
+    for k, t in enumerate(tokens):
+        if t.kind == "word" and (t.word in _HESITATIONS or (
+                t.word in ("er", "ah") and k + 1 < len(tokens) and tokens[k + 1].word == ","
+                and t.text.islower())):
+            # ("er," only with its comma and in lower case: "the ER" is a place)
             skip_comma = True
             continue
         if skip_comma and t.kind == "punct" and t.word == ",":
@@ -407,9 +410,12 @@ def _accompanying_state(words: list[str], i: int) -> int | None:
     if words[i] != "with":
         return None
     for j in range(i + 2, min(len(words), i + 6)):
-        if j + 1 < len(words) and words[j + 1] not in (",", "and", "then", "please"):
+        if j + 1 < len(words) and words[j + 1] not in (",", "and", "then", "please", "?", ".",
+                                                       "!", ";"):
             continue
         w = words[j]
+        if f"{words[j - 1]} {w}" in SAME_STATE:
+            w = f"{words[j - 1]} {w}"  # "with her arm tucked in"
         if (w in SAME_STATE or w in OPPOSITE_STATE or (w.endswith("ed") and len(w) > 4)) and \
                 words[i + 1] in ("the", "its", "your", "his", "her", "their", "my", "our"):
             return j
@@ -627,4 +633,5 @@ def _has_verb(tokens: tuple[Token, ...], is_verb: Callable[[str], bool]) -> bool
     words = [t.word for t in tokens]
     start, end = strip_edges(words, 0, len(words))
     return start < end and (is_verb(words[start]) or words[start] in (
-        "you", "we", "i", "it", "they", "the", "she", "he"))
+        "you", "we", "i", "it", "they", "the") or (
+        words[start] in ("she", "he") and start + 1 < end and is_verb(words[start + 1])))

@@ -103,8 +103,9 @@ def find_condition(parse: Parse, stated: bool = False,
             and not _is_state(words, parse.end - 1, parse.end):
         return None  # "leave the book on the table" puts it there; "leave it unlocked" is a state
     subject = next((m for m in parse.mentions if body <= m.start < copula), None)
-    if subject is not None and robot_pronoun and subject.pronoun in ("it", "person") and \
-            subject.start == body:
+    if subject is not None and (robot_pronoun or implied) and subject.pronoun in (
+            "it", "person") and subject.start == body:
+        # ("with her arm tucked in": the robot's own arm)
         subject = None  # "once it's at oven 2": the robot, where it is
         robot_word = True
     else:
@@ -129,8 +130,9 @@ def find_condition(parse: Parse, stated: bool = False,
             condition.explained.add(i)
             continue
         if i > after:
-            if any(m.start <= i < m.end for m in parse.mentions if m is not subject):
-                continue
+            if any(m.start <= i < m.end for m in parse.mentions if m is not subject and not (
+                    m.start == i == after + 1 and m.end == i + 1 and w.endswith("ed"))):
+                continue  # (but "the van's washed": the washed cars are no object here)
             if w not in FUNCTION_WORDS or w in ("on", "off", "open", "up", "down", "in", "out",
                                                 "free", "full", "empty", "clear", "holding",
                                                 "away"):

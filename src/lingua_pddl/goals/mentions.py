@@ -514,6 +514,10 @@ class _Finder:
         k = owner.end
         if k + 1 >= len(self.words) or self.words[k] != "'s" or not owner.candidates:
             return owner
+        after = self.words[k + 2] if k + 2 < len(self.words) else ","
+        if self.words[k + 1].endswith("ed") and after in (",", "and", "then", ".", "?", "!",
+                                                          "now", "already"):
+            return owner  # "as soon as the van's washed": is, not the van's "washed"
         thing = self.noun_phrase(k + 1)
         if thing is None:
             return owner
@@ -625,6 +629,12 @@ class _Finder:
             # "the cracked one"; "is closed" and "the battery" are not a mention.
             return None
         candidates = best(scored)
+        if ones and len({index.types.get(c) for c in candidates}) > 1:
+            # "(the red filter ...) and the blue one": of a kind named before, if one is
+            kinds = {index.types.get(c) for c in (
+                *self.refs.get("earlier", ()), *(c for m in self.found for c in m.candidates))}
+            candidates = tuple(c for c in candidates if index.types.get(c) in kinds) or \
+                candidates
         if possessor:
             # "its trough", "her suitcase": the one that belongs to what was named last.
             candidates = self.owned(candidates, possessor) or candidates

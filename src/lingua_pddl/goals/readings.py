@@ -396,6 +396,7 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
             reading.score += LITERAL
             break
     _fill_objects(parse, cap, template, vocab, reading, resolve, entry.synonym)
+    _constant_pronouns(cap, domain, reading, resolve)
     # A message is what is left after the verb and the objects: "tell Nurse Omar that Noah is
     # awake" pages Nurse Omar with "Noah is awake"; objects inside a message are its words.
     _fill_values(parse, cap, template, reading, text=True, inherited=inherited,
@@ -509,6 +510,25 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
 # A particle said against the opposite one in a phrase ("switch on ..." read from "... off").
 _PARTICLE_OPPOSITE = {"on": "off", "off": "on", "up": "down", "down": "up", "in": "out",
                       "out": "in"}
+
+
+def _constant_pronouns(cap: Capability, domain: Domain, reading: Reading,
+                       resolve: Resolve) -> None:
+    """An "it" that means a constant the capability is about is no unused word.
+
+    "go to the cold room and set it to 4 °C": `set_cold_room` needs robot_at(cold_room).
+    """
+    if not reading.unused:
+        return
+    names = {p.name for p in cap.parameters}
+    about = {a for atom in (*cap.preconditions, *cap.add_effects, *cap.delete_effects)
+             for a in atom.args if a not in names}
+    constants = [c for c in domain.constants if c.name in about]
+    for mention in list(reading.unused):
+        if mention.pronoun == "it" and any(c.name in resolve(mention, c.type)
+                                           for c in constants):
+            reading.unused.remove(mention)
+            reading.score -= UNUSED
 
 
 def _particle_states(parse: Parse, cap: Capability, reading: Reading) -> None:
@@ -890,6 +910,15 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
     for k, mention in enumerate(mentions):
         j = choice[k]
         robot = [i for i, p in enumerate(params) if not p.planning_only]
+        if j is None and mention.pronoun in ("it", "them") and any(
+                resolve(mention, params[i].type) for i in choice if i is not None
+                and not params[i].planning_only):
+            # "(fetch the paste wax, then) wax it": what "it" means could fill a parameter
+            # another mention took; it is no filler word
+            reading.unused.append(mention)
+            reading.explained.update(range(mention.start, mention.end))
+            reading.score += UNUSED
+            continue
         if j is None and mention.pronoun in ("it", "them", "person") and robot and all(
                 i in choice for i in robot):
             # "phone Mr. Okafor and tell him": "him" is who already fills the parameter.
@@ -929,7 +958,9 @@ def _slot_score(mention: Mention, param: Param, literal: bool, cap: Capability,
                                                                         ("the",)):
         return None  # "everything", "the rest": the things the act is about, not where
     if mention.words and mention.narrowed_by is None and not mention.pronoun and all(
-            w in vocab.part_nouns for w in mention.words):
+            w in vocab.part_nouns for w in mention.words) and not any(
+            words_of(c) == mention.words for c in mention.candidates):
+        # (an object's own name is no part noun: "the cold room" of cold_room_temp)
         # "the temperature" of temperature_logged(place) names every place: only for the
         # capability that makes that fact ("log the temperature" is no place to upload from)
         preds = {p for p, ws in vocab.part_words.items() if set(mention.words) & ws}

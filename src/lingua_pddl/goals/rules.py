@@ -439,6 +439,8 @@ class RulesReader:
             body += 1
         if body >= end:
             return None
+        while end - 1 > body and words[end - 1] in ("anywhere", "ever", "again"):
+            end -= 1  # "don't tow it anywhere": whatever the place
         is_verb = self.scene.vocab.is_verb
         if opener == ("not",) and not is_verb(words[body]):
             return None  # "not the red one": a correction, read with the rest of the clause
@@ -597,7 +599,8 @@ class RulesReader:
 
     def _result(self, turn: Turn) -> GoalSpec:
         explanation = tuple(turn.explanation)
-        if turn.ambiguous:
+        # A question about one part is worth asking only when the rest was understood.
+        if turn.ambiguous and not turn.unknown:
             return GoalSpec(status=GoalStatus.AMBIGUOUS, bindings=dict(turn.bindings),
                             ambiguous=tuple(turn.ambiguous), explanation=explanation,
                             reason=" ".join(a.question() for a in turn.ambiguous))
@@ -1081,8 +1084,14 @@ class RulesReader:
             if done_at:
                 return done_at
         for template in self.scene.vocab.templates:
-            if template.role != role:
-                continue
+            cap = self.scene.domain.capability(template.capability)
+            used = role == PUT and template.source == "phrase" and cap is not None and \
+                not base_forms(words[p]) & set(template.verb[:1]) and any(
+                not p.is_value and not p.planning_only and all(
+                    self.scene.is_type(name, p.type) for name in places)
+                for p in cap.parameters)
+            if template.role != role and not used:
+                continue  # ("wax the van": what the wax is used in, "apply the {product}")
             entry = VerbEntry((), template, DESCRIPTION, True)
             reading = read_capability(sub, entry, (), self.scene.domain, self.scene.vocab,
                                       resolve)

@@ -510,10 +510,26 @@ def _add_predicates(vocab: Vocabulary, domain: Domain) -> None:
     vocab.part_nouns = frozenset(w for part in vocab.part_words.values() for w in part)
     # the nouns of zero-argument predicates' names: "mast_light_on" -> mast, light
     states = {w for pair in OPPOSITES for w in pair}
-    vocab.own_words = frozenset(
-        f for pred in domain.predicates if not pred.args for w in words_of(pred.name)
-        if w not in FUNCTION_WORDS and w not in PARTICLES and w not in states
-        and not w.endswith("ed") and not w.startswith("lingua") for f in base_forms(w))
+    own_nouns = {f for pred in domain.predicates if not pred.args
+                 for w in words_of(pred.name) if w not in FUNCTION_WORDS and
+                 w not in PARTICLES and w not in states and not w.endswith("ed")
+                 and not w.startswith("lingua") for f in base_forms(w)}
+    # ... and the nouns of the phrases of capabilities that change only such states:
+    # "turn on your light" of headlamp_on makes "the light" the headlamp
+    zero = {pred.name for pred in domain.predicates if not pred.args}
+    for cap in domain.capabilities:
+        changed = [a.predicate for a in (*cap.add_effects, *cap.delete_effects)]
+        if not changed or any(p not in zero for p in changed) or any(
+                not p.is_value and not p.planning_only for p in cap.parameters):
+            continue
+        for phrase in cap.phrases:
+            nouns = {f for w in words_of(_SLOT.sub(" ", phrase))[1:] if w not in FUNCTION_WORDS
+                     and w not in PARTICLES and w not in states and not w.endswith("ed")
+                     for f in base_forms(w)}
+            own_nouns |= nouns
+            for name in changed:
+                vocab.predicate_words[name] = vocab.predicate_words[name] | nouns
+    vocab.own_words = frozenset(own_nouns)
 
 
 def build_vocabulary(domain: Domain) -> Vocabulary:

@@ -134,13 +134,18 @@ def _initialisms(text: str, tokens: list[Token]) -> list[Token]:
     return out
 
 
+# Texting shorthand and the commonest slips of function words: "can u", "pls", "teh".
+_SHORTHAND = {"u": "you", "ur": "your", "pls": "please", "plz": "please", "thx": "thanks",
+              "teh": "the", "hte": "the", "yuo": "you", "adn": "and", "nad": "and"}
+
+
 def _word_tokens(text: str, raw: str, start: int, end: int) -> list[Token]:
     """A word as the words it stands for: "don't" -> do, not; "Patel's" -> patel, 's."""
     low = raw.lower().replace("\u2019", "'")
     if low[:1] in "\u00b5\u03bc":
         low = "u" + low[1:]  # the micro sign: "\u00b5l" is ul, microlitres
     if "'" not in low:
-        return [Token(text=raw, word=low, start=start, end=end)]
+        return [Token(text=raw, word=_SHORTHAND.get(low, low), start=start, end=end)]
     words: tuple[str, ...] | None = _CONTRACTED.get(low)
     if words is None:
         for suffix, rest in _SUFFIXES:
