@@ -412,3 +412,24 @@ def test_the_er_of_a_place_is_no_hesitation():
     said = [w for c in split_instruction("take it and, er, wait",
                                          lambda w: w in ("take", "wait")) for w in c.words]
     assert "er" not in said
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("carwash", "after you've hoovered it, move the white saloon to valet bay 3",
+     [["vacuumed(white_saloon)"],
+      ["robot_at(valet_bay_3)", "vehicle_in(white_saloon,valet_bay_3)"]]),
+    ("florist", "When you're done wrapping the large bouquet in cellophane, hand it to the "
+     "customer it's for.", [["wrapped_in(bouquet_1,cellophane)"], ["given_to(bouquet_1,ines)"]]),
+    ("observatory", "image the Pleaides with the refractor", [["image_taken(m45,refractor)"]]),
+    ("observatory", "Take the star atlas to the gallery and the rest of the stuff in the control "
+     "room to the lab, except Okafor's mug.",
+     [["item_at(star_atlas,visitor_gallery)"],
+      ["item_at(eyepiece_10mm,instrument_lab)", "item_at(eyepiece_25mm,instrument_lab)"]]),
+])
+def test_more_requests_of_the_ninth_round(domain, text, goal):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert [sorted(s) for s in stages(spec)] == [sorted(s) for s in goal]
+    if "Okafor" in text:
+        assert [str(lit) for lit in spec.constraints.never] == [
+            "item_at(okafor_mug,instrument_lab)"]

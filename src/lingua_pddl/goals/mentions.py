@@ -429,7 +429,7 @@ class _Finder:
         inner = self.noun_phrase(k + n) if k + n < len(words) else None
         if inner is None:
             return mention
-        inner = self.coordination(self.post_modifiers(inner))
+        inner = self.coordination(self.post_modifiers(self.possessed(inner)))
         if inner.end < len(words) and words[inner.end] == "'s" and (
                 inner.end + 1 >= len(words) or words[inner.end + 1] in (",", "and", "then")):
             # "the marked worksheets, but not Chloe's": hers of them
@@ -490,6 +490,17 @@ class _Finder:
             everything = tuple(sorted(c for c in self.index.entries if c not in earlier))
             return Mention(i, j, " ".join(words[i:j]), everything, every=True,
                            words=tuple(words[i:j]))
+        lead = 2 if tuple(words[i:i + 2]) in (("all", "the"), ("the", "other")) else 1
+        if words[i] in ("the", "all") and i + lead < n and words[i + lead] in (
+                "stuff", "things") and not self.index.objects_of_word(words[i + lead]) and (
+                i + lead + 1 >= n or words[i + lead + 1] in (
+                    "in", "on", "at", "from", "inside", "there", "here", "except", "but",
+                    ",", "and", "that")):
+            # "the stuff in the control room", "all the things on the desk": everything there
+            end = i + lead + 1
+            everything = tuple(sorted(c for c in self.index.entries if c not in earlier))
+            return Mention(i, end, " ".join(words[i:end]), everything, every=True,
+                           words=("everything",))
         if words[i] not in ("everything", "all", "each", "anything"):
             return None
         j = i + 1
@@ -722,6 +733,15 @@ class _Finder:
         """
         words, index = self.words, self.index
         k = mention.end
+        if tuple(words[k:k + 3]) in (("it", "is", "for"), ("they", "are", "for"),
+                                     ("it", "belongs", "to"), ("they", "belong", "to")):
+            # "hand it to the customer it's for": whom what was named is for
+            things = self.refs.get("its" if words[k] == "it" else "their", ())
+            owners = tuple(c for c in mention.candidates if any(
+                c.lower() in index.values.get(t, set()) or c in self.relations.related(
+                    (c,), (t,)) for t in things))
+            if owners:
+                return _narrow(mention, owners, (k, k + 3), None)
         if k < len(words) and words[k] in RELATIVE_WORDS:
             # "the case containing the vase", "the case that holds the coin"
             j = k + 1

@@ -1107,8 +1107,12 @@ def _fill_from_relations(parse: Parse, cap: Capability, template: Template, voca
                     reading.mentions[param.name] = inner
                     reading.score += 0.5
                 break
-            if expected == "source" or (not synonym and (template.verb[0] in PUT_VERBS
-                                                         or slotted)):
+            said_slot = any(slot == param.name and prep == words_before(parse, inner)
+                            for slot, prep in template.slots)
+            if expected == "source" or said_slot or (not synonym and (
+                    template.verb[0] in PUT_VERBS or slotted)):
+                # ("image the Pleiades with the refractor": the phrase's own "with the
+                # {telescope}", though the verb is a synonym)
                 reading.objects[param.name] = objects
                 reading.mentions[param.name] = inner
                 reading.score += 0.5

@@ -198,7 +198,7 @@ class RulesReader:
                                     respell)
         if not clauses:
             return GoalSpec(status=GoalStatus.NOT_UNDERSTOOD, reason="the instruction is empty")
-        turn = self.first_turn(context)
+        turn = self._forward_pronoun(clauses, self.first_turn(context))
         pending: tuple[Literal, ...] = ()  # what must still hold when the next stage is reached
         waiting: tuple[Literal, ...] = ()  # what must not happen until the next stage is reached
         kept = False  # the pending facts are kept ("keep ... until"), not only reached
@@ -261,6 +261,25 @@ class RulesReader:
             turn = dataclasses.replace(turn, constraints=turn.constraints.merged(
                 Constraints(never=waiting)))
         return self._result(turn)
+
+    def _forward_pronoun(self, clauses: list[Clause], turn: Turn) -> Turn:
+        """The turn whose "it" is what the main clause names, when a fronted clause says "it".
+
+        "After you've hoovered it, move the white saloon to bay 3": nothing was named before,
+        so "it" is the white saloon.
+        """
+        if len(clauses) < 2 or not clauses[0].subordinate or turn.recent or not any(
+                w in ("it", "them") for w in clauses[0].words):
+            return turn
+        main = clauses[1]
+        start, end = strip_edges(main.words, 0, len(main.words))
+        if start >= end:
+            return turn
+        named = [m for m in self._parse(main, start, end, turn.draft()).mentions
+                 if m.candidates and not m.pronoun]
+        if not named or len(named[0].candidates) != 1:
+            return turn
+        return dataclasses.replace(turn, recent=(named[0].candidates[0],))
 
     def _after_until(self, turn: Turn, waiting: tuple[Literal, ...], text: str) -> Turn:
         """The turn after "don't X until Y": X is not done before Y is reached, then it is."""
