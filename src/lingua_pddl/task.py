@@ -283,6 +283,10 @@ def encode_task(task: PlanningTask) -> EncodedTask:
         extra_preds.append(Predicate.model_construct(name=CHAIN_FACT, args=(), description=""))
         stages.append((Literal(Atom(CHAIN_FACT)),))
 
+    domain, allowed_preds, allowed_facts = _value_domains(domain, value_objects, names)
+    extra_preds += allowed_preds
+    init = init | allowed_facts
+
     for k, stage in enumerate(stages, start=1):
         fresh = []
         if k > 1:
@@ -338,7 +342,7 @@ def encode_task(task: PlanningTask) -> EncodedTask:
     new_constants = tuple(Constant.model_construct(name=n, type=t) for n, t in sorted(
         constants.items()) if n not in domain_constants)
     encoded_domain = domain
-    if extra_caps or new_constants:
+    if extra_caps or new_constants or extra_preds:
         encoded_domain = Domain.model_construct(
             name=domain.name, description=domain.description, types=domain.types,
             predicates=(*domain.predicates, *extra_preds),
@@ -353,6 +357,49 @@ def encode_task(task: PlanningTask) -> EncodedTask:
                        goal=goal, names=names, checkpoints=frozenset(checkpoint_names),
                        variants=variant_of,
                        unit_cost=unit_cost)
+
+
+def _value_domains(domain: Domain, value_objects: Mapping[str, str], names: NameMap
+                   ) -> tuple[Domain, list[Predicate], frozenset[Atom]]:
+    """The domain whose value parameters take only their own values, and the facts that say so.
+
+    All values of a type are objects of that type in PDDL: without this, `trim(width)` could
+    be planned with the 1 that is another parameter's default, outside width's [20, 450]. A
+    parameter whose range or choices leave out some of the task's values gets a precondition
+    `lingua-value-k(?param)` and a fact for each value it may take.
+    """
+    by_type: dict[str, list[str]] = {}
+    for symbol, type_name in value_objects.items():
+        by_type.setdefault(type_name, []).append(symbol)
+    preds: list[Predicate] = []
+    facts: set[Atom] = set()
+    caps: list[Capability] = []
+    changed = False
+    for cap in domain.capabilities:
+        added: list[Atom] = []
+        for p in cap.pddl_parameters():
+            if not p.is_value or p.type not in by_type:
+                continue
+            allowed = []
+            for symbol in by_type[p.type]:
+                try:
+                    p.check_value(names.label(symbol) or symbol)
+                except CapabilityError:
+                    continue
+                allowed.append(symbol)
+            if len(allowed) == len(by_type[p.type]):
+                continue
+            name = f"lingua-value-{len(preds) + 1}"
+            preds.append(Predicate.model_construct(name=name, args=(p.type,), description=""))
+            facts.update(Atom(name, (symbol,)) for symbol in allowed)
+            added.append(Atom(name, (p.name,)))
+        if added:
+            changed = True
+            cap = cap.model_copy(update={"preconditions": (*cap.preconditions, *added)})
+        caps.append(cap)
+    if not changed:
+        return domain, [], frozenset()
+    return domain.model_copy(update={"capabilities": tuple(caps)}), preds, frozenset(facts)
 
 
 def _constrained(domain: Domain, constraints: Constraints, objects: Mapping[str, str]

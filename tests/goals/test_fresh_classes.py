@@ -19,7 +19,8 @@ ROBOTS = {"brewery": "round3", "datacenter": "round3", "aquarium": "round3", "ho
           "station": "round6", "zoo": "round6", "laundry": "round6", "bakery": "round7",
           "classroom": "round7", "firestation": "round7", "dental": "round8",
           "postoffice": "round8", "skirental": "round8", "carwash": "round9",
-          "florist": "round9", "observatory": "round9"}
+          "florist": "round9", "observatory": "round9", "cinema": "round10",
+          "kennel": "round10", "printshop": "round10"}
 _readers: dict[str, RulesReader] = {}
 
 
@@ -433,3 +434,23 @@ def test_more_requests_of_the_ninth_round(domain, text, goal):
     if "Okafor" in text:
         assert [str(lit) for lit in spec.constraints.never] == [
             "item_at(okafor_mug,instrument_lab)"]
+
+
+def test_keep_it_switched_off_forbids_switching_it_on():
+    spec = read("printshop", "trim the business cards but keep the guillotine switched off")
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert [str(lit) for lit in spec.constraints.never] == ["powered(guillotine)"]
+
+
+def test_give_it_to_a_dog_is_no_put_where_the_dog_is():
+    spec = read("kennel", "Pick up the blue bowl, fill it with kibble and give it to Max")
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert "fed(max)" in stages(spec)[-1]
+    assert not any(lit.startswith("item_at(kibble") for s in stages(spec) for lit in s)
+
+
+def test_up_after_the_copula_is_a_state_no_relation_can_drop():
+    spec = read("cinema", 'As soon as the Moonfall Express poster is up in frame 1, announce '
+                '"Moonfall Express opens Friday!"')
+    assert not (spec.status is GoalStatus.PLANNED and any(
+        lit.startswith("item_in") for s in stages(spec) for lit in s)), stages(spec)

@@ -61,6 +61,7 @@ class Condition:
     # words before the copula naming a part of the robot ("the mast light", "your screen")
     parts: list[tuple[int, str]] = field(default_factory=list)
     kept: bool = False  # "keep ...": it must stay so (an invariant), not only become so
+    copula: int = -1  # where its copula is ("is", "'s", "should be")
 
 
 def find_condition(parse: Parse, stated: bool = False,
@@ -117,7 +118,8 @@ def find_condition(parse: Parse, stated: bool = False,
             words[i] in ("you", "robot", "yourself", "it") for i in range(body, copula + 1)):
         return None
     negated = False
-    condition = Condition(body=body, subject=subject, negated=False, parts=parts, kept=kept)
+    condition = Condition(body=body, subject=subject, negated=False, parts=parts, kept=kept,
+                          copula=copula if words[copula] in COPULAS | {"'s"} else -1)
     condition.explained.update(range(p, body))
     after = copula
     for i in range(body, parse.end):
@@ -176,7 +178,10 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
     pairs = {(i, condition.words[k + 1][0]): f"{w} {condition.words[k + 1][1]}"
              for k, (i, w) in enumerate(condition.words[:-1])
              if f"{w} {condition.words[k + 1][1]}" in _SAME}
-    words += list(pairs.values())
+    # ("switched off": its "switched" says no more than the pair, and is no hit of "the
+    # machine is switched on")
+    firsts = {a for a, _ in pairs}
+    words = [w for i, w in condition.words if i not in firsts] + list(pairs.values())
     wanted = {f for w in words for s in _SAME.get(w, (w,)) for f in base_forms(s)}
     opposite = {f for w in words for s in _SAME.get(w, (w,)) for o in _OPPOSITE.get(s, ())
                 for x in _SAME.get(o, (o,)) for f in base_forms(x)}
@@ -303,12 +308,14 @@ def _value_literals(condition: Condition, domain: Domain, resolve: Resolve) -> l
 def unexplained(condition: Condition, explained: set[int]) -> list[str]:
     """The condition's content words that nothing explains.
 
-    "on" and "off" count when they say a state, not where: "the light is off in surgery 1"
-    is no fact of where the light hangs.
+    "on", "off", "up" and "down" count when they say a state, not where: "the light is off
+    in surgery 1" is no fact of where the light hangs, "the poster is up in frame 1" none of
+    where the frame is.
     """
     starts = {m.start for m in condition.relations}
     return [w for i, w in condition.words if i not in explained and (
-        w not in FUNCTION_WORDS or (w in ("on", "off") and i + 1 not in starts))]
+        w not in FUNCTION_WORDS or (w in ("on", "off") and i + 1 not in starts) or (
+            w in ("up", "down") and i == condition.copula + 1 and i + 1 not in starts))]
 
 
 def negate(literals: Sequence[Literal]) -> list[Literal]:

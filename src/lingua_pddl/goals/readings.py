@@ -972,6 +972,8 @@ def _slot_score(mention: Mention, param: Param, literal: bool, cap: Capability,
     score = PLANNING_FILLED if param.planning_only else FILLED
     if not mention.pronoun and not mention.members and not set(objects) & set(
             mention.candidates):
+        if template.source == "role" and template.verb[:1] in (("give",), ("hand",)):
+            return None  # "give it to Max" is no "put it where Max is"
         score -= 1.0  # reached through a fact ("to the tower": where it is seen)
     expected = _expected_class(cap, param, template, vocab)
     got = _prep_class(mention.prep)
