@@ -5,7 +5,8 @@ Built on ../newdomains/judge_dev.py (its YAML reader, domain model and STRIPS si
 imported from there, unchanged), with:
 - the domains found in a folder (`--dir DIR`: every `<name>.yaml` with a `<name>_cases.jsonl`);
 - two optional fields per case for prohibitions: `never` (facts that must not become true in
-  any state the printed plan passes through) and `avoid` (steps that must not appear:
+  any state the printed plan passes through; "FACT until stage K" only before goal stage K is
+  reached, as `--never` reads it) and `avoid` (steps that must not appear:
   `capability` or `capability(param=value, ...)`, matching any step with those argument values);
 - a count of wrong plans reported as `planned` (planned when another status was expected, or a
   planned case whose plan fails the simulation): the number that must be zero.
@@ -87,7 +88,13 @@ def check_plan(domain: Domain, steps, stages, never=(), avoid=()):
     """Simulate `steps`; return None when they reach `stages` in order, else the reason."""
     state = domain.init
     goals = [[domain.literal(f) for f in stage] for stage in stages]
-    forbidden = [domain.literal(f) for f in never]  # (True, atom): never made true
+    # (True, atom, k): never made true (before goal stage k is reached, for "... until
+    # stage k", as `--never` reads it; k = 0: at any time)
+    forbidden = []
+    for fact in never:
+        until = re.fullmatch(r"(.*?)\s+until\s+stage\s+(\d+)", fact.strip())
+        positive, atom = domain.literal(until.group(1) if until else fact)
+        forbidden.append((positive, atom, int(until.group(2)) if until else 0))
     avoided = [parse_avoid(a) for a in avoid]
     became_true = {}
     reached = []
@@ -119,7 +126,9 @@ def check_plan(domain: Domain, steps, stages, never=(), avoid=()):
             return f"{said} is not applicable: {err}"
         for atom in nxt - state:
             became_true[atom] = index
-        for positive, atom in forbidden:
+        for positive, atom, until in forbidden:
+            if until and len(reached) >= until:
+                continue
             if atom in (nxt - state if positive else state - nxt):
                 return f"{said} makes {fact_text(atom)} {'true' if positive else 'false'}, " \
                        "which was never to happen"
