@@ -454,3 +454,17 @@ def test_up_after_the_copula_is_a_state_no_relation_can_drop():
                 '"Moonfall Express opens Friday!"')
     assert not (spec.status is GoalStatus.PLANNED and any(
         lit.startswith("item_in") for s in stages(spec) for lit in s)), stages(spec)
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("printshop", "as soon as the flyers are printed hand them to ana",
+     [["printed(flyers)"], ["handed(flyers,ana)"]]),
+    ("printshop", "uh so could you like go to the binder and um switch it off",
+     [["robot_at(binder)"], ["not powered(binder)"]]),
+    ("kennel", "um, so, could you, like, go to the kitchen and uh grab the green bowl",
+     [["robot_at(kitchen)"], ["holding(bowl_3)"]]),
+])
+def test_requests_of_the_tenth_round(domain, text, goal):
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert [sorted(s) for s in stages(spec)] == [sorted(s) for s in goal]

@@ -146,7 +146,10 @@ def _respelt(tokens: list[Token], respell: Mapping[str, str]) -> list[Token]:
     for k, t in enumerate(tokens):
         if t.kind == "word" and (t.word in _HESITATIONS or (
                 t.word in ("er", "ah") and k + 1 < len(tokens) and tokens[k + 1].word == ","
-                and t.text.islower())):
+                and t.text.islower()) or (
+                t.word == "like" and 0 < k < len(tokens) - 1 and tokens[k - 1].word == ","
+                and tokens[k + 1].word == ",")):
+            # (", like," as a filler: "could you, like, go to the kitchen")
             # ("er," only with its comma and in lower case: "the ER" is a place)
             skip_comma = True
             continue
@@ -282,12 +285,18 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
     # "after you open the vent, mist the zone": the part before the comma comes first;
     # "before you leave, close the door": it comes last.
     lead = starts_with(words, 0, _SUBORDINATE) if not starts_with(words, 0, _SEQUENCE) else 0
-    if lead and "," in words[lead:]:
-        comma = words.index(",", lead)
+    unmarked = next((j for j in range(lead + 2, len(words)) if lead and is_verb(words[j]) and (
+        words[j - 1].endswith("ed") or words[j - 1] in ("done", "finished", "ready", "back",
+                                                        "there", "here", "full", "empty"))
+        and words[j - 1] not in ("need", "feed", "speed", "seed", "bed", "shed", "red")),
+        None) if lead and "," not in words[lead:] else None
+    if lead and ("," in words[lead:] or unmarked is not None):
+        # ... without the comma: "as soon as the flyers are printed hand them to Ana"
+        comma = words.index(",", lead) if unmarked is None else unmarked
         sub = [dataclasses.replace(c, subordinate=words[0] not in ("while", "whilst"))
                for c in _split_sentence(list(_robot_subject(tokens[lead:comma], tokens,
                                                             is_verb)), text, is_verb, joined)]
-        main = _split_sentence(tokens[comma + 1:], text, is_verb, joined)
+        main = _split_sentence(tokens[comma + (unmarked is None):], text, is_verb, joined)
         if words[0] == "before":
             return [*main, *sub]
         return [*sub, *(Clause(c.tokens, c.text, True, prohibition=c.prohibition)

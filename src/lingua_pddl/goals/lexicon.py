@@ -294,6 +294,7 @@ POLITE_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "would you mind", "would you please", "could you please", "can you please",
     "will you please", "could you", "can you", "would you", "will you", "i would like you to",
     "can she", "could she", "can he", "could he", "can the robot", "could the robot",
+    "could you like", "can you like", "would you like to",
     "i'd like you to", "i want you to", "i need you to", "you should", "you need to",
     "you must", "you can", "please", "kindly", "go ahead and", "now", "ok", "okay", "hey",
     "so", "just", "also", "and", "then", "first", "firstly", "first of all", "next",
