@@ -61,3 +61,10 @@ args = st.one_of(names, st.from_regex(r"[A-Za-z][A-Za-z0-9 ,!']{0,10}[A-Za-z0-9]
 def test_format_then_parse_round_trips(pred, arguments, positive):
     lit = Literal(Atom(pred, tuple(a.replace('"', "'") for a in arguments)), positive)
     assert parse_literal(str(lit)) == lit
+
+
+def test_a_text_with_an_apostrophe_is_told_to_be_quoted():
+    with pytest.raises(CapabilityError) as caught:
+        parse_atom("said(We're closed)")
+    assert "apostrophes" in str(caught.value.fix) and 'said("' in str(caught.value.fix)
+    assert parse_atom('said("We\'re closed.")').args == ("We're closed.",)

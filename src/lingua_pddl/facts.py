@@ -105,8 +105,10 @@ def parse_atom(text: str) -> Atom:
             if len(part) >= 2 and part[0] == part[-1] and part[0] in "\"'":
                 part = part[1:-1]
             elif not _SAFE_ARG.fullmatch(part):
-                raise CapabilityError(f"cannot read argument {part!r} of fact {text.strip()!r}",
-                                      fix='quote arguments that contain commas or parentheses')
+                raise CapabilityError(
+                    f"cannot read argument {part!r} of fact {text.strip()!r}",
+                    fix='put a text with commas, parentheses, quotes or apostrophes in double '
+                        'quotes: said("We\'re closed.")')
             args.append(part)
     return Atom(m.group(1).lower(), tuple(args))
 

@@ -20,7 +20,7 @@ ROBOTS = {"brewery": "round3", "datacenter": "round3", "aquarium": "round3", "ho
           "classroom": "round7", "firestation": "round7", "dental": "round8",
           "postoffice": "round8", "skirental": "round8", "carwash": "round9",
           "florist": "round9", "observatory": "round9", "cinema": "round10",
-          "kennel": "round10", "printshop": "round10"}
+          "kennel": "round10", "printshop": "round10", "icerink": "round11"}
 _readers: dict[str, RulesReader] = {}
 
 
@@ -468,3 +468,13 @@ def test_requests_of_the_tenth_round(domain, text, goal):
     spec = read(domain, text)
     assert spec.status is GoalStatus.PLANNED, spec.reason
     assert [sorted(s) for s in stages(spec)] == [sorted(s) for s in goal]
+
+
+@pytest.mark.parametrize("text", [
+    "resurface the main rink and as soon as you've finished switch the warning light off",
+    "resurface the main rink, and once you're done, switch the warning light off",
+])
+def test_as_soon_as_you_have_finished_is_after_the_act_before(text):
+    spec = read("icerink", text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert stages(spec) == [["resurfaced(main_rink)"], ["not beacon_lit"]]

@@ -34,6 +34,11 @@ _SEQUENCE = tuple(tuple(p.split()) for p in (
     "after that", "afterwards", "after which", "then", "next", "finally", "lastly",
     "and once done", "once done", "when done", "when you are done", "when finished",
     "once finished", "followed by", "and later", "later",
+    # "(resurface the rink) and as soon as you've finished (switch the light off)": the
+    # act before is what is finished
+    *(f"{a}{b} {c}" for a in ("", "and ") for b in ("as soon as", "once", "when", "after")
+      for c in ("you have finished", "you are finished", "you are done", "you have done that",
+                "that is done", "it is done")),
 ))
 
 
