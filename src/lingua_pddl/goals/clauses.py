@@ -370,10 +370,11 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
             told = words[i] == "," and j + 1 < len(words) and words[j] in (
                 "i", "we", "it", "that", "there", "she", "he", "they") and words[j + 1] in (
                 "am", "is", "are", "was", "were", "feel", "think", "have", "will")
-            stated = starts_with(words, j, CONDITION_OPENERS) and (words[j] != "leave" or any(
-                w in ("alone",) for w in words[j:next((x for x in range(j, len(words))
-                                                       if words[x] in (",", "and")),
-                                                      len(words))]))
+            # ("leave" opens a clause of its own only as "leave the blinds alone")
+            piece_end = next((x for x in range(j, len(words)) if words[x] in (",", "and")),
+                             len(words))
+            stated = starts_with(words, j, CONDITION_OPENERS) and (
+                words[j] != "leave" or "alone" in words[j:piece_end])
             if k < len(words) and (is_verb(words[k]) or starts_with(words, j, _SEQUENCE) or
                                    negated or stated or told) and not _in_list(words, i):
                 pieces.append((start, i, sequenced, prohibited))
