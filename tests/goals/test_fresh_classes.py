@@ -463,6 +463,7 @@ def test_up_after_the_copula_is_a_state_no_relation_can_drop():
      [["robot_at(binder)"], ["not powered(binder)"]]),
     ("kennel", "um, so, could you, like, go to the kitchen and uh grab the green bowl",
      [["robot_at(kitchen)"], ["holding(bowl_3)"]]),
+    ("kennel", "I'd love a photo of the tiny gray dog", [["photo_of(pepper)"]]),
 ])
 def test_requests_of_the_tenth_round(domain, text, goal):
     spec = read(domain, text)
