@@ -374,7 +374,6 @@ def _value_domains(domain: Domain, value_objects: Mapping[str, str], names: Name
     preds: list[Predicate] = []
     facts: set[Atom] = set()
     caps: list[Capability] = []
-    changed = False
     for cap in domain.capabilities:
         added: list[Atom] = []
         for p in cap.pddl_parameters():
@@ -394,10 +393,9 @@ def _value_domains(domain: Domain, value_objects: Mapping[str, str], names: Name
             facts.update(Atom(name, (symbol,)) for symbol in allowed)
             added.append(Atom(name, (p.name,)))
         if added:
-            changed = True
             cap = cap.model_copy(update={"preconditions": (*cap.preconditions, *added)})
         caps.append(cap)
-    if not changed:
+    if not preds:
         return domain, [], frozenset()
     return domain.model_copy(update={"capabilities": tuple(caps)}), preds, frozenset(facts)
 

@@ -37,6 +37,14 @@ def stages(spec):
     return [sorted(str(lit) for lit in stage) for stage in spec.stages]
 
 
+def planned_as(domain: str, text: str, goal):
+    """The spec of `text`, asserted planned with the stages `goal` (each in any order)."""
+    spec = read(domain, text)
+    assert spec.status is GoalStatus.PLANNED, spec.reason
+    assert [sorted(s) for s in stages(spec)] == [sorted(s) for s in goal]
+    return spec
+
+
 @pytest.mark.parametrize("text", [
     "drive to the dock but keep your beacon off the whole way",
     "drive to the dock, keeping the beacon off the whole time",
@@ -296,9 +304,7 @@ def test_a_plural_that_names_each_one_is_a_question():
     ("bakery", "mix the baguete dough for 12 mins", [["mixed(baguette_dough,12)"]]),
 ])
 def test_requests_of_the_seventh_round(domain, text, goal):
-    spec = read(domain, text)
-    assert spec.status is GoalStatus.PLANNED, spec.reason
-    assert [sorted(s) for s in stages(spec)] == [sorted(s) for s in goal]
+    planned_as(domain, text, goal)
 
 
 @pytest.mark.parametrize(("domain", "text", "never", "avoid"), [
@@ -338,9 +344,7 @@ def test_what_the_seventh_round_forbids(domain, text, never, avoid):
     ("skirental", "shelve the black helmet", [["item_at(black_helmet,helmet_shelf)"]]),
 ])
 def test_requests_of_the_eighth_round(domain, text, goal):
-    spec = read(domain, text)
-    assert spec.status is GoalStatus.PLANNED, spec.reason
-    assert [sorted(s) for s in stages(spec)] == [sorted(s) for s in goal]
+    planned_as(domain, text, goal)
 
 
 @pytest.mark.parametrize(("domain", "text"), [
@@ -376,9 +380,7 @@ def test_she_is_a_person_when_one_is_named():
      [["washed(blue_van)"], ["messaged(dave,All done - see you at the till.)"]]),
 ])
 def test_requests_of_the_ninth_round(domain, text, goal):
-    spec = read(domain, text)
-    assert spec.status is GoalStatus.PLANNED, spec.reason
-    assert [sorted(s) for s in stages(spec)] == [sorted(s) for s in goal]
+    planned_as(domain, text, goal)
 
 
 def test_a_state_said_with_her_part_goes_with_the_request():
@@ -428,9 +430,7 @@ def test_the_er_of_a_place_is_no_hesitation():
       ["item_at(eyepiece_10mm,instrument_lab)", "item_at(eyepiece_25mm,instrument_lab)"]]),
 ])
 def test_more_requests_of_the_ninth_round(domain, text, goal):
-    spec = read(domain, text)
-    assert spec.status is GoalStatus.PLANNED, spec.reason
-    assert [sorted(s) for s in stages(spec)] == [sorted(s) for s in goal]
+    spec = planned_as(domain, text, goal)
     if "Okafor" in text:
         assert [str(lit) for lit in spec.constraints.never] == [
             "item_at(okafor_mug,instrument_lab)"]
@@ -466,9 +466,7 @@ def test_up_after_the_copula_is_a_state_no_relation_can_drop():
     ("kennel", "I'd love a photo of the tiny gray dog", [["photo_of(pepper)"]]),
 ])
 def test_requests_of_the_tenth_round(domain, text, goal):
-    spec = read(domain, text)
-    assert spec.status is GoalStatus.PLANNED, spec.reason
-    assert [sorted(s) for s in stages(spec)] == [sorted(s) for s in goal]
+    planned_as(domain, text, goal)
 
 
 @pytest.mark.parametrize("text", [
