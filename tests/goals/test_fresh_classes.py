@@ -20,7 +20,8 @@ ROBOTS = {"brewery": "round3", "datacenter": "round3", "aquarium": "round3", "ho
           "classroom": "round7", "firestation": "round7", "dental": "round8",
           "postoffice": "round8", "skirental": "round8", "carwash": "round9",
           "florist": "round9", "observatory": "round9", "cinema": "round10",
-          "kennel": "round10", "printshop": "round10", "icerink": "round11"}
+          "kennel": "round10", "printshop": "round10", "icerink": "round11",
+          "gym": "round11", "boatyard": "round11"}
 _readers: dict[str, RulesReader] = {}
 
 
@@ -477,3 +478,65 @@ def test_as_soon_as_you_have_finished_is_after_the_act_before(text):
     spec = read("icerink", text)
     assert spec.status is GoalStatus.PLANNED, spec.reason
     assert stages(spec) == [["resurfaced(main_rink)"], ["not beacon_lit"]]
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("brewery", "make sure the beacon's off", [["not beacon_on"]]),
+    ("boatyard", "make sure your light's off and your arm is down",
+     [["not arm_raised", "not work_light_on"]]),
+])
+def test_an_s_before_a_particle_is_is(domain, text, goal):
+    planned_as(domain, text, goal)
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("icerink", "resurface the practice rink when you get a chance",
+     [["resurfaced(practice_rink)"]]),
+    ("brewery", "turn the beacon on, when you have a moment please", [["beacon_on"]]),
+])
+def test_an_aside_at_the_end_is_no_condition(domain, text, goal):
+    planned_as(domain, text, goal)
+
+
+@pytest.mark.parametrize("text", ["take a photo of everyone except Ines",
+                                  "take a photo of everybody but Ines"])
+def test_everyone_but_one_person(text):
+    spec = planned_as("icerink", text, [["photographed(coach_dan)", "photographed(maya)",
+                                         "photographed(tom)"]])
+    assert [str(n) for n in spec.constraints.never] == ["photographed(ines)"]
+
+
+def test_everywhere_but_one_place():
+    spec = planned_as("gym", "turn off the lights everywhere except at the front desk", [[
+        "not lights_on(cardio_zone)", "not lights_on(locker_room)",
+        "not lights_on(stretch_zone)", "not lights_on(weights_area)"]])
+    assert [str(n) for n in spec.constraints.never] == ["not lights_on(reception)"]
+
+
+@pytest.mark.parametrize(("domain", "text", "goal", "avoided"), [
+    ("icerink", "show 'Rink closed' on the scoreboard and don't make any announcements",
+     [["displayed(Rink closed)"]], ["announce"]),
+    ("icerink", "don't announce anything", [], ["announce"]),
+])
+def test_a_prohibition_with_no_message_forbids_the_act(domain, text, goal, avoided):
+    spec = planned_as(domain, text, goal)
+    assert [str(p) for p in spec.constraints.avoid] == avoided
+
+
+def test_not_leaving_a_place_keeps_the_robot_there():
+    spec = read("gym", "stop treadmill 3, but don't leave the front desk")
+    assert [str(n) for n in spec.constraints.never] == ["not robot_at(reception)"]
+    assert stages(spec) == [["not treadmill_running(treadmill_3)"]]
+
+
+@pytest.mark.parametrize(("text", "goal"), [
+    ("rack the black kettlebell", [["gear_at(kettlebell_1,kettlebell_rack)"]]),
+    ("shelve the purple mat", [["gear_at(mat_1,mat_shelf)"]]),
+])
+def test_a_denominal_verb_picks_the_place_named_for_the_thing(text, goal):
+    planned_as("gym", text, goal)
+
+
+def test_an_exception_holds_where_the_destination_reads_as_a_relation():
+    planned_as("gym", "rerack all the dumbbells on the dumbbell rack but not the red one",
+               [["gear_at(dumbbell_2,dumbbell_rack)", "gear_at(dumbbell_3,dumbbell_rack)"]])

@@ -16,6 +16,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 from lingua_pddl.goals.lexicon import (
+    ASIDES,
     CONDITION_OPENERS,
     OPPOSITE_STATE,
     PARTICLES,
@@ -28,6 +29,7 @@ from lingua_pddl.goals.lexicon import (
 from lingua_pddl.goals.vocabulary import opposite_verbs
 from lingua_pddl.goals.words import Token, tokenize
 
+_ASIDES = tuple(tuple(p.split()) for p in ASIDES)
 # Words that always start a new clause, longest first.
 _SEQUENCE = tuple(tuple(p.split()) for p in (
     "and after that", "and afterwards", "and then", "and next", "and finally", "and lastly",
@@ -287,6 +289,17 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
     if aside and words[aside:aside + 1] == [","]:
         # "When you get a moment, could you ...": an aside that asks for nothing, no condition
         return _split_sentence(tokens[aside + 1:], text, is_verb, joined)
+    last = len(words)
+    while last > 0 and words[last - 1] in ("please", "pls", "plz", "thanks", ","):
+        last -= 1
+    for phrase in _ASIDES:
+        n = len(phrase)
+        if last > n + 1 and tuple(words[last - n:last]) == phrase:
+            # "... when you get a chance (please)": no condition either
+            cut = last - n
+            while cut > 0 and words[cut - 1] == ",":
+                cut -= 1
+            return _split_sentence(tokens[:cut] + tokens[last:], text, is_verb, joined)
     # "after you open the vent, mist the zone": the part before the comma comes first;
     # "before you leave, close the door": it comes last.
     lead = starts_with(words, 0, _SUBORDINATE) if not starts_with(words, 0, _SEQUENCE) else 0

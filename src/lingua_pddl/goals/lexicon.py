@@ -289,6 +289,12 @@ LIGHT_VERBS = frozenset({"make", "do", "give", "send", "take", "have", "run", "p
 NOMINAL_SUFFIXES = ("ment", "tion", "sion", "ation", "ition", "al", "ing", "ance", "ence",
                     "age", "ure", "y", "")
 
+# Asides that ask for nothing, at either end of a request ("... when you get a chance").
+ASIDES: tuple[str, ...] = (
+    *(f"{when} you {get} a {moment}" for when in ("when", "if", "whenever")
+      for get in ("get", "have", "find") for moment in (
+          "moment", "sec", "second", "minute", "min", "chance", "mo")),
+    "when you can", "at some point")
 # Words that start a request without meaning anything: "could you", "please", "I want you to".
 POLITE_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "would you mind", "would you please", "could you please", "can you please",
@@ -312,11 +318,7 @@ POLITE_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "hi", "hello", "hello there", "hey there", "thanks", "thank you", "cheers", "pls", "plz",
     "thanks a lot", "thanks so much", "thank you so much", "thanks very much", "many thanks",
     "thank you very much", "much appreciated",
-    # asides that ask for nothing
-    *(f"{when} you {get} a {moment}" for when in ("when", "if", "whenever")
-      for get in ("get", "have", "find") for moment in (
-          "moment", "sec", "second", "minute", "min", "chance", "mo")),
-    "when you can", "at some point",
+    *ASIDES,
     "whatever you do", "whatever happens", "no matter what", "if you would",
     # "(drive to the dock, and) once you're there ...": after the clause before, as it is
     *(f"{when} {there}" for when in ("once", "when") for there in (
@@ -387,7 +389,7 @@ POLITE_CLOSERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
         "you are finished", "you are done", "you have finished", "you are through",
         "finished", "done", "that is done", "you have done that")),
     "when you can", "quickly", "carefully", "right away", "too", "as well", "immediately",
-    "at once", "straight away", "ok", "okay",
+    "at once", "straight away", "ok", "okay", *ASIDES,
 ))
 
 # Words that carry no content of their own: determiners, pronouns, auxiliaries, prepositions,
@@ -404,6 +406,7 @@ FUNCTION_WORDS = frozenset({
     "around", "along", "toward", "towards", "back", "away", "there", "here", "then", "and",
     "also", "now", "please", "just", "again", "too", "so", "as", "well", "very", "really",
     "quickly", "slowly", "carefully", "gently", "right", "straight", "immediately", "soon",
+    "quick",
     "first", "finally", "afterwards", "after", "before", "once", "when", "while",
     "thanks", "thank", "okay", "ok", "hey", "kindly", "let", "lets", "want", "need", "like",
     "robot", "all", "every", "each", "both", "whole", "entire", "same", "other", "another",
@@ -445,6 +448,9 @@ NEGATIONS = frozenset({"not", "no", "never", "nothing", "none", "nobody", "nowhe
 COPULAS = frozenset({"is", "are", "be", "am", "was", "were", "been", "being", "stays", "stay",
                      "remains", "remain", "gets", "get", "becomes", "become", "looks",
                      "seems", "keeps", "keep"})
+# Words for all the objects of a kind: the people, or the places.
+EVERY_PERSON = frozenset({"everyone", "everybody"})
+EVERY_KIND = EVERY_PERSON | {"everywhere"}
 QUANTIFIERS_ALL = frozenset({"all", "every", "each", "both", "everything", "whole"})
 PRONOUNS_ONE = frozenset({"it", "that", "this", "him", "her"})
 PRONOUNS_MANY = frozenset({"them", "they", "those", "these"})

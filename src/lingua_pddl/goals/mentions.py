@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 from lingua_pddl.facts import Atom
 from lingua_pddl.goals.lexicon import (
+    EVERY_KIND,
     EXCEPTIONS,
     NOUN_SYNONYMS,
     NUMBER_WORDS,
@@ -424,8 +425,12 @@ class _Finder:
             k += 1  # "fly everything out except the chandelier": the verb's particle
         n = max((len(p) for p in EXCEPTIONS if tuple(words[k:k + len(p)]) == p), default=0)
         if not n or not mention.candidates or (words[k] == "but" and words[k + 1:k + 2] != [
-                "not"] and not (mention.every or mention.words[:1] == ("everything",))):
+                "not"] and not (mention.every or mention.words[:1] in (
+                    ("everything",), *((w,) for w in EVERY_KIND)))):
             return mention  # a plain "but" excepts only after "all", "every", "everything"
+        if k + n + 1 < len(words) and words[k + n] in ("at", "in", "on", "for") and \
+                mention.words[:1] == ("everywhere",):
+            n += 1  # "everywhere except at the front desk"
         inner = self.noun_phrase(k + n) if k + n < len(words) else None
         if inner is None:
             return mention
@@ -501,6 +506,11 @@ class _Finder:
             everything = tuple(sorted(c for c in self.index.entries if c not in earlier))
             return Mention(i, end, " ".join(words[i:end]), everything, every=True,
                            words=("everything",))
+        if words[i] in EVERY_KIND:
+            # "everyone except Ines", "everywhere but the front desk": the people or places
+            # (references.resolve keeps those of the kind)
+            everything = tuple(sorted(self.index.entries))
+            return Mention(i, i + 1, words[i], everything, every=True, words=(words[i],))
         if words[i] not in ("everything", "all", "each", "anything"):
             return None
         j = i + 1

@@ -90,6 +90,7 @@ class Reading:
     unknown: list[str] = field(default_factory=list)
     unused: list[Mention] = field(default_factory=list)
     problems: list[str] = field(default_factory=list)
+    missing: list[str] = field(default_factory=list)  # value parameters no word gave
     ambiguous: list[Ambiguity] = field(default_factory=list)
     verb: tuple[int, ...] = ()  # positions of the verb's words
     text_start: int = 1 << 30  # where a message starts (its words are not checked)
@@ -125,7 +126,7 @@ def match_verbs(parse: Parse, vocab: Vocabulary) -> list[tuple[VerbEntry, tuple[
         q = p + 1
         while q < parse.end and words[q] in ("a", "an", "the", "some", "quick", "short",
                                              "new", "full", "final", "fresh", "another",
-                                             "second"):
+                                             "second", "any", "more"):
             q += 1
         if words[p] not in LIGHT_VERBS and q < parse.end:
             out += _product_alone(parse, vocab, q)
@@ -255,9 +256,10 @@ def _with_act_noun(entry: VerbEntry, positions: tuple[int, ...], words: list[str
 
 def _verb_stems(noun: str) -> list[str]:
     stems = []
+    singular = noun[:-1] if noun.endswith("s") and len(noun) > 4 else noun  # announcements
     for suffix in NOMINAL_SUFFIXES:
-        if suffix and noun.endswith(suffix) and len(noun) - len(suffix) >= 3:
-            stem = noun[: -len(suffix)]
+        if suffix and singular.endswith(suffix) and len(singular) - len(suffix) >= 3:
+            stem = singular[: -len(suffix)]
             stems += [stem, stem + "e"]
     return [*stems, noun]
 
@@ -650,6 +652,7 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
             continue
         if param.default is None and (param.choices is not None or param.type != "bool"):
             reading.problems.append(_missing_value(param))
+            reading.missing.append(param.name)
     for value_name, value in list(reading.values.items()):
         checked = cap.param(value_name)
         assert checked is not None
@@ -1123,7 +1126,8 @@ def _fill_from_relations(parse: Parse, cap: Capability, template: Template, voca
                     # say which wrench (the one already there would need nothing done).
                     wanted = next(p for p in params if p.name == name).type
                     reading.objects[name] = resolve(dataclasses.replace(
-                        mention, candidates=mention.unnarrowed, relation=None,
+                        mention, candidates=tuple(c for c in mention.unnarrowed if c not in
+                                                  mention.excluded), relation=None,
                         unnarrowed=()), wanted)
                 break
 

@@ -9,7 +9,7 @@ held, the one named last) before anything is asked.
 
 from __future__ import annotations
 
-from lingua_pddl.goals.lexicon import PREPOSITIONS_GOAL
+from lingua_pddl.goals.lexicon import EVERY_PERSON, PREPOSITIONS_GOAL
 from lingua_pddl.goals.mentions import Mention
 from lingua_pddl.goals.scene import Scene
 from lingua_pddl.goals.turn import TurnState
@@ -59,6 +59,11 @@ def resolve(scene: Scene, mention: Mention, type_name: str, turn: TurnState
     if mention.pronoun:
         return ()
     objects = tuple(c for c in mention.candidates if scene.is_type(c, type_name))
+    if mention.words[:1] == ("everywhere",):
+        objects = tuple(c for c in objects if scene.place_type is not None and
+                        scene.is_type(c, scene.place_type))
+    elif mention.words[:1] and mention.words[0] in EVERY_PERSON:
+        objects = tuple(c for c in objects if not scene.is_thing_or_place(c))
     other = tuple(c for c in mention.excluded if not scene.is_type(c, type_name))
     if other and objects and not any(scene.is_argument(c) for c in other):
         # "fly everything out except the chandelier": not the chandelier's line. Such an

@@ -19,6 +19,7 @@ not the interpreter, chooses the steps and inserts the prerequisites.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 from collections import OrderedDict
 from collections.abc import Mapping
 
@@ -470,6 +471,8 @@ class RulesReader:
         elif opener in PROHIBITED_PLACES and not (words[body].endswith("ing") and
                                                   is_verb(words[body])):
             self._keep_away(clause, body, end, draft)
+        elif words[body] in _DEPART and self._stay(clause, body + 1, end, draft):
+            pass
         else:
             self._clause(clause, body, end, draft)
         draft.forbidding = False
@@ -530,6 +533,32 @@ class RulesReader:
         stages = goal_stages(self.scene, best, turn)
         if stages:
             turn.forbid([lit for stage in stages for lit in stage], text)
+
+    def _stay(self, clause: Clause, start: int, end: int, turn: Draft) -> bool:
+        """Never be away from the one place named ("don't leave the front desk").
+
+        False when what follows the verb is not a place alone ("don't leave the cup there").
+        """
+        parse = self._parse(clause, start, end, turn)
+        said = [m for m in parse.mentions if m.candidates or m.pronoun]
+        place = self.scene.place_type
+        if len(said) != 1 or place is None or said[0].pronoun or not all(
+                self.scene.is_type(c, place) for c in said[0].candidates) or any(
+                w not in FUNCTION_WORDS for i, w in enumerate(parse.words[start:end], start)
+                if not said[0].start <= i < said[0].end):
+            return False
+        best = self._move_reading(parse, turn)
+        if best is None:
+            return False
+        best.every.update(best.objects)
+        choose_objects(best, lambda objects: objects)
+        best.ambiguous.clear()
+        stages = goal_stages(self.scene, best, turn)
+        there = [lit for stage in stages or () for lit in stage if lit.positive]
+        if not there:
+            return False
+        turn.forbid([Literal(lit.atom, False) for lit in there], clause.source(start - 1, end))
+        return True
 
     def _move_reading(self, parse: Parse, turn: Draft) -> Reading | None:
         """The best reading of a clause's mentions as where the robot is to go.
@@ -882,6 +911,16 @@ class RulesReader:
         if best.ambiguous:
             turn.ambiguous += best.ambiguous
             return
+        if not best.valid and turn.forbidding and not best.unknown and not best.unused and \
+                len(best.problems) == len(best.missing):
+            # "don't make any announcements": whatever it would say, no such step
+            names = list(best.objects)
+            patterns = tuple(StepPattern(best.capability, tuple(zip(names, combo)))
+                             for combo in itertools.product(*best.objects.values()))
+            turn.constraints = turn.constraints.merged(Constraints(avoid=patterns))
+            turn.explanation.append(f"{text!r}: not to be done -> avoid "
+                                    f"{', '.join(map(str, patterns))}")
+            return
         if not best.valid:
             if best.unused and best.verb and best.score < 2:
                 # Only a far synonym reads this verb, and it cannot take what was named:
@@ -1162,6 +1201,18 @@ class RulesReader:
             c in f.args and any(o in f.args for o in objects) for f in facts) or any(
             c in {str(v).lower().replace(" ", "_") for v in self.scene.attributes.get(o, {})
                   .values()} for o in objects))
+        if not tied:
+            # "rack the kettlebell" (a dumbbell rack and a kettlebell rack): the one whose
+            # name says what it is for
+            said = set(base_forms(named.words[0])) | set(_noun_forms(named.words[0]))
+
+            def own_words(name: str) -> set[str]:
+                kind = self.scene.types.get(name, "")
+                return {f for w in (*words_of(name), *words_of(kind)) if not w.isdigit()
+                        for f in base_forms(w)} - said
+
+            wanted = set().union(*(own_words(o) for o in objects))
+            tied = tuple(c for c in places if own_words(c) & wanted)
         if tied:
             reading.objects[place] = tied
 
@@ -1199,6 +1250,9 @@ class RulesReader:
         return None
 
     # -- references ---------------------------------------------------------------------
+
+
+_DEPART = ("leave", "exit", "quit")
 
 
 def interpret_request(text: str, domain: Domain, world: World,

@@ -44,6 +44,11 @@ _SUFFIXES = (("n't", ("not",)), ("'re", ("are",)), ("'ve", ("have",)), ("'ll", (
 _IS = frozenset({"it", "that", "there", "here", "what", "where", "he", "she", "who", "how",
                  "this", "everything", "nothing", "something"})
 
+# Words that never follow a possessive: "the light's off" is "the light is off".
+_AFTER_IS = frozenset({"off", "on", "up", "down", "open", "closed", "shut", "out", "in", "not",
+                       "empty", "full", "ready", "done", "finished", "gone", "back", "still",
+                       "already", "now", "at", "inside", "outside"})
+
 
 @dataclass(frozen=True, slots=True)
 class Token:
@@ -82,6 +87,10 @@ def tokenize(text: str) -> list[Token]:
                          kind="quote"))
         pos = quote.end()
     out += _tokens(text, pos, len(text))
+    for i, token in enumerate(out[:-1]):
+        if token.word == "'s" and out[i + 1].word in _AFTER_IS:
+            # "your light's off": no possessive is followed by a particle or "not"
+            out[i] = Token(text=token.text, word="is", start=token.start, end=token.end)
     return out
 
 
