@@ -21,7 +21,8 @@ ROBOTS = {"brewery": "round3", "datacenter": "round3", "aquarium": "round3", "ho
           "postoffice": "round8", "skirental": "round8", "carwash": "round9",
           "florist": "round9", "observatory": "round9", "cinema": "round10",
           "kennel": "round10", "printshop": "round10", "icerink": "round11",
-          "gym": "round11", "boatyard": "round11"}
+          "gym": "round11", "boatyard": "round11", "bowling": "round12",
+          "campsite": "round12", "tailor": "round12"}
 _readers: dict[str, RulesReader] = {}
 
 
@@ -540,3 +541,34 @@ def test_a_denominal_verb_picks_the_place_named_for_the_thing(text, goal):
 def test_an_exception_holds_where_the_destination_reads_as_a_relation():
     planned_as("gym", "rerack all the dumbbells on the dumbbell rack but not the red one",
                [["gear_at(dumbbell_2,dumbbell_rack)", "gear_at(dumbbell_3,dumbbell_rack)"]])
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("bowling", "Grab the fries, drive over to lane 1 and put them down.",
+     [["holding(fries)"], ["robot_at(lane_1)"], ["item_at(fries,lane_1)"]]),
+    ("tailor", "pick up the black spool, go to the cutting table and put it down",
+     [["holding(black_spool)"], ["robot_at(cutting_table)"],
+      ["item_at(black_spool,cutting_table)"]]),
+])
+def test_put_it_down_is_the_thing_named_never_the_robots_own_part(domain, text, goal):
+    planned_as(domain, text, goal)
+
+
+def test_keeping_a_state_while_you_do_it_is_kept_through_the_act_before():
+    spec = read("bowling", "Oil lane 3, but keep your beacon off while you do it.")
+    assert [str(n) for n in spec.constraints.never] == ["beacon_on"]
+    assert stages(spec) == [["lane_oiled(lane_3)"]]
+
+
+@pytest.mark.parametrize(("domain", "text"), [
+    ("bowling", "Oil lane 3 and keep the beacon off while you wax it"),
+    ("campsite", "Get a fire going in the lakeside pit, but stay away from the woodshed."),
+])
+def test_words_a_kept_state_or_a_cut_cannot_read_are_never_dropped(domain, text):
+    assert read(domain, text).status is not GoalStatus.PLANNED
+
+
+def test_the_rest_of_his_things_are_his():
+    planned_as("tailor", "Give Mr Lee his grey jacket and put the rest of his clothes on the "
+               "counter.", [["with_customer(grey_jacket,lee)"],
+                            ["item_at(navy_trousers,counter)", "item_at(white_shirt,counter)"]])

@@ -86,6 +86,7 @@ def find_condition(parse: Parse, stated: bool = False,
                    | {"holding", "hold", "carrying"} or (
                        words[i] in _MOTION and any(w in _MODALS for w in words[body:i])) or (
                        words[i] == "'s" and _is_state(words, i + 1, parse.end))), None)
+    guessed = copula is None
     if copula is None and (kept or implied) and parse.end - body >= 2:
         # "keep the lights off", "keep reefer 201 plugged in": the state is the last words
         copula = parse.end - 2 if words[parse.end - 1] in ("in", "on", "up", "down", "off",
@@ -140,6 +141,11 @@ def find_condition(parse: Parse, stated: bool = False,
                                                 "away"):
                 condition.words.append((i, w))
                 continue
+        elif guessed and w not in FUNCTION_WORDS and not base_forms(w) & own and not any(
+                m.start <= i < m.end for m in parse.mentions) and any(
+                words[k] in _SUBORDINATORS for k in range(body, i)):
+            condition.words.append((i, w))  # "keep the beacon off while you wax it"
+            continue
         condition.explained.add(i)
     condition.negated = negated
     condition.relations = [m for m in parse.mentions if m is not subject and m.start > copula]
@@ -151,6 +157,11 @@ def find_condition(parse: Parse, stated: bool = False,
     inside = {i for q in condition.quantities for i in range(q.start, q.end)}
     condition.words = [(i, w) for i, w in condition.words if i not in inside]
     return condition
+
+
+# Words that start a clause of their own: what follows them is no word of the state kept.
+_SUBORDINATORS = frozenset({"while", "whilst", "when", "as", "until", "before", "after", "once",
+                            "whenever"})
 
 
 def _is_state(words: list[str], i: int, end: int) -> bool:

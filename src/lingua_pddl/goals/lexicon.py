@@ -194,6 +194,7 @@ NOUN_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("tray", "platter"),
     ("sample", "specimen"),
     ("bed", "cot"),
+    ("garment", "clothes", "clothing", "apparel"),
     ("battery", "charge"),
     # near words for the values attributes often have: colours and sizes
     ("red", "crimson", "scarlet"), ("blue", "navy", "azure"), ("grey", "silver"),
@@ -374,6 +375,9 @@ SPANS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "on your way", "along the way", "the whole way there", "all the way there", "meanwhile",
     "in the meantime", "as you go", "while you are at it", "while you're at it",
     "for the whole trip", "for the entire trip", "during the trip", "on the way there",
+    # "(oil lane 3, but keep your beacon off) while you do it": while the act said before
+    *(f"{when} {doing} {it}" for when in ("while", "whilst", "as", "when")
+      for doing in ("you do", "you are doing", "doing") for it in ("it", "that", "this", "so")),
 ))
 KEEPING_VERBS = frozenset({"keep", "leave", "hold", "stay", "keeping", "leaving", "holding",
                            "staying"})

@@ -489,6 +489,8 @@ class _Finder:
                     # is there.
                     pool = [*inner.candidates, *(c for c in self.relations.related(
                         self.index.entries, inner.candidates) if c not in inner.candidates)]
+                    if inner.possessor:  # "the rest of his clothes": his, of those
+                        pool = list(self.owned(pool, inner.possessor)) or pool
                     keep = tuple(c for c in dict.fromkeys(pool) if c not in earlier)
                     return Mention(i, inner.end, " ".join(words[i:inner.end]), keep or
                                    inner.candidates, every=True, words=tuple(words[i:j]))

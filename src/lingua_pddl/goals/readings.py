@@ -15,7 +15,7 @@ import re
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
-from lingua_pddl.domain import ArgValue, Capability, Domain, Param
+from lingua_pddl.domain import ROOT_TYPE, ArgValue, Capability, Domain, Param
 from lingua_pddl.errors import CapabilityError
 from lingua_pddl.goals.clauses import Clause
 from lingua_pddl.goals.lexicon import (
@@ -926,6 +926,13 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
                 i in choice for i in robot):
             # "phone Mr. Okafor and tell him": "him" is who already fills the parameter.
             reading.explained.update(range(mention.start, mention.end))
+            continue
+        if j is None and mention.words in (("it",), ("them",)) and not robot and resolve(
+                mention, ROOT_TYPE):
+            # "(grab the fries ...) and put them down": the fries, never the robot's pad
+            reading.unused.append(mention)
+            reading.explained.update(range(mention.start, mention.end))
+            reading.score += UNUSED
             continue
         if j is None:
             _leave(mention, literal[k], parse, reading, absorbed, template)

@@ -61,6 +61,7 @@ from lingua_pddl.goals.mentions import Mention, Relations, find_mentions
 from lingua_pddl.goals.quantities import find_quantities
 from lingua_pddl.goals.readings import (
     ABSORBED,
+    UNUSED,
     Parse,
     Reading,
     Resolve,
@@ -588,8 +589,9 @@ class RulesReader:
         """
         words = clause.words
         for i in range(start + 2, end - 1):
-            if not self.scene.vocab.is_verb(words[i]) or words[i - 1] in _NO_CUT_AFTER:
-                continue
+            if not self.scene.vocab.is_verb(words[i]) or words[i - 1] in _NO_CUT_AFTER or (
+                    words[i].endswith("ing") and words[i] not in self.scene.vocab.verbs):
+                continue  # ("get a fire going": no request starts with "going")
             first, second = split_at(clause, i)
             after_first = self.read_clause(first, start, i, turn)
             if after_first.failed_since(turn):
@@ -895,6 +897,9 @@ class RulesReader:
             for reading in readings:
                 if named & self.scene.vocab.words.get(reading.capability, frozenset()):
                     reading.score += 1.0
+                    for mention in [m for m in reading.unused if m.pronoun == "it"]:
+                        reading.unused.remove(mention)  # the part, not the thing named
+                        reading.score -= UNUSED
         ranked = rank(readings)
         best = ranked[0]
         if not turn.forbidding and self._unsure(ranked, turn):
