@@ -572,3 +572,39 @@ def test_the_rest_of_his_things_are_his():
     planned_as("tailor", "Give Mr Lee his grey jacket and put the rest of his clothes on the "
                "counter.", [["with_customer(grey_jacket,lee)"],
                             ["item_at(navy_trousers,counter)", "item_at(white_shirt,counter)"]])
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("bowling", "Lane 4 needs a fresh oiling.", [["lane_oiled(lane_4)"]]),
+    ("tailor", "The navy trousers need a 4 cm hem.", [["hemmed(navy_trousers,4)"]]),
+    ("tailor", "the ivory gown could do with a ten-minute steam",
+     [["steamed(ivory_gown,10)"]]),
+])
+def test_what_something_needs_said_as_the_noun_of_the_act(domain, text, goal):
+    planned_as(domain, text, goal)
+
+
+@pytest.mark.parametrize(("text", "goal"), [
+    ("Before you measure Mr Lee, tell him 'one moment please'",
+     [["told(lee,one moment please)"], ["measured(lee)"]]),
+    ("hand Priya her blue shirt after you've measured her",
+     [["measured(priya)"], ["with_customer(blue_shirt,priya)"]]),
+])
+def test_a_person_pronoun_in_the_clause_done_first_is_who_the_other_names(text, goal):
+    planned_as("tailor", text, goal)
+
+
+def test_a_state_described_as_holding_nothing_is_not_the_opposite_of_free():
+    # gripper_empty reads "the robot's gripper holds nothing": "free" is never "not empty"
+    spec = read("bowling", "make sure your gripper is free")
+    assert not (spec.status is GoalStatus.PLANNED and "not gripper_empty" in str(stages(spec)))
+
+
+@pytest.mark.parametrize(("text", "never"), [
+    ("Without picking up Marcus's ball, carry the grey ball to the ball rack.",
+     ["holding(ball_5)"]),
+    ("Oil lane 2 without ever lowering the buffer pad.", ["pad_lowered"]),
+])
+def test_without_fronted_or_with_ever_is_a_prohibition(text, never):
+    spec = read("bowling", text)
+    assert [str(n) for n in spec.constraints.never] == never

@@ -347,9 +347,18 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
                 start, sequenced, prohibited = i, False, False
             i += 1
             continue
-        if words[i] == "without" and i > start and i + 1 < len(words) and \
-                words[i + 1].endswith("ing") and (is_verb(words[i + 1]) or
-                                                  words[i + 1] == "using"):
+        if words[i] == "without" and i == start and "," in words[i + 1:] and \
+                words[i + 1].endswith("ing") and is_verb(words[i + 1]):
+            # "Without picking up Marcus's ball, carry the grey ball ...": not to be done
+            comma = words.index(",", i + 1)
+            pieces.append((i + 1, comma, sequenced, True))
+            start, sequenced, prohibited = comma + 1, False, False
+            i = comma + 1
+            continue
+        ever = i + 1 + (i + 2 < len(words) and words[i + 1] in ("ever", "even"))
+        if words[i] == "without" and i > start and ever < len(words) and \
+                words[ever].endswith("ing") and (is_verb(words[ever]) or
+                                                 words[ever] == "using"):
             # "serve the soup without raising the tray": what follows is not to be done.
             pieces.append((start, i, sequenced, prohibited))
             start, sequenced, prohibited = i + 1, False, True

@@ -148,7 +148,7 @@ def match_verbs(parse: Parse, vocab: Vocabulary) -> list[tuple[VerbEntry, tuple[
                 if positions is not None and (len(entry.words) > 1 or entry.template.source in (
                         "choice",)):
                     found.append((entry, positions))
-            for stem in _verb_stems(words[r]):
+            for stem in verb_stems(words[r]):
                 for entry in vocab.entries(stem):
                     if len(entry.words) == 1 and same_word(entry.words[0], stem):
                         found.append((entry, (r,)))
@@ -225,7 +225,7 @@ def _given_act(parse: Parse, vocab: Vocabulary, taken: set[int]
         if k + 2 < parse.end and words[k + 1] == "of" and words[k] in (
                 "coat", "layer", "dose", "splash", "spray"):
             lead, act = list(range(r - 1, k + 2)), k + 2
-        for stem in _verb_stems(words[act]):
+        for stem in verb_stems(words[act]):
             for entry in vocab.entries(stem):
                 if same_word(entry.words[0], stem) and all(
                         w in PREPOSITIONS_GOAL or w in PARTICLES for w in entry.words[1:]):
@@ -254,7 +254,8 @@ def _with_act_noun(entry: VerbEntry, positions: tuple[int, ...], words: list[str
     return positions
 
 
-def _verb_stems(noun: str) -> list[str]:
+def verb_stems(noun: str) -> list[str]:
+    """The verbs a noun of an act may be made from ("announcements" -> announce)."""
     stems = []
     singular = noun[:-1] if noun.endswith("s") and len(noun) > 4 else noun  # announcements
     for suffix in NOMINAL_SUFFIXES:

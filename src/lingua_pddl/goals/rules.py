@@ -69,6 +69,7 @@ from lingua_pddl.goals.readings import (
     match_verbs,
     rank,
     read_capability,
+    verb_stems,
 )
 from lingua_pddl.goals.scene import Scene
 from lingua_pddl.goals.spec import Ambiguity, GoalSpec, GoalStatus
@@ -270,15 +271,23 @@ class RulesReader:
         "After you've hoovered it, move the white saloon to bay 3": nothing was named before,
         so "it" is the white saloon.
         """
-        if len(clauses) < 2 or not clauses[0].subordinate or turn.recent or not any(
-                w in ("it", "them") for w in clauses[0].words):
+        if len(clauses) < 2 or turn.recent or not clauses[0].tokens or not clauses[1].tokens:
+            return turn
+        said_later = clauses[0].tokens[0].start > clauses[1].tokens[0].start
+        if not (clauses[0].subordinate or said_later):
+            return turn
+        # "Before you measure Priya, tell her ...", "tell Anna ... after you've handed her
+        # the lantern": a person named in the other clause
+        person = any(w in ("her", "him", "his") for w in clauses[0].words)
+        if not person and not any(w in ("it", "them") for w in clauses[0].words):
             return turn
         main = clauses[1]
         start, end = strip_edges(main.words, 0, len(main.words))
         if start >= end:
             return turn
         named = [m for m in self._parse(main, start, end, turn.draft()).mentions
-                 if m.candidates and not m.pronoun]
+                 if m.candidates and not m.pronoun and (not person or not any(
+                     self.scene.is_thing_or_place(c) for c in m.candidates))]
         if not named or len(named[0].candidates) != 1:
             return turn
         return dataclasses.replace(turn, recent=(named[0].candidates[0],))
@@ -330,6 +339,11 @@ class RulesReader:
             split = self._split_in_two(clause, start, end, turn)
             if split is not None:
                 return split, k
+            needed = self._needed_act(clause, start, end)
+            if needed is not None:
+                act = self.read_clause(needed, 0, len(needed.words), turn, again=again)
+                if not act.failed_since(turn):
+                    return act, k
             if (k < len(clauses) or turn.stages or turn.constraints) and \
                     not clause.subordinate and self._is_statement(clause, start, end, turn):
                 # (what "until" or "once" waits for is a state to reach, never context)
@@ -599,6 +613,33 @@ class RulesReader:
             after_both = self.read_clause(second, 0, end - i, after_first)
             if not after_both.failed_since(turn):
                 return after_both
+        return None
+
+    def _needed_act(self, clause: Clause, start: int, end: int) -> Clause | None:
+        """"Lane 4 needs a fresh oiling" as "oil lane 4"; None when it is no such thing.
+
+        What something needs (could do with, is due for) said as the noun of a capability's
+        verb: the request is that verb, its object what needs it, and the words between
+        ("a 4 cm hem", "a ten-minute steam") what they say.
+        """
+        words = clause.words
+        at = next(((i, n) for i in range(start + 1, end) if (n := starts_with(
+            words, i, _NEEDS))), None)
+        if at is None:
+            return None
+        i, n = at
+        if i + n >= end or words[i + n] in ("to", "you", "it", "them"):
+            return None  # "the cup needs to go ...": a verb of its own
+        for q in range(i + n, min(end, i + n + 5)):
+            stems = [stem for stem in verb_stems(words[q]) if any(
+                entry.words == (stem,) for entry in self.scene.vocab.entries(stem))]
+            if not stems:
+                continue
+            tokens = clause.tokens
+            verb = dataclasses.replace(tokens[q], word=stems[0])
+            between = [t for t in tokens[i + n:q] if t.word not in _NEED_FILLERS]
+            return Clause((verb, *tokens[start:i], *between, *tokens[q + 1:end]), clause.text,
+                          clause.sequenced)
         return None
 
     def _statement(self, clause: Clause, start: int, end: int, turn: Turn) -> Turn:
@@ -1258,6 +1299,12 @@ class RulesReader:
 
 
 _DEPART = ("leave", "exit", "quit")
+# What something needs, said before the noun of the act ("the van needs a wash").
+_NEEDS = tuple(tuple(p.split()) for p in (
+    "needs", "need", "could do with", "could use", "is due for", "are due for", "is due",
+    "are due", "wants", "want", "requires", "require"))
+_NEED_FILLERS = frozenset({"a", "an", "some", "another", "the", "fresh", "new", "good",
+                           "quick", "proper", "little", "bit", "of", "nice", "full"})
 
 
 def interpret_request(text: str, domain: Domain, world: World,

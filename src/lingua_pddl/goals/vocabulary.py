@@ -477,6 +477,9 @@ def _capability_words(cap: Capability) -> frozenset[str]:
     return frozenset(w for w in found if w not in FUNCTION_WORDS)
 
 
+_DENIALS = frozenset({"nothing", "no", "not", "none", "never", "without", "nobody"})
+
+
 def _add_predicates(vocab: Vocabulary, domain: Domain) -> None:
     """The words of each predicate, and what one-argument predicates say about objects."""
     opposites: dict[str, set[str]] = defaultdict(set)
@@ -485,7 +488,10 @@ def _add_predicates(vocab: Vocabulary, domain: Domain) -> None:
         opposites[b].add(a)
     for pred in domain.predicates:
         pwords: set[str] = set()
-        for w in (*words_of(pred.name), *words_of(pred.description)):
+        said = words_of(pred.description)
+        # "the gripper holds nothing": a word said as not so is no word of the state
+        denied = {k for k, w in enumerate(said) for k in (k - 1, k + 1) if w in _DENIALS}
+        for w in (*words_of(pred.name), *(w for k, w in enumerate(said) if k not in denied)):
             if w not in FUNCTION_WORDS or w in PARTICLES or w in ("at", "open", "full"):
                 pwords |= base_forms(w)
         vocab.predicate_words[pred.name] = frozenset(pwords)
