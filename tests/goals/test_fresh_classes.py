@@ -22,7 +22,8 @@ ROBOTS = {"brewery": "round3", "datacenter": "round3", "aquarium": "round3", "ho
           "florist": "round9", "observatory": "round9", "cinema": "round10",
           "kennel": "round10", "printshop": "round10", "icerink": "round11",
           "gym": "round11", "boatyard": "round11", "bowling": "round12",
-          "campsite": "round12", "tailor": "round12"}
+          "campsite": "round12", "tailor": "round12", "apiary": "round13",
+          "bikeshop": "round13", "hairsalon": "round13"}
 _readers: dict[str, RulesReader] = {}
 
 
@@ -608,3 +609,40 @@ def test_a_state_described_as_holding_nothing_is_not_the_opposite_of_free():
 def test_without_fronted_or_with_ever_is_a_prohibition(text, never):
     spec = read("bowling", text)
     assert [str(n) for n in spec.constraints.never] == never
+
+
+@pytest.mark.parametrize(("domain", "text", "wrong"), [
+    ("hairsalon", "As soon as you reach the waiting area, pop your tray out.", "gripper_empty"),
+    ("hairsalon", "Wash Oscar's hair at basin 1.", "swept(basin_1)"),
+    ("hairsalon", "Hand the hairspray to Jules, but keep your tray folded the whole time.",
+     "tray_out"),
+])
+def test_round_13_misreadings_are_never_planned(domain, text, wrong):
+    # a hand-over of nothing, a possessor lost, "folded" read as the tray "folded out"
+    spec = read(domain, text)
+    assert not (spec.status is GoalStatus.PLANNED and wrong in str(stages(spec))), stages(spec)
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    ("hairsalon", "Put your tray out, then tuck it back in.", [["tray_out"], ["not tray_out"]]),
+    ("hairsalon", "Turn your status lamp off once you've finished sweeping around basin 1.",
+     [["swept(basin_1)"], ["not status_lamp_on"]]),
+    ("apiary", "Don't light the smoker until you're standing at hive 2.",
+     [["robot_at(hive_2)"], ["smoker_lit"]]),
+    ("bikeshop", "Give the gray mountain bike a wash", [["washed(bike_2)"]]),
+    ("hairsalon", "take the white towel to chair 1, and then the rest of the towels can all go "
+     "over to basin 2", [["item_at(white_towel,chair_1)"], [
+         "item_at(black_towel,basin_2)", "item_at(grey_towel,basin_2)",
+         "item_at(purple_towel,basin_2)"]]),
+])
+def test_requests_of_the_thirteenth_round(domain, text, goal):
+    planned_as(domain, text, goal)
+
+
+def test_a_catch_then_a_release_back_where_it_was_keeps_both():
+    planned_as("aquarium", "scoop up the piranha and then let it go again",
+               [["in_net(piranha)"], ["fish_in(piranha,amazon_tank)"]])
+
+
+def test_the_possessor_of_a_phrase_word_fills_the_parameter():
+    planned_as("bikeshop", "Pump the red bike's tyres up to 100psi.", [["inflated(bike_1,100)"]])

@@ -367,6 +367,9 @@ def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], boo
         n = starts_with(words, i, _SEQUENCE)
         if n and words[i + n - 1] == "next" and i + n < len(words) and words[i + n] == "to":
             n = 0  # "next to the table"
+        if n and i > start and words[i + n - 1] in ("finished", "done") and i + n < len(words) and \
+                words[i + n].endswith("ing"):
+            n = 0  # "(X) once you've finished sweeping ...": the sweeping comes first
         if n and i > start:
             pieces.append((start, i, sequenced, prohibited))
             start, sequenced, prohibited = i + n, True, False

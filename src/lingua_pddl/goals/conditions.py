@@ -24,6 +24,7 @@ from lingua_pddl.goals.lexicon import (
     NEGATIONS,
     OPPOSITE_STATE,
     PARTICLES,
+    POSTURES,
     SAME_STATE,
 )
 from lingua_pddl.goals.mentions import Mention
@@ -128,6 +129,10 @@ def find_condition(parse: Parse, stated: bool = False,
         if subject is not None and subject.start <= i < subject.end and not (
                 kept and i > copula):
             continue  # ("keep the saw running": the mention took the state word too)
+        if w in POSTURES and i + 1 < parse.end and words[i + 1] in (
+                "at", "in", "on", "by", "beside", "near", "next", "inside", "outside"):
+            condition.explained.add(i)  # "(until) you're standing at hive 2": where
+            continue
         if w in NEGATIONS or w in ("longer", "without"):
             negated = not negated if w != "longer" else negated
             condition.explained.add(i)
@@ -210,6 +215,9 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
         if pred.name.startswith("lingua-"):
             continue
         pwords = vocab.predicate_words.get(pred.name, frozenset())
+        turned = vocab.predicate_particles.get(pred.name, {})
+        if any(f in turned and turned[f] not in words for w in words for f in base_forms(w)):
+            continue  # "keep your tray folded" is not the tray "folded out"
         hits = len(wanted & pwords)
         flips = len(opposite & pwords)
         if not hits and not flips and not condition.relations:

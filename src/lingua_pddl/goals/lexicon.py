@@ -452,6 +452,9 @@ NEGATIONS = frozenset({"not", "no", "never", "nothing", "none", "nobody", "nowhe
 COPULAS = frozenset({"is", "are", "be", "am", "was", "were", "been", "being", "stays", "stay",
                      "remains", "remain", "gets", "get", "becomes", "become", "looks",
                      "seems", "keeps", "keep"})
+# How the robot is where it is: "standing at", "parked in", "waiting by".
+POSTURES = frozenset({"standing", "sitting", "waiting", "parked", "stationed", "positioned",
+                      "located", "stopped", "idling", "hovering"})
 # Words for all the objects of a kind: the people, or the places.
 EVERY_PERSON = frozenset({"everyone", "everybody"})
 EVERY_KIND = EVERY_PERSON | {"everywhere"}

@@ -213,8 +213,11 @@ def _given_act(parse: Parse, vocab: Vocabulary, taken: set[int]
                 if len(entry.words) == 1:
                     out.append((VerbEntry(entry.words, entry.template, entry.weight - 0.5,
                                           entry.synonym), (p, *range(amount.end, r + 1))))
+    # "give the bike a wash" (a wash bay): "a wash" names no place, it is the act
+    indefinite = {m.start + 1 for m in parse.mentions if m.end == m.start + 2 and
+                  words[m.start] in ("a", "an")}
     for r in range(p + 3, min(parse.end, p + 9)):
-        if words[r - 1] not in ("a", "an") or r in taken or not any(
+        if words[r - 1] not in ("a", "an") or (r in taken and r not in indefinite) or not any(
                 m.start == p + 1 and m.end == r - 1 and m.candidates for m in parse.mentions):
             continue
         lead = [r - 1]
@@ -229,7 +232,10 @@ def _given_act(parse: Parse, vocab: Vocabulary, taken: set[int]
             for entry in vocab.entries(stem):
                 if same_word(entry.words[0], stem) and all(
                         w in PREPOSITIONS_GOAL or w in PARTICLES for w in entry.words[1:]):
-                    out.append((VerbEntry(entry.words[:1], entry.template, entry.weight - 0.5,
+                    # (over "a wash" as a place the bike is given to: "give A B" gives
+                    # B to A, and no place is given)
+                    weight = entry.weight + (1.5 if act in indefinite else -0.5)
+                    out.append((VerbEntry(entry.words[:1], entry.template, weight,
                                           entry.synonym), (p, *lead, act)))
     return out
 
@@ -624,7 +630,10 @@ def _fill_values(parse: Parse, cap: Capability, template: Template, reading: Rea
                 m.candidates and not m.pronoun and reading.text_start <= m.start <
                 reading.text_end
                 for m in parse.mentions)
-            if message and reading.text_from_rest and (about or (not writing and (
+            # "put {message} on the screen" said without the screen: "put your tray out"
+            unplaced = not writing and bool(template.literals) and not any(
+                base_forms(w) & set(template.literals) for w in words[parse.start:parse.end])
+            if message and reading.text_from_rest and (about or unplaced or (not writing and (
                     synonym or (template.source == "phrase" and not slotted)))):
                 # A verb of another sense, or a phrase without this slot ("seal {container}"
                 # and a seal number): its words are no message, and stay to be read.
@@ -935,8 +944,24 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
             reading.explained.update(range(mention.start, mention.end))
             reading.score += UNUSED
             continue
+        if j is None and literal[k] and mention.possessor and template.source == "phrase" and all(
+                base_forms(w) & {f for x in template.literals for f in base_forms(x)}
+                for w in mention.words if w not in FUNCTION_WORDS):
+            # "pump the red bike's tyres up": the tyres are the phrase's, the bike its {bike}
+            owner = dataclasses.replace(mention, candidates=mention.possessor, possessor=())
+            free = [i for i in robot if i not in choice and params[i].name not in
+                    reading.objects and resolve(owner, params[i].type)]
+            if len(free) == 1:
+                param = params[free[0]]
+                reading.objects[param.name] = resolve(owner, param.type)
+                reading.mentions[param.name] = owner
+                reading.explained.update(range(mention.start, mention.end))
+                reading.score += FILLED
+                continue
         if j is None:
-            _leave(mention, literal[k], parse, reading, absorbed, template)
+            # (whether every object parameter is taken: else "Tom's tyres" may say whose car)
+            _leave(mention, literal[k], parse, reading, absorbed, template,
+                   filled=all(y in choice for y in robot))
             continue
         param = params[j]
         entry = scores[k][j]
@@ -1057,11 +1082,13 @@ def _best_assignment(scores: list[list[tuple[float, tuple[str, ...]] | None]],
 
 
 def _leave(mention: Mention, literal: bool, parse: Parse, reading: Reading,
-           absorbed: frozenset[str], template: Template | None = None) -> None:
+           absorbed: frozenset[str], template: Template | None = None,
+           filled: bool = False) -> None:
     """A mention no parameter takes: explained by the capability's words, or unused.
 
     Also the one object a word of the phrase names: "show the slides on the board" of "show
-    the {slideshow} on the whiteboard".
+    the {slideshow} on the whiteboard". `filled`: every object parameter the robot is sent
+    is taken, so a possessor ("Oscar's hair") can say no more whose object is meant.
     """
     if mention.pronoun in ("there", "here", "back"):
         reading.explained.update(range(mention.start, mention.end))
@@ -1072,6 +1099,13 @@ def _leave(mention: Mention, literal: bool, parse: Parse, reading: Reading,
             f for w in template.literals for f in base_forms(w)}:
         reading.explained.update(range(mention.start, mention.end))
         reading.score += ABSORBED
+        return
+    if literal and mention.possessor and filled and not set(mention.possessor) & {
+            o for objects in reading.objects.values() for o in objects}:
+        # "wash Oscar's hair" read as sweeping the hair: whose it is was said, and is lost
+        reading.unused.append(mention)
+        reading.explained.update(range(mention.start, mention.end))
+        reading.score += UNUSED
         return
     if literal or all(i in reading.explained or _absorbed(parse.words[i], absorbed)
                       or parse.words[i] in FUNCTION_WORDS

@@ -51,6 +51,7 @@ from lingua_pddl.goals.lexicon import (
     FUNCTION_WORDS,
     KEEPING_VERBS,
     PARTICLES,
+    POSTURES,
     PREPOSITIONS_GOAL,
     PROHIBITED_PLACES,
     PROHIBITION_OPENERS,
@@ -319,6 +320,7 @@ class RulesReader:
         if clause.subordinate and start > 0 and clause.words[start - 1] in ("you", "we") and \
                 clause.words[start] in COPULAS:
             start -= 1  # "(until) you are in the bedroom": the robot is the subject
+        clause, start, end = _let_go(clause, start, end)
         read = self.read_clause(clause, start, end, turn, again=again)
         if read.failed_since(turn) and k < len(clauses):
             # "check and record the temperature": the lone verb's object is the next one's
@@ -339,11 +341,23 @@ class RulesReader:
             split = self._split_in_two(clause, start, end, turn)
             if split is not None:
                 return split, k
-            needed = self._needed_act(clause, start, end)
+            needed = self._needed_act(clause, start, end) or self._goes(clause, start, end)
             if needed is not None:
                 act = self.read_clause(needed, 0, len(needed.words), turn, again=again)
                 if not act.failed_since(turn):
                     return act, k
+            words = clause.words
+            for a in range(start + 3, end - 3):
+                # "the oak logs go to pit 1, and the rest goes to the main one"
+                first = self._goes(clause, start, a - (words[a - 1] == ",")) \
+                    if words[a] == "and" else None
+                second = self._goes(clause, a + 1, end) if first is not None else None
+                if first is None or second is None:
+                    continue
+                one = self.read_clause(first, 0, len(first.words), turn)
+                both = self.read_clause(second, 0, len(second.words), one)
+                if not one.failed_since(turn) and not both.failed_since(turn):
+                    return both, k
             if (k < len(clauses) or turn.stages or turn.constraints) and \
                     not clause.subordinate and self._is_statement(clause, start, end, turn):
                 # (what "until" or "once" waits for is a state to reach, never context)
@@ -359,7 +373,8 @@ class RulesReader:
             return start
         words = clause.words
         n = starts_with(words, start, _AUXILIARIES)
-        if n and start + n < end and self.scene.vocab.is_verb(words[start + n]):
+        if n and start + n < end and self.scene.vocab.is_verb(words[start + n]) and \
+                words[start + n] not in POSTURES:  # ("you're standing at hive 2": where)
             return start + n
         return start
 
@@ -642,6 +657,30 @@ class RulesReader:
                           clause.sequenced)
         return None
 
+    def _goes(self, clause: Clause, start: int, end: int) -> Clause | None:
+        """"the oak logs go to the lakeside pit" as "put the oak logs in the lakeside pit".
+
+        Where things go (can go, belong), said of them: a request to put them there.
+        """
+        words = clause.words
+        g = next((i for i in range(start + 1, end - 2) if words[i] in _GOES), None)
+        if g is None:
+            return None
+        k = g + 1
+        while k < end and words[k] in ("over", "back", "across", "straight", "right"):
+            k += 1
+        if k >= end - 1 or words[k] not in ("to", "in", "into", "on", "onto", "at", "by"):
+            return None
+        subject = g
+        while subject > start and words[subject - 1] in _GOES_BEFORE:
+            subject -= 1
+        if subject == start:
+            return None
+        tokens = clause.tokens
+        verb = dataclasses.replace(tokens[g], word="put")
+        return Clause((verb, *tokens[start:subject], *tokens[k:end]), clause.text,
+                      clause.sequenced)
+
     def _statement(self, clause: Clause, start: int, end: int, turn: Turn) -> Turn:
         """A clause that tells something: context for what follows, no goal.
 
@@ -675,6 +714,10 @@ class RulesReader:
         if first is None or first.start != start or first.end >= end:
             return False
         nxt = words[first.end]
+        if nxt in ("can", "could", "should", "must", "will", "would", "needs", "need") and \
+                first.end + 1 < end and (scene.vocab.is_verb(words[first.end + 1]) or
+                                         words[first.end + 1] in _GOES_BEFORE):
+            return False  # "the rest can all go over to basin 2": a request, said of them
         return nxt in _TELLING_VERBS or (nxt.endswith(("s", "ed", "ing")) and nxt not in (
             "is", "as", "its", "this", "us"))
 
@@ -1299,12 +1342,30 @@ class RulesReader:
 
 
 _DEPART = ("leave", "exit", "quit")
+# Where things go, said of them ("the rest can all go to basin 2"), and what may come between.
+_GOES = frozenset({"go", "goes", "belong", "belongs"})
+_GOES_BEFORE = frozenset({"can", "could", "should", "must", "will", "need", "needs", "to",
+                          "all", "both", "each", "now", "then", "also", "just", "please"})
 # What something needs, said before the noun of the act ("the van needs a wash").
 _NEEDS = tuple(tuple(p.split()) for p in (
     "needs", "need", "could do with", "could use", "is due for", "are due for", "is due",
     "are due", "wants", "want", "requires", "require"))
 _NEED_FILLERS = frozenset({"a", "an", "some", "another", "the", "fresh", "new", "good",
                            "quick", "proper", "little", "bit", "of", "nice", "full"})
+
+
+def _let_go(clause: Clause, start: int, end: int) -> tuple[Clause, int, int]:
+    """"let it go (again)", "let the fish go": a release, never a drive."""
+    words = clause.words
+    go = next((i for i in range(start + 2, end) if words[i] == "go"), None)
+    if words[start] != "let" or go is None or any(
+            w not in FUNCTION_WORDS for w in words[go + 1:end]):
+        return clause, start, end
+    tokens = clause.tokens
+    verb = dataclasses.replace(tokens[start], word="release")
+    rewritten = Clause((verb, *tokens[start + 1:go], *tokens[go + 1:end]), clause.text,
+                       clause.sequenced)
+    return rewritten, 0, len(rewritten.tokens)
 
 
 def interpret_request(text: str, domain: Domain, world: World,

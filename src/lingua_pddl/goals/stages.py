@@ -157,10 +157,14 @@ def goal_effects(scene: Scene, cap: Capability, words: Mapping[str, str],
         if about and positive:
             open_about_words = True
             break
-    # What it makes true regardless of its parameters: "stabilize", "go home", "land".
+    # What it makes true regardless of its parameters: "stabilize", "go home", "land"; never
+    # a side effect of an act on objects no word named ("pop your tray out" is no hand-over
+    # of nothing that leaves the gripper empty).
     parameters = {p.name for p in cap.parameters}
+    open_object = any(not p.is_value and not p.planning_only and p.name not in binding and any(
+        p.name in a.args for a in cap.add_effects) for p in cap.parameters)
     for effects, positive in ((cap.add_effects, True), (cap.delete_effects, False)):
-        if open_about_words:
+        if open_about_words or open_object:
             break
         literals = [Literal(a, positive) for a in effects
                     if not any(x in parameters for x in a.args)]
@@ -310,7 +314,11 @@ def record_stages(scene: Scene, reading: Reading, stages: list[tuple[Literal, ..
             set(turn.stages[-1].taken) <= set(
                 reading.objects[roles.put[0]]) and all(
                 set(lit.atom.args) <= set(turn.stages[-1].taken)
-                for lit in turn.stages[-1].literals):
+                for lit in turn.stages[-1].literals) and not all(
+                (lit.atom in turn.context.world.facts) == lit.positive
+                for stage in stages for lit in stage):
+        # ("scoop up the piranha and then release it": put back where it was, the catch
+        # itself was asked for)
         # "pick up X and put it on Y": taking it is part of putting it (not "load X into the
         # top compartment, then take it up to 204": where it was put was asked for; nor "pick
         # up all the dishes and bring them down" when the robot can hold them all at once)

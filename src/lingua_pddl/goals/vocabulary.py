@@ -98,6 +98,9 @@ class Vocabulary:
     roles: dict[str, Roles] = field(default_factory=dict)
     # predicate -> base forms of its name and description words
     predicate_words: dict[str, frozenset[str]] = field(default_factory=dict)
+    # predicate -> base form of a description word -> the particle said after it ("folded
+    # out"): said without it, the word may mean the opposite ("keep your tray folded")
+    predicate_particles: dict[str, dict[str, str]] = field(default_factory=dict)
     # unary predicate -> base forms of the words that describe an object for which it holds
     # ("dirty", "open", "call light"), and of their opposites ("closed" for door_open)
     state_words: dict[str, frozenset[str]] = field(default_factory=dict)
@@ -478,6 +481,8 @@ def _capability_words(cap: Capability) -> frozenset[str]:
 
 
 _DENIALS = frozenset({"nothing", "no", "not", "none", "never", "without", "nobody"})
+# A particle that turns a participle's sense: "folded out" and "folded (in)".
+_TURNING = frozenset({"out"})
 
 
 def _add_predicates(vocab: Vocabulary, domain: Domain) -> None:
@@ -495,6 +500,9 @@ def _add_predicates(vocab: Vocabulary, domain: Domain) -> None:
             if w not in FUNCTION_WORDS or w in PARTICLES or w in ("at", "open", "full"):
                 pwords |= base_forms(w)
         vocab.predicate_words[pred.name] = frozenset(pwords)
+        vocab.predicate_particles[pred.name] = {
+            f: said[k + 1] for k, w in enumerate(said[:-1]) if said[k + 1] in _TURNING
+            and w not in FUNCTION_WORDS for f in base_forms(w)}
         if len(pred.args) != 1 or pred.name in (vocab.robot_at, *vocab.holding):
             continue
         # The words of its name that are not its argument's type: "door_open" -> open.
