@@ -98,7 +98,9 @@ def interpret(name, text, context=None):
     assert isinstance(spec, (GoalSpec, CapabilityError))
     if isinstance(spec, GoalSpec):
         assert spec.status in GoalStatus
-        assert (spec.status is GoalStatus.PLANNED) == bool(spec.stages), spec
+        # planned: stages to reach, or only what not to do ("don't stop": no step waits)
+        constrained = bool(spec.constraints.avoid or spec.constraints.never)
+        assert (spec.status is GoalStatus.PLANNED) == bool(spec.stages or constrained), spec
     return spec
 
 

@@ -501,9 +501,7 @@ class RulesReader:
         elif opener in PROHIBITED_PLACES and not (words[body].endswith("ing") and
                                                   is_verb(words[body])):
             self._keep_away(clause, body, end, draft)
-        elif words[body] in _DEPART and self._stay(clause, body + 1, end, draft):
-            pass
-        else:
+        elif not (words[body] in _DEPART and self._stay(clause, body + 1, end, draft)):
             self._clause(clause, body, end, draft)
         draft.forbidding = False
         return draft.done()
