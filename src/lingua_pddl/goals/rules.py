@@ -542,25 +542,26 @@ class RulesReader:
         if not patterns:
             turn.problems.append(f"no step uses {text!r}")
             return
-        turn.constraints = turn.constraints.merged(Constraints(avoid=tuple(
-            dict.fromkeys(patterns))))
-        turn.explanation.append(f"{text!r}: not to be used -> avoid "
-                                f"{', '.join(map(str, dict.fromkeys(patterns)))}")
+        turn.avoid(patterns, text, "not to be used")
 
     def _keep_away(self, clause: Clause, start: int, end: int, turn: Draft) -> None:
         """Never go to the places named ("stay away from stack A")."""
-        parse = self._parse(clause, start, end, turn)
         text = clause.source(start, end)
+        there = self._arrival(self._parse(clause, start, end, turn), turn)
+        if there is None:
+            turn.problems.append(f"nothing takes the robot to {text!r}")
+        elif there:
+            turn.forbid(there, text)
+
+    def _arrival(self, parse: Parse, turn: Draft) -> list[Literal] | None:
+        """What going to every place a clause names makes true or false (None: no move)."""
         best = self._move_reading(parse, turn)
         if best is None:
-            turn.problems.append(f"nothing takes the robot to {text!r}")
-            return
+            return None
         best.every.update(best.objects)
         choose_objects(best, lambda objects: objects)
         best.ambiguous.clear()
-        stages = goal_stages(self.scene, best, turn)
-        if stages:
-            turn.forbid([lit for stage in stages for lit in stage], text)
+        return [lit for stage in goal_stages(self.scene, best, turn) or () for lit in stage]
 
     def _stay(self, clause: Clause, start: int, end: int, turn: Draft) -> bool:
         """Never be away from the one place named ("don't leave the front desk").
@@ -575,17 +576,10 @@ class RulesReader:
                 w not in FUNCTION_WORDS for i, w in enumerate(parse.words[start:end], start)
                 if not said[0].start <= i < said[0].end):
             return False
-        best = self._move_reading(parse, turn)
-        if best is None:
-            return False
-        best.every.update(best.objects)
-        choose_objects(best, lambda objects: objects)
-        best.ambiguous.clear()
-        stages = goal_stages(self.scene, best, turn)
-        there = [lit for stage in stages or () for lit in stage if lit.positive]
+        there = [lit for lit in self._arrival(parse, turn) or () if lit.positive]
         if not there:
             return False
-        turn.forbid([Literal(lit.atom, False) for lit in there], clause.source(start - 1, end))
+        turn.forbid(negate(there), clause.source(start - 1, end))
         return True
 
     def _move_reading(self, parse: Parse, turn: Draft) -> Reading | None:
@@ -1004,9 +998,7 @@ class RulesReader:
             names = list(best.objects)
             patterns = tuple(StepPattern(best.capability, tuple(zip(names, combo)))
                              for combo in itertools.product(*best.objects.values()))
-            turn.constraints = turn.constraints.merged(Constraints(avoid=patterns))
-            turn.explanation.append(f"{text!r}: not to be done -> avoid "
-                                    f"{', '.join(map(str, patterns))}")
+            turn.avoid(list(patterns), text, "not to be done")
             return
         if not best.valid:
             if best.unused and best.verb and best.score < 2:

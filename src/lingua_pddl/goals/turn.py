@@ -15,7 +15,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
-from lingua_pddl.constraints import NO_CONSTRAINTS, Constraints
+from lingua_pddl.constraints import NO_CONSTRAINTS, Constraints, StepPattern
 from lingua_pddl.domain import ArgValue
 from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.goals.context import DialogueContext
@@ -139,6 +139,12 @@ class Draft:
         self.constraints = self.constraints.merged(Constraints(never=found))
         self.explanation.append(f"{source!r}: not to be done -> never "
                                 f"{', never '.join(str(x) for x in found)}")
+
+    def avoid(self, patterns: list[StepPattern], source: str, why: str) -> None:
+        """No step of `patterns` may be in the plan: each becomes an `avoid` constraint."""
+        found = tuple(dict.fromkeys(patterns))
+        self.constraints = self.constraints.merged(Constraints(avoid=found))
+        self.explanation.append(f"{source!r}: {why} -> avoid {', '.join(map(str, found))}")
 
     def remember(self, name: str) -> None:
         """`name` was mentioned now: it is what "it" means next."""
