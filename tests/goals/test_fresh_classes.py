@@ -646,3 +646,25 @@ def test_a_catch_then_a_release_back_where_it_was_keeps_both():
 
 def test_the_possessor_of_a_phrase_word_fills_the_parameter():
     planned_as("bikeshop", "Pump the red bike's tyres up to 100psi.", [["inflated(bike_1,100)"]])
+
+
+@pytest.mark.parametrize(("text", "goal"), [
+    ("Keep the music off while you sweep around the front desk.", [["swept(reception_desk)"]]),
+    ("make sure the music is on", [["music_playing(music_player)"]]),
+])
+def test_on_and_off_are_what_a_switching_phrase_changes(text, goal):
+    """pause_music's "turn the music off" makes "off" the music not playing."""
+    spec = planned_as("hairsalon", text, goal)
+    if "keep" in text.lower():
+        assert "music_playing(music_player)" in [str(lit) for lit in spec.constraints.never]
+
+
+def test_off_is_never_read_as_a_capability_whose_phrases_say_on():
+    spec = read("hairsalon", "music off please")
+    assert not (spec.status is GoalStatus.PLANNED and
+                "music_playing(music_player)" in str(stages(spec))), stages(spec)
+
+
+def test_how_a_message_is_said_is_no_part_of_it():
+    planned_as("apiary", 'Say "QUEEN SPOTTED in hive 5" out loud.',
+               [['said(QUEEN SPOTTED in hive 5)']])

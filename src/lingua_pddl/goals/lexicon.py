@@ -394,6 +394,8 @@ POLITE_CLOSERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
         "finished", "done", "that is done", "you have done that")),
     "when you can", "quickly", "carefully", "right away", "too", "as well", "immediately",
     "at once", "straight away", "ok", "okay", *ASIDES,
+    # how a message is said: 'say "doors closing" out loud'
+    "out loud", "aloud", "loudly", "loud and clear",
 ))
 
 # Words that carry no content of their own: determiners, pronouns, auxiliaries, prepositions,

@@ -491,12 +491,16 @@ def read_capability(parse: Parse, entry: VerbEntry, verb: tuple[int, ...], domai
     absorbed = vocab.words.get(cap.name, frozenset())
     adjacent_particle = verb[-1] + 1 if verb else -1
     phrase_words = (*template.verb, *template.literals)
+    # ("music off" is no "put some music on" of play_music, whichever phrase was matched)
+    switched = {w for phrase in cap.phrases for w in words_of(phrase) if w in ("on", "off")}
     for i in range(parse.start, parse.end):
         if i in explained:
             continue
         w = words[i]
-        if w in _PARTICLE_OPPOSITE and _PARTICLE_OPPOSITE[w] in phrase_words and \
-                w not in phrase_words and not any(m.start <= i < m.end for m in parse.mentions):
+        if w in _PARTICLE_OPPOSITE and (
+                (_PARTICLE_OPPOSITE[w] in phrase_words and w not in phrase_words) or
+                switched == {_PARTICLE_OPPOSITE[w]}) and \
+                not any(m.start <= i < m.end for m in parse.mentions):
             # "lights off" is no "switch on the suction": the phrase says the other way
             reading.unknown.append(w)
             reading.score += UNKNOWN

@@ -544,6 +544,35 @@ def _add_predicates(vocab: Vocabulary, domain: Domain) -> None:
             for name in changed:
                 vocab.predicate_words[name] = vocab.predicate_words[name] | nouns
     vocab.own_words = frozenset(own_nouns)
+    _add_switched_states(vocab, domain)
+
+
+# Verbs that switch a thing on or off: "turn the music off", "switch the pump on".
+_SWITCHING = frozenset({"turn", "switch", "put", "flip", "power", "shut"})
+
+
+def _add_switched_states(vocab: Vocabulary, domain: Domain) -> None:
+    """"on" and "off" as words of the one fact a switching phrase changes.
+
+    A capability whose only effect is one predicate and whose phrase switches something on or
+    off ("turn the music off" of pause_music, whose effect is not music_playing) says what
+    "on" means for that predicate: "keep the music off" and "music on" then read as its facts.
+    """
+    for cap in domain.capabilities:
+        changed = {(e.predicate, True) for e in cap.add_effects} | {
+            (e.predicate, False) for e in cap.delete_effects}
+        if len(changed) != 1:
+            continue
+        ((name, made), ) = changed
+        for phrase in cap.phrases:
+            said = words_of(_SLOT.sub(" ", phrase))
+            if not said or said[0] not in _SWITCHING:
+                continue
+            for w in said[1:]:
+                if w in ("on", "off"):
+                    on = (w == "on") == made
+                    vocab.predicate_words[name] = vocab.predicate_words.get(
+                        name, frozenset()) | {"on" if on else "off"}
 
 
 def build_vocabulary(domain: Domain) -> Vocabulary:
