@@ -23,7 +23,8 @@ ROBOTS = {"brewery": "round3", "datacenter": "round3", "aquarium": "round3", "ho
           "kennel": "round10", "printshop": "round10", "icerink": "round11",
           "gym": "round11", "boatyard": "round11", "bowling": "round12",
           "campsite": "round12", "tailor": "round12", "apiary": "round13",
-          "bikeshop": "round13", "hairsalon": "round13"}
+          "bikeshop": "round13", "hairsalon": "round13",
+          "pool": "round14", "pottery": "round14", "valet": "round14"}
 _readers: dict[str, RulesReader] = {}
 
 
@@ -668,3 +669,54 @@ def test_off_is_never_read_as_a_capability_whose_phrases_say_on():
 def test_how_a_message_is_said_is_no_part_of_it():
     planned_as("apiary", 'Say "QUEEN SPOTTED in hive 5" out loud.',
                [['said(QUEEN SPOTTED in hive 5)']])
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    # a near word fits what it names no better than what it describes
+    ("valet", "move the grey car to charger 2", [["car_at(grey_leaf,charge_point_2)"]]),
+    ("valet", "Print a ticket for the mini and photograph the rest of the small cars.",
+     [["ticket_printed(silver_mini)"], ["photographed(yellow_fiat)"]]),
+    # a particle is no partial name ("ph down" is the jug)
+    ("pool", "she needs to skim the spa, and put her arm down after",
+     [["skimmed(spa)"], ["not arm_raised"]]),
+    # a mistyped attribute value, a doubled letter moved
+    ("pottery", "take the porcelian clay to the wedging table",
+     [["item_at(clay_2,wedging_table)"]]),
+    ("pool", "vaccum lane 4 plese", [["vacuumed(lane_4)"]]),
+    ("pottery", "fire bowl 1 to 1,000 degrees", [["fired(bowl_1)"]]),
+    # the robot's own part by a word of its state's description, "her light"
+    ("valet", "Make sure your warning light is off, then announce \"Closing in 10 minutes.\"",
+     [["not beacon_lit"], ['announced(Closing in 10 minutes.)']]),
+    ("pottery", "She should photograph bowl 3 and make sure her light's off when she's done.",
+     [["photographed(bowl_3)"], ["not light_on"]]),
+    ("valet", "fetch and bring the mini round to the pick-up zone",
+     [["car_at(silver_mini,pick_up_zone)"]]),
+    # what a capability makes, said as the noun of its effect's verb
+    ("pottery", "I'd like a photo of the large vase, please.", [["photographed(vase_1)"]]),
+    # "do" for the verb said before
+    ("pool", "vacuum lane 1, then do lane 3 too", [["vacuumed(lane_1)"], ["vacuumed(lane_3)"]]),
+    # "the one" of an exception is of the kind just named
+    ("pottery", "photograph each tile except the one on the glaze bench",
+     [["photographed(tile_1)", "photographed(tile_2)"]]),
+    # "them" of a statement, with an exception
+    ("pool", "The skimmers are a mess. Empty all of them except skimmer 2.",
+     [["emptied(skimmer_1)", "emptied(skimmer_3)", "emptied(skimmer_4)", "emptied(skimmer_5)"]]),
+])
+def test_requests_of_the_fourteenth_round(domain, text, goal):
+    planned_as(domain, text, goal)
+
+
+def test_a_near_word_that_fits_two_objects_asks():
+    assert read("valet", "pick up the tiny car").status is GoalStatus.AMBIGUOUS
+
+
+def test_a_place_to_stay_off_is_what_a_fact_ties_to_it():
+    """Levels are no places the robot drives to; their bays (`on_level`) are."""
+    spec = read("valet", "stay off level 2 and park the red golf in bay 301")
+    assert spec.status is GoalStatus.PLANNED
+    assert sorted(str(lit) for lit in spec.constraints.never) == [
+        "robot_at(bay_201)", "robot_at(bay_202)", "robot_at(charge_point_2)"]
+
+
+def test_do_alone_is_no_request():
+    assert read("pool", "do lane 3").status is not GoalStatus.PLANNED

@@ -9,6 +9,7 @@ from lingua_pddl.goals.spelling import Speller, near
     ("exept", "except", True), ("towles", "towels", True), ("pilowcases", "pillowcases", True),
     ("ttowels", "towels", True), ("plane", "place", False), ("towels", "towels", False),
     ("twoels", "towels", True), ("tewols", "towels", False), ("towel", "towels", True),
+    ("vaccum", "vacuum", True), ("occurence", "occurrence", True), ("vacaum", "vacuum", False),
 ])
 def test_near(typed, known, close):
     assert near(typed, known) is close

@@ -106,6 +106,12 @@ def find_condition(parse: Parse, stated: bool = False,
             and not _is_state(words, parse.end - 1, parse.end):
         return None  # "leave the book on the table" puts it there; "leave it unlocked" is a state
     subject = next((m for m in parse.mentions if body <= m.start < copula), None)
+    if subject is not None and subject.pronoun in ("it", "person") and words[
+            subject.start] in ("her", "his", "its") and subject.end < copula and all(
+            words[i] in FUNCTION_WORDS or base_forms(words[i]) & own
+            for i in range(subject.end, copula)) and not any(
+            m.start >= subject.end for m in parse.mentions if body <= m.start < copula):
+        subject = None  # "make sure her light's off": the robot's own light
     if subject is not None and (robot_pronoun or implied) and subject.pronoun in (
             "it", "person") and subject.start == body:
         # ("with her arm tucked in": the robot's own arm)

@@ -345,14 +345,16 @@ PROHIBITION_OPENERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p 
     "never ever", "never", "must not", "should not", "shall not", "can not", "cannot",
     "may not", "will not", "are not to", "is not to", "not to", "no need to",
     "there is no need to", "refrain from", "avoid", "stay away from", "keep away from",
-    "keep clear of", "steer clear of", "stay out of", "keep out of", "under no circumstances",
+    "keep clear of", "steer clear of", "stay out of", "keep out of", "stay off", "keep off",
+    "under no circumstances",
     "on no account", "by no means", "not",
 ))
 # Openers whose object is a place to keep away from ("stay away from stack A", "avoid the
 # kitchen"): the prohibited act is going there.
 PROHIBITED_PLACES = frozenset({("avoid",), ("stay", "away", "from"), ("keep", "away", "from"),
                                ("keep", "clear", "of"), ("steer", "clear", "of"),
-                               ("stay", "out", "of"), ("keep", "out", "of")})
+                               ("stay", "out", "of"), ("keep", "out", "of"),
+                               ("stay", "off"), ("keep", "off")})
 # Words that say a request is made again ("wave again", "once more").
 AGAIN: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "again", "once more", "one more time", "another time", "a second time", "once again",
@@ -391,7 +393,9 @@ POLITE_CLOSERS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     # "... when you're finished": after the rest, as the clause already is
     *(f"{when} {done}" for when in ("when", "once", "after") for done in (
         "you are finished", "you are done", "you have finished", "you are through",
-        "finished", "done", "that is done", "you have done that")),
+        "finished", "done", "that is done", "you have done that",
+        *(f"{who} {state}" for who in ("she", "he", "it") for state in (
+            "is done", "is finished", "has finished", "is through")))),
     "when you can", "quickly", "carefully", "right away", "too", "as well", "immediately",
     "at once", "straight away", "ok", "okay", *ASIDES,
     # how a message is said: 'say "doors closing" out loud'
@@ -409,7 +413,8 @@ FUNCTION_WORDS = frozenset({
     "must", "to", "of", "for", "with", "at", "on", "in", "into", "onto", "from", "by", "up",
     "down", "over", "off", "out", "inside", "outside", "within", "under", "underneath",
     "below", "above", "upon", "near", "next", "beside", "behind", "through", "across",
-    "around", "along", "toward", "towards", "back", "away", "there", "here", "then", "and",
+    "around", "round", "along", "toward", "towards", "back", "away", "there", "here", "then",
+    "and",
     "also", "now", "please", "just", "again", "too", "so", "as", "well", "very", "really",
     "quickly", "slowly", "carefully", "gently", "right", "straight", "immediately", "soon",
     "quick",

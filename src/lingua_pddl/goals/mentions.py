@@ -149,7 +149,7 @@ class ObjectIndex:
                     self.key_words.add(word)
                 for synonym in SYNONYMS.get(" ".join(value_words), ()):
                     for word in synonym.split():
-                        self._word(entry, word, DESCRIBED)
+                        self._word(entry, word, PART)  # a near word: "gray" for silver
                         self.attribute_words.add(word)
                 self.values_words.update(value_words)
                 if key == "kind":
@@ -207,8 +207,12 @@ class ObjectIndex:
                     continue
                 for other in base_forms(synonym):
                     for name, score in self.word_objects.get(other, {}).items():
-                        if found.get(name, 0) < score - 1:
-                            found[name] = score - 1
+                        # a near word describes, never names, and no better than a word
+                        # said: "tiny" fits the Mini (its name) no better than the Fiat whose
+                        # `size` is small, "grey" fits the silver car less than the grey one
+                        near = min(score - 1, PART)
+                        if found.get(name, 0) < near:
+                            found[name] = near
         return found
 
     def is_descriptor(self, word: str, properties: Properties | None = None) -> bool:
@@ -369,8 +373,11 @@ class _Finder:
                 else:
                     kind = "them" if w in PRONOUNS_MANY else "person" if w in (
                         "him", "her") else "it"
-                    out.append(Mention(i, i + 1, w, prep=prep, words=(w,), pronoun=kind))
-                    i += 1
+                    said = Mention(i, i + 1, w, prep=prep, words=(w,), pronoun=kind)
+                    if kind == "them":
+                        said = self.exception(said, out)
+                    out.append(said)
+                    i = said.end
                     prep = ""
                     continue
             if w in ("there", "here", "back") or (w == "inside" and (
@@ -424,6 +431,10 @@ class _Finder:
                 "except", "but", "apart", "other", "excluding", "besides"):
             k += 1  # "fly everything out except the chandelier": the verb's particle
         n = max((len(p) for p in EXCEPTIONS if tuple(words[k:k + len(p)]) == p), default=0)
+        if n and mention.pronoun == "them" and not mention.candidates and self.refs.get("their"):
+            # "The skimmers are a mess. Empty all of them except skimmer 2."
+            mention = dataclasses.replace(mention, candidates=self.refs["their"], pronoun="",
+                                          every=True)
         if not n or not mention.candidates or (words[k] == "but" and words[k + 1:k + 2] != [
                 "not"] and not (mention.every or mention.words[:1] in (
                     ("everything",), *((w,) for w in EVERY_KIND)))):
@@ -431,10 +442,16 @@ class _Finder:
         if k + n + 1 < len(words) and words[k + n] in ("at", "in", "on", "for") and \
                 mention.words[:1] == ("everywhere",):
             n += 1  # "everywhere except at the front desk"
-        inner = self.noun_phrase(k + n) if k + n < len(words) else None
+        # ("each tile except the one on the bench": "one" is of the kind just named)
+        self.found.append(mention)
+        try:
+            inner = self.noun_phrase(k + n) if k + n < len(words) else None
+            if inner is not None:
+                inner = self.coordination(self.post_modifiers(self.possessed(inner)))
+        finally:
+            self.found.pop()
         if inner is None:
             return mention
-        inner = self.coordination(self.post_modifiers(self.possessed(inner)))
         if inner.end < len(words) and words[inner.end] == "'s" and (
                 inner.end + 1 >= len(words) or words[inner.end + 1] in (",", "and", "then")):
             # "the marked worksheets, but not Chloe's": hers of them
@@ -643,6 +660,8 @@ class _Finder:
         if all(w in index.key_words and not index.exact((w,)) and w not in index.values_words
                for w in phrase):
             return None  # "log the temperature": what places have, not a place
+        if start == i and all(w in PARTICLES for w in phrase) and not index.exact(phrase):
+            return None  # "put her arm down": a particle, not the "ph down" jug
         ones = start < i and (phrase[-1] in ("one", "ones") or (
             run_end < len(words) and words[run_end] in ("one", "ones")))
         if not any(index.objects_of_word(w) or w.isdigit() or base_forms(w) & self.nouns

@@ -85,7 +85,7 @@ from lingua_pddl.goals.stages import (
 )
 from lingua_pddl.goals.turn import Draft, Stage, Turn
 from lingua_pddl.goals.vocabulary import DESCRIPTION, MOVE, PUT, Template, VerbEntry
-from lingua_pddl.goals.words import base_forms, tokenize, words_of
+from lingua_pddl.goals.words import base_forms, is_plural, tokenize, words_of
 from lingua_pddl.world import World
 
 # A verb right after one of these is not a new request ("to wait", "the pick", "not stop").
@@ -337,6 +337,13 @@ class RulesReader:
                     merged.words)), turn)
                 if not both.failed_since(turn):
                     return both, k + 1
+        if read.failed_since(turn) and turn.previous is not None and start + 1 < end and \
+                clause.words[start] in ("do", "does"):
+            # "vacuum lanes 1 and 2, then do the rest": "do" stands for the verb said before
+            done = self.read_clause(clause, start + 1, end, turn, again=again)
+            if not done.failed_since(turn) and done.previous is not None and \
+                    done.previous.template == turn.previous.template:
+                return done, k
         if read.failed_since(turn):
             split = self._split_in_two(clause, start, end, turn)
             if split is not None:
@@ -547,11 +554,29 @@ class RulesReader:
     def _keep_away(self, clause: Clause, start: int, end: int, turn: Draft) -> None:
         """Never go to the places named ("stay away from stack A")."""
         text = clause.source(start, end)
-        there = self._arrival(self._parse(clause, start, end, turn), turn)
+        parse = self._parse(clause, start, end, turn)
+        there = self._arrival(parse, turn)
+        if there is None:
+            there = self._places_of(parse, turn) or None
         if there is None:
             turn.problems.append(f"nothing takes the robot to {text!r}")
         elif there:
             turn.forbid(there, text)
+
+    def _places_of(self, parse: Parse, turn: Draft) -> list[Literal]:
+        """Being at the places a world fact ties to the one thing named.
+
+        "stay off level 2": the bays `on_level(bay, level_2)`, when what is named is no place
+        the robot goes to. Empty when it is one, or nothing ties places to it.
+        """
+        at, place = self.scene.vocab.robot_at, self.scene.place_type
+        named = [m for m in parse.mentions if m.candidates and not m.pronoun]
+        if at is None or place is None or len(named) != 1 or any(
+                self.scene.is_type(c, place) for c in named[0].candidates):
+            return []
+        relations = Relations.of(turn.facts, self.scene.types)
+        places = [o for o in self.scene.types if self.scene.is_type(o, place)]
+        return [Literal(Atom(at, (p,))) for p in relations.related(places, named[0].candidates)]
 
     def _arrival(self, parse: Parse, turn: Draft) -> list[Literal] | None:
         """What going to every place a clause names makes true or false (None: no move)."""
@@ -684,6 +709,9 @@ class RulesReader:
         for mention in parse.mentions:
             if len(mention.candidates) == 1:
                 draft.remember(mention.candidates[0])
+            elif mention.candidates and not mention.pronoun and (
+                    mention.every or (mention.words and is_plural(mention.words[-1]))):
+                draft.recent_set = mention.candidates  # "The skimmers are full. Empty them."
         draft.explanation.append(f"{clause.source(start, end)!r}: a statement (context for "
                                  "what follows, no goal)")
         return draft.done()

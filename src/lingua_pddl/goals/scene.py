@@ -115,6 +115,7 @@ class Scene:
         With the lexicon's words of quantity and exception ("exept" is "except").
         """
         words = {w for phrase in self.index.phrases for w in phrase}
+        words.update(self.index.values_words)  # "porcelian" is the clay whose body is porcelain
         words.update(self.vocab.verbs)
         for forms in (*self.vocab.words.values(), *self.vocab.predicate_words.values()):
             words.update(forms)

@@ -3,9 +3,10 @@
 
 A word nothing explains is read as a word the domain (or the interpreter's own lexicon of
 exceptions and quantities) knows only when it is that word with one letter left out, one
-letter too many, or two neighbouring letters swapped, and no other known word is that close.
-A changed letter is never guessed ("plane" is not "place"). The reading with the corrected
-words is used only when it understands every word; the explanation says what was read how.
+letter too many, two neighbouring letters swapped, or a doubled letter moved ("vaccum"), and
+no other known word is that close. A changed letter is never guessed ("plane" is not "place").
+The reading with the corrected words is used only when it understands every word; the
+explanation says what was read how.
 """
 
 from __future__ import annotations
@@ -21,10 +22,18 @@ def near(typed: str, known: str) -> bool:
         return False
     if len(typed) == len(known):
         diff = [i for i, (a, b) in enumerate(zip(typed, known)) if a != b]
+        if len(diff) == 1:
+            # the doubled letter moved: "vaccum" for vacuum, "occurence" for occurrence
+            return _doubled(typed, diff[0]) and _doubled(known, diff[0])
         return len(diff) == 2 and diff[1] == diff[0] + 1 and \
             typed[diff[0]] == known[diff[1]] and typed[diff[1]] == known[diff[0]]
     short, long = (typed, known) if len(typed) < len(known) else (known, typed)
     return any(long[:i] + long[i + 1:] == short for i in range(len(long)))
+
+
+def _doubled(word: str, i: int) -> bool:
+    """True when word[i] is one of a doubled letter."""
+    return (i > 0 and word[i - 1] == word[i]) or (i + 1 < len(word) and word[i + 1] == word[i])
 
 
 class Speller:

@@ -446,7 +446,8 @@ def _add_products(vocab: Vocabulary, cap: Capability) -> None:
         vocab.templates.append(said)
         for form in base_forms(verb):
             vocab.verbs[form].append(VerbEntry((verb,), said, PRODUCT, False))
-    nouns = product_nouns(cap)
+    # "(I'd like) a photo of the vase": photographed(piece) makes a photograph, a noun too
+    nouns = product_nouns(cap) or tuple(v for v in effect_verbs(cap) if v in _NOUN_SYNONYMS)
     if not nouns:
         return
     template = Template(capability=cap.name, source="product", verb=(nouns[0],),
@@ -524,8 +525,10 @@ def _add_predicates(vocab: Vocabulary, domain: Domain) -> None:
     vocab.part_nouns = frozenset(w for part in vocab.part_words.values() for w in part)
     # the nouns of zero-argument predicates' names: "mast_light_on" -> mast, light
     states = {w for pair in OPPOSITES for w in pair}
+    # ... and of their descriptions: "the robot's amber warning beacon is on" -> warning
     own_nouns = {f for pred in domain.predicates if not pred.args
-                 for w in words_of(pred.name) if w not in FUNCTION_WORDS and
+                 for w in (*words_of(pred.name), *words_of(pred.description))
+                 if w not in FUNCTION_WORDS and
                  w not in PARTICLES and w not in states and not w.endswith("ed")
                  and not w.startswith("lingua") for f in base_forms(w)}
     # ... and the nouns of the phrases of capabilities that change only such states:

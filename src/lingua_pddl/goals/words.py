@@ -29,7 +29,10 @@ _QUOTE = re.compile("\"([^\"]*)\"|\u201c([^\u201d]*)\u201d|\u2018([^\u2019]*)\u2
                     "|(?:(?<=[\\s(\\[{:])|^)'((?:[^']|(?<=\\w)'(?=\\w))*)'(?=[\\s,.;:!?)\\]}]|$)")
 # A word is a run of letters of any script, with apostrophes inside ("don't", "Patel's").
 _WORD = r"[^\W\d_]+(?:['\u2019][^\W\d_]+)*"
+# A number with thousands separators: "1,000", "12,500", "100,000" (not "bays 101,102").
+_THOUSANDS = r"(?:\d{1,2}(?:,\d{3})+|\d{3}(?:,\d{3}){2,}|\d{3},000)(?!\d)(?:\.\d+)?"
 _TOKEN = re.compile(r"(?P<time>\d{1,2}:\d{2})"
+                    rf"|(?P<thousands>{_THOUSANDS})"
                     r"|(?P<number>(?:(?<=\s)|(?<=^)|(?<=\())-?\d+(?:\.\d+)?|\d+(?:\.\d+)?)"
                     rf"|(?P<word>{_WORD})"
                     r"|(?P<percent>%)"
@@ -103,8 +106,9 @@ def _tokens(text: str, start: int, end: int) -> list[Token]:
         kind = m.lastgroup
         if kind == "word":
             out += _word_tokens(text, raw, a, b)
-        elif kind in ("time", "number"):
-            out.append(Token(text=raw, word=raw, start=a, end=b, kind="number"))
+        elif kind in ("time", "number", "thousands"):
+            out.append(Token(text=raw, word=raw.replace(",", ""), start=a, end=b,
+                             kind="number"))
         elif kind == "percent":
             out.append(Token(text=raw, word="percent", start=a, end=b))
         elif raw == "." and out and _abbreviated(text, out[-1], b):
