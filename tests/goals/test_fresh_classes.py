@@ -720,3 +720,20 @@ def test_a_place_to_stay_off_is_what_a_fact_ties_to_it():
 
 def test_do_alone_is_no_request():
     assert read("pool", "do lane 3").status is not GoalStatus.PLANNED
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    # "in" before where is no state ("plugged in"); a place the fact of one object cannot hold
+    ("valet", "make sure the red golf is parked in bay 103", [["car_at(red_golf,bay_103)"]]),
+    # ", just not X" / ", not X" take X out of what was named before
+    ("pool", "Add 300 grams of chlorine to the spa, just not the big bucket.",
+     [["dosed(chlorine_small,spa,300)"]]),
+    # "X and as soon as it's in, Y": the time clause restates X and belongs to Y
+    ("pottery", "Put Theo's little bowl in the test kiln and as soon as it's in, close the lid "
+     "and fire it at 950 degrees.",
+     [["item_at(bowl_2,kiln_2)"], ["lid_closed(kiln_2)"], ["fired(bowl_2)"]]),
+    ("bikeshop", "Get the blue bike down off the stand, and as soon as it's down, clamp the "
+     "red road bike in.", [["on_wheels(bike_3)"], ["on_stand(bike_1)"]]),
+])
+def test_requests_of_the_fourteenth_round_2(domain, text, goal):
+    planned_as(domain, text, goal)

@@ -584,8 +584,9 @@ def _gap(words: list[str], is_verb: Callable[[str], bool]) -> int | None:
         if words[i] != "and" or _in_list(words, i):
             continue
         before, after = words[1:i], words[i + 1:]
-        if is_verb(after[0]) or after[0] in _GAP_PREPOSITIONS:
-            continue
+        if is_verb(after[0]) or after[0] in _GAP_PREPOSITIONS or starts_with(
+                after, 0, _CUTS) or after[0] in ("it", "you", "she", "he", "they", "we", "i"):
+            continue  # ("... in the kiln and once it's in": a clause of its own)
         said = [w for w in before if w in _GAP_PREPOSITIONS or w == '"']
         again = [w for w in after[1:] if w in _GAP_PREPOSITIONS or w == '"']
         if said and again and said[-1] == again[-1]:
@@ -625,6 +626,14 @@ def _reorder(clauses: list[Clause], is_verb: Callable[[str], bool]) -> list[Clau
             inner, rest = tail[:comma], tail[comma + 1:]
             first, second = (rest, inner) if later else (inner, rest)
             sub_first = not later and not keep_order
+        elif cut > 1 and words[cut - 1] in ("and", "then") and word not in _UNTIL and \
+                comma is None and _has_verb(tail, is_verb):
+            # "put the bowl in the kiln and once it's in, (close the lid)": what comes after
+            # the comma waits for it; the part before "and" is a request of its own
+            out += _reorder([_fresh(head[:-1], clause)], is_verb)
+            out += [dataclasses.replace(c, subordinate=True) for c in _reorder(
+                [_fresh(tail, clause, True)], is_verb)]
+            continue
         elif cut > 0 and (_has_verb(tail, is_verb) or word in _UNTIL):
             # "X before Y" / "X after Y" / "X until Y"
             if word in _UNTIL:

@@ -195,15 +195,17 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
     off in surgery 1": the light that hangs there). Returns None when no predicate fits; the
     caller then tries the capabilities whose verb the condition's participle is.
     """
-    words = [w for _, w in condition.words]
+    # ("is parked in bay 103": "in" says where, no state of being plugged in)
+    starts = {m.start for m in condition.relations}
+    said = [(i, w) for i, w in condition.words if not (w in ("in", "on", "at") and
+                                                        i + 1 in starts)]
     # "packed away", "switched off": a state said in two words
-    pairs = {(i, condition.words[k + 1][0]): f"{w} {condition.words[k + 1][1]}"
-             for k, (i, w) in enumerate(condition.words[:-1])
-             if f"{w} {condition.words[k + 1][1]}" in _SAME}
+    pairs = {(i, said[k + 1][0]): f"{w} {said[k + 1][1]}" for k, (i, w) in enumerate(said[:-1])
+             if f"{w} {said[k + 1][1]}" in _SAME}
     # ("switched off": its "switched" says no more than the pair, and is no hit of "the
     # machine is switched on")
     firsts = {a for a, _ in pairs}
-    words = [w for i, w in condition.words if i not in firsts] + list(pairs.values())
+    words = [w for i, w in said if i not in firsts] + list(pairs.values())
     wanted = {f for w in words for s in _SAME.get(w, (w,)) for f in base_forms(s)}
     opposite = {f for w in words for s in _SAME.get(w, (w,)) for o in _OPPOSITE.get(s, ())
                 for x in _SAME.get(o, (o,)) for f in base_forms(x)}
@@ -261,10 +263,11 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
                 # "the blinds are down in the huddle room": the room named after them
                 place = set(condition.relations[0].candidates)
                 there = related(objects, tuple(place)) if related is not None else ()
-                if place & set(objects) or (there and len(there) < len(objects)):
-                    objects = tuple(o for o in objects if o in place) or there
-                    explained |= set(range(condition.relations[0].start,
-                                           condition.relations[0].end))
+                if not (place & set(objects) or (there and len(there) < len(objects))):
+                    continue  # "the golf is parked in bay 103" is no fact of the golf alone
+                objects = tuple(o for o in objects if o in place) or there
+                explained |= set(range(condition.relations[0].start,
+                                       condition.relations[0].end))
             literals += [Literal(Atom(pred.name, (o,)), positive=not negate) for o in objects]
         elif len(pred.args) == 1 and condition.subject is None and condition.relations:
             # "you are holding the book", "you are at the door"

@@ -366,7 +366,8 @@ REPEAT_VERBS = frozenset({"do", "repeat", "redo"})
 # Words before a noun phrase that take objects out of a set ("every shelf except shelf 3").
 EXCEPTIONS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in (
     "except for", "except", "but not", "other than", "apart from", "aside from", "excluding",
-    "not including", "save for", "leaving out", "leave out", "besides", "but",
+    "not including", "save for", "leaving out", "leave out", "besides", "but", "just not",
+    "but just not", "only not",
 ))
 
 # How long a state is kept or a prohibition holds, said at the end of its clause ("keep the

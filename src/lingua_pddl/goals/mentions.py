@@ -431,6 +431,8 @@ class _Finder:
                 "except", "but", "apart", "other", "excluding", "besides"):
             k += 1  # "fly everything out except the chandelier": the verb's particle
         n = max((len(p) for p in EXCEPTIONS if tuple(words[k:k + len(p)]) == p), default=0)
+        if not n and k > mention.end and words[k:k + 1] == ["not"]:
+            n = 1  # "add chlorine to the spa, not the big bucket"
         if n and mention.pronoun == "them" and not mention.candidates and self.refs.get("their"):
             # "The skimmers are a mess. Empty all of them except skimmer 2."
             mention = dataclasses.replace(mention, candidates=self.refs["their"], pronoun="",

@@ -24,7 +24,7 @@ from collections import OrderedDict
 from collections.abc import Mapping
 
 from lingua_pddl.constraints import Constraints, StepPattern
-from lingua_pddl.domain import VALUE_TYPES, Domain
+from lingua_pddl.domain import ROOT_TYPE, VALUE_TYPES, Domain
 from lingua_pddl.facts import Atom, Literal
 from lingua_pddl.goals import references
 from lingua_pddl.goals.clauses import (
@@ -1122,6 +1122,9 @@ class RulesReader:
 
     def _condition(self, parse: Parse, condition: Condition, text: str, turn: Draft,
                    resolve: object) -> bool:
+        if self._echoes_last_stage(parse, condition, turn):
+            turn.explanation.append(f"{text!r}: what the request before it does (no stage)")
+            return True
         found = condition_literals(condition, self.scene.domain, self.scene.vocab,
                                    lambda m, t: references.resolve(self.scene, m, t, turn),
                                    Relations.of(turn.facts, self.scene.types).related)
@@ -1173,6 +1176,25 @@ class RulesReader:
                          f"{text!r}: condition {word!r} is what {best.capability} makes true")
             return True
         return False
+
+    def _echoes_last_stage(self, parse: Parse, condition: Condition, turn: Draft) -> bool:
+        """True for "(put the bowl in the kiln and) as soon as it's in, ...".
+
+        A time clause whose "it" or "they" is what the request before it acted on, and whose
+        state is only a particle that request said ("in", "down", "off"): it waits for that
+        request to be done, which the stage before already is.
+        """
+        subject = condition.subject
+        if not parse.clause.subordinate or not turn.stages or subject is None or \
+                subject.pronoun not in ("it", "them") or condition.relations or \
+                condition.negated or not condition.words:
+            return False
+        said = {w for w in words_of(turn.stages[-1].source)}
+        if not all(w in PARTICLES and w in said for _, w in condition.words):
+            return False
+        acted = {a for lit in turn.stages[-1].literals for a in lit.atom.args}
+        return any(a in acted for a in references.resolve(
+            self.scene, subject, ROOT_TYPE, turn))
 
     def _note_place(self, condition: Condition, turn: Draft) -> None:
         """The one place a condition named is what "there" means next.
