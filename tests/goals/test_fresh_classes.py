@@ -24,7 +24,8 @@ ROBOTS = {"brewery": "round3", "datacenter": "round3", "aquarium": "round3", "ho
           "gym": "round11", "boatyard": "round11", "bowling": "round12",
           "campsite": "round12", "tailor": "round12", "apiary": "round13",
           "bikeshop": "round13", "hairsalon": "round13",
-          "pool": "round14", "pottery": "round14", "valet": "round14"}
+          "pool": "round14", "pottery": "round14", "valet": "round14",
+          "archive": "round15", "icecream": "round15", "stable": "round15"}
 _readers: dict[str, RulesReader] = {}
 
 
