@@ -14,7 +14,8 @@ from lingua_pddl.goals.spec import GoalStatus
 from lingua_pddl.loading import load_domain
 
 FRESH = Path(__file__).resolve().parents[2] / "benchmarks" / "data" / "fresh"
-ROBOTS = {"brewery": "round3", "datacenter": "round3", "aquarium": "round3", "hotel": "round4",
+ROBOTS = {"mine": "round2", "brewery": "round3", "datacenter": "round3", "aquarium": "round3",
+          "hotel": "round4",
           "theatre": "round4", "orchard": "round4", "library": "round5", "ferry": "round5",
           "station": "round6", "zoo": "round6", "laundry": "round6", "bakery": "round7",
           "classroom": "round7", "firestation": "round7", "dental": "round8",
@@ -738,3 +739,51 @@ def test_do_alone_is_no_request():
 ])
 def test_requests_of_the_fourteenth_round_2(domain, text, goal):
     planned_as(domain, text, goal)
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    # "put it back": where the object was, not where the robot began
+    ("archive", "Take box 4 off shelf 3, scan it at 600 dpi and put it back.",
+     [["carrying(box_4)"], ["scanned(box_4)"], ["box_at(box_4,shelf_3)"]]),
+    # nothing is on itself: "the rest of the toppings on it" are the toppings
+    ("icecream", "Top the large cup with nuts, then put the rest of the toppings on it too.",
+     [["topped(large_cup,crushed_nuts)"], [
+         "topped(large_cup,caramel_sauce)", "topped(large_cup,chocolate_sauce)",
+         "topped(large_cup,sprinkles)", "topped(large_cup,whipped_cream)"]]),
+    # a state of the robot alone leaves no one and nothing named
+    ("icecream", "Once she's handed Leo the waffle cone, she should say 'Mind the drips!'",
+     [["served(waffle_cone,leo)"], ["said(Mind the drips!)"]]),
+    # what the robot "has" is what it holds; "once she's done"
+    ("archive", "As soon as it has box 9, it should switch its beacon on.",
+     [["carrying(box_9)"], ["beacon_on"]]),
+    # an exception by whose it is
+    ("stable", "take every bucket except Shadow's to the feed room",
+     [["item_at(blue_bucket,feed_room)", "item_at(red_bucket,feed_room)",
+       "item_at(yellow_bucket,feed_room)"]]),
+    # a quote that ends its own sentence
+    ("stable", "call out \"Dinner time!\" Then open the south gate.",
+     [['announced(Dinner time!)'], ["gate_open(south_gate)"]]),
+    ("stable", "snap a pic of the gray mare", [["photographed(misty)"]]),
+    ("stable", "fill Bella's bucket w/ 1.5kg of oats",
+     [["feed_in(red_bucket,oats)", "ration_of(red_bucket,1.5)"]]),
+    ("icecream", "um, can you turn the freezer down to minus 20 deg",
+     [["freezer_temperature(-20)"]]),
+    # "the black one" is of the `kind` named before
+    ("stable", "put the brown saddle in the wash bay and the black one in the tack room",
+     [["item_at(brown_saddle,wash_bay)"], ["item_at(black_saddle,tack_room)"]]),
+    # a message's introducer is no object ("reading" is no reading room)
+    ("archive", 'print a label reading "O\'Brien\'s letters, 1987" for box 3',
+     [['labelled(box_3,"O\'Brien\'s letters, 1987")']]),
+    ("archive", "I need a scan of the green box on shelf 6", [["scanned(box_9)"]]),
+    # what a prohibited act does to where the robot is, is not prohibited
+    ("stable", "don't put misty out in the north paddock until you've filled its trough",
+     [["trough_full(north_trough)", "water_added(north_trough,100)"],
+      ["horse_in(misty,north_paddock)"]]),
+])
+def test_requests_of_the_fifteenth_round(domain, text, goal):
+    planned_as(domain, text, goal)
+
+
+def test_bring_it_back_here_is_where_the_robot_began():
+    planned_as("mine", "Pick up the blue pod and bring it back here.",
+               [["pod_at(pod_3,charging_bay)"]])

@@ -40,7 +40,8 @@ _SEQUENCE = tuple(tuple(p.split()) for p in (
     # act before is what is finished
     *(f"{a}{b} {c}" for a in ("", "and ") for b in ("as soon as", "once", "when", "after")
       for c in ("you have finished", "you are finished", "you are done", "you have done that",
-                "that is done", "it is done")),
+                "that is done", "it is done", "she is done", "he is done", "she has finished",
+                "he has finished", "she is finished", "he is finished")),
 ))
 
 
@@ -275,9 +276,21 @@ def split_instruction(text: str, is_verb: Callable[[str], bool],
             if sentence:
                 out += _split_sentence(sentence, text, is_verb, joined)
             sentence = []
+        elif _after_quoted_end(sentence, token):
+            # 'call out "MISTY'S OUT!" Do not open the gate': the quote ended its sentence
+            out += _split_sentence(sentence, text, is_verb, joined)
+            sentence = [token]
         else:
             sentence.append(token)
     return [c for c in out if c.tokens]
+
+
+def _after_quoted_end(sentence: list[Token], token: Token) -> bool:
+    """True when `token` starts a sentence after a quote that ended with its own "!", "?", "."."""
+    if not sentence or sentence[-1].kind != "quote" or token.kind != "word":
+        return False
+    said = sentence[-1].text.strip("\"' \u201c\u201d\u2018\u2019")
+    return said[-1:] in ("!", "?", ".") and token.text[:1].isupper()
 
 
 def _split_sentence(tokens: list[Token], text: str, is_verb: Callable[[str], bool],

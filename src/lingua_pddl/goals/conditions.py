@@ -36,6 +36,7 @@ from lingua_pddl.goals.words import base_forms
 OPENERS = CONDITION_OPENERS
 # "keep the fan off", "keep reefer 201 plugged in": an invariant, said without a copula.
 KEEP = frozenset({("keep",), ("leave",)})
+_HOLDS = frozenset({"has", "have", "holding", "hold", "holds", "carrying", "carries", "carry"})
 _MODALS = frozenset({"should", "must", "needs", "need", "has", "have", "ought"})
 _HAVE = frozenset({"has", "have", "had", "carries", "carry", "with", "without"})
 # After "should", "need to", "has to": where something ends up ("the bricks need to go to
@@ -63,6 +64,7 @@ class Condition:
     parts: list[tuple[int, str]] = field(default_factory=list)
     kept: bool = False  # "keep ...": it must stay so (an invariant), not only become so
     copula: int = -1  # where its copula is ("is", "'s", "should be")
+    have: int = -1  # where its "has", "holds" or "is carrying" is, when that says what holds
 
 
 def find_condition(parse: Parse, stated: bool = False,
@@ -127,7 +129,8 @@ def find_condition(parse: Parse, stated: bool = False,
         return None
     negated = False
     condition = Condition(body=body, subject=subject, negated=False, parts=parts, kept=kept,
-                          copula=copula if words[copula] in COPULAS | {"'s"} else -1)
+                          copula=copula if words[copula] in COPULAS | {"'s"} else -1,
+                          have=copula if words[copula] in _HOLDS else -1)
     condition.explained.update(range(p, body))
     after = copula
     for i in range(body, parse.end):
@@ -247,6 +250,8 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
             # "the mast light should be off": so do the words of the robot's part.
             if condition.subject is not None and not (subject_words & pwords):
                 continue
+            if condition.relations:
+                continue  # "she's handed Leo the cone" is no state of her hand alone
             part_forms = {f for _, w in condition.parts for f in base_forms(w)}
             if condition.parts and not (part_forms & pwords):
                 continue
@@ -272,7 +277,10 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
         elif len(pred.args) == 1 and condition.subject is None and condition.relations:
             # "you are holding the book", "you are at the door"
             objects = resolve(condition.relations[0], pred.args[0])
-            if not objects or not (hits or pred.name == vocab.robot_at):
+            # ("once it has box 9": what the robot has is what it holds)
+            has = pred.name in vocab.holding and condition.copula < 0 and \
+                condition.body <= condition.have < condition.relations[0].start
+            if not objects or not (hits or pred.name == vocab.robot_at or has):
                 continue
             literals += [Literal(Atom(pred.name, (o,)), positive=not negate) for o in objects]
             explained |= set(range(condition.relations[0].start, condition.relations[0].end))

@@ -184,7 +184,7 @@ NOUN_SYNONYMS: tuple[tuple[str, ...], ...] = (
     ("room", "chamber"),
     ("corridor", "hallway", "hall"),
     ("door", "doorway", "gate"),
-    ("photo", "picture", "photograph", "image"),
+    ("photo", "picture", "photograph", "image", "pic", "snapshot"),
     ("message", "announcement", "notice"),
     ("food", "feed", "fertilizer", "nutrient", "nutrients"),
     ("dish", "plate"),

@@ -121,6 +121,7 @@ class ObjectIndex:
         # no object ("the tube with barcode TB-1004" needs the value too)
         self.key_words: set[str] = set()
         self.values: dict[str, set[str]] = {}  # object -> its attribute values (lowercase)
+        self.kinds: dict[str, str] = {}  # object -> its `kind` attribute (lowercase)
         self.name_digits: set[str] = set()  # the numbers in object names ("bed_2": 2)
         self.values_words: set[str] = set()  # words of attribute values
         for obj in objects:
@@ -154,6 +155,7 @@ class ObjectIndex:
                 self.values_words.update(value_words)
                 if key == "kind":
                     self._phrase(entry, value_words, KIND)
+                    self.kinds[obj.name] = str(value).lower()
                 for word in value_words:
                     if word not in _INNER:
                         self._word(entry, word, KIND if key == "kind" else DESCRIBED)
@@ -455,7 +457,9 @@ class _Finder:
         if inner is None:
             return mention
         if inner.end < len(words) and words[inner.end] == "'s" and (
-                inner.end + 1 >= len(words) or words[inner.end + 1] in (",", "and", "then")):
+                inner.end + 1 >= len(words) or words[inner.end + 1] in (
+                    ",", "and", "then", "to", "into", "onto", "in", "on", "at", "with", "from",
+                    "over", "back", "up", "down", "off", "out", "too", "as", "for")):
             # "the marked worksheets, but not Chloe's": hers of them
             owned = self.owned(mention.candidates, inner.candidates)
             if owned:
@@ -506,13 +510,25 @@ class _Finder:
                     inner = self.post_modifiers(inner)
                     # "the rest of their drinks": of those; "the rest of stack B": of what
                     # is there.
+                    # ("the rest of the toppings": of those, never the bar they are kept at)
+                    plural = inner.words and is_plural(inner.words[-1]) and len(
+                        inner.candidates) > 1
                     pool = [*inner.candidates, *(c for c in self.relations.related(
-                        self.index.entries, inner.candidates) if c not in inner.candidates)]
+                        self.index.entries, inner.candidates) if c not in inner.candidates
+                        and not plural)]
                     if inner.possessor:  # "the rest of his clothes": his, of those
                         pool = list(self.owned(pool, inner.possessor)) or pool
                     keep = tuple(c for c in dict.fromkeys(pool) if c not in earlier)
-                    return Mention(i, inner.end, " ".join(words[i:inner.end]), keep or
+                    rest = Mention(i, inner.end, " ".join(words[i:inner.end]), keep or
                                    inner.candidates, every=True, words=tuple(words[i:j]))
+                    if inner.narrowed_by is not None:
+                        # "leave the rest of the parts on the shelf": the shelf may be the
+                        # verb's, as for any mention a relation narrowed
+                        rest = dataclasses.replace(
+                            rest, narrowed_by=inner.narrowed_by, relation=inner.relation,
+                            unnarrowed=tuple(c for c in inner.unnarrowed if c not in earlier)
+                            or inner.unnarrowed)
+                    return rest
             everything = tuple(sorted(c for c in self.index.entries if c not in earlier))
             return Mention(i, j, " ".join(words[i:j]), everything, every=True,
                            words=tuple(words[i:j]))
@@ -679,6 +695,14 @@ class _Finder:
                 *self.refs.get("earlier", ()), *(c for m in self.found for c in m.candidates))}
             candidates = tuple(c for c in candidates if index.types.get(c) in kinds) or \
                 candidates
+        if ones and len(candidates) > 1:
+            # "(the brown saddle ...) and the black one": a saddle, when `kind` says what
+            # the objects named before are
+            said = {index.kinds.get(c) for c in (
+                *self.refs.get("earlier", ()), *(c for m in self.found for c in m.candidates))}
+            said.discard(None)
+            candidates = tuple(c for c in candidates if index.kinds.get(c) in said) or \
+                candidates
         if possessor:
             # "its trough", "her suitcase": the one that belongs to what was named last.
             candidates = self.owned(candidates, possessor) or candidates
@@ -818,7 +842,10 @@ class _Finder:
             # "the door behind you": the robot's place; "the box under it": what was named.
             key = "here" if words[k + 1] in ("you", "yourself") else (
                 "its" if words[k + 1] == "it" else "their")
-            narrowed = self.relations.related(mention.candidates, self.refs.get(key, ()))
+            said = self.refs.get(key, ())
+            # (nothing is on itself: "the toppings on it" are not the nuts "it" was)
+            narrowed = tuple(c for c in self.relations.related(mention.candidates, said)
+                             if c not in said)
             if narrowed:
                 return _narrow(mention, narrowed, (mention.end, k + 2), None)
             return mention

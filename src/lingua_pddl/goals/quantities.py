@@ -38,6 +38,10 @@ def parse_number(words: list[str], start: int) -> tuple[float, int] | None:
         return None
     word = words[start]
     nxt = words[start + 1] if start + 1 < len(words) else ""
+    if word in ("minus", "negative") and (_NUMBER.fullmatch(nxt) or nxt in NUMBER_WORDS):
+        below = parse_number(words, start + 1)  # "minus 20 degrees"
+        if below is not None and below[0] >= 0:
+            return -below[0], below[1] + 1
     if _NUMBER.fullmatch(word):
         value, used = float(word), 1
     elif word in NUMBER_WORDS or (word in ("a", "an") and nxt in ("hundred", "thousand")):

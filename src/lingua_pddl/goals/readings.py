@@ -172,8 +172,13 @@ def _product_alone(parse: Parse, vocab: Vocabulary, q: int
     in_objects = {i for m in parse.mentions if m.candidates and not m.pronoun and not all(
         w in vocab.part_nouns for w in m.words) for i in range(m.start, m.end)}
     out: list[tuple[VerbEntry, tuple[int, ...]]] = []
+    # "a scan of box 9": "scan" also says the scan station, but what follows is what it is of
+    of = q + 1 < end and words[q + 1] == "of" and all(
+        m.words == (words[q],) and not any(words_of(c) == m.words for c in m.candidates)
+        for m in parse.mentions if m.start <= q < m.end)
     for entry in vocab.entries(words[q]):
-        if entry.template.source != "product" or len(entry.words) != 1 or q in in_objects:
+        if entry.template.source != "product" or len(entry.words) != 1 or (
+                q in in_objects and not of):
             continue
         cap = vocab.domain.capability(entry.template.capability)
         made = product_forms(cap) if cap is not None else frozenset()
@@ -823,6 +828,9 @@ def _text_value(parse: Parse, template: Template, reading: Reading,
             while k >= parse.start and words[k] in _INTRODUCERS | {"the", "a", ":"}:
                 reading.explained.add(k)  # "a label reading 'batch 7'"
                 k -= 1
+            for mention in [m for m in reading.unused if k < m.start and m.end <= i]:
+                reading.unused.remove(mention)  # ("reading" is no reading room here)
+                reading.score -= UNUSED
             return parse.clause.tokens[i].text.strip()
     used = {i for m in reading.mentions.values() for i in range(m.start, m.end)}
     # after the verb and what it took next to it (a literal or an object said after the

@@ -1016,6 +1016,7 @@ class RulesReader:
             best.ambiguous.clear()
         else:
             choose_objects(best, lambda objects: references.narrow(self.scene, objects, turn))
+        self._put_back(best, turn)
         explain_reading(best, text, parse, turn)
         if best.ambiguous:
             turn.ambiguous += best.ambiguous
@@ -1040,18 +1041,58 @@ class RulesReader:
                 turn.problems.append(f"{best.capability} has no parameter for "
                                      f"{m.text!r}")
             return
+        cap = self.scene.domain.capability(best.capability)
+        if turn.forbidding and cap is not None and any(
+                not p.is_value and not p.planning_only and p.name not in best.objects
+                for p in cap.parameters):
+            # "don't tow it anywhere": no step of it with what was named, wherever to
+            for mention in best.mentions.values():
+                note_bindings(mention, turn)
+            names = [n for n in best.objects if (p := cap.param(n)) and not p.planning_only]
+            patterns = tuple(StepPattern(best.capability, tuple(zip(names, combo)))
+                             for combo in itertools.product(*(best.objects[n] for n in names)))
+            turn.avoid(list(patterns), text, "not to be done")
+            return
         stages = goal_stages(self.scene, best, turn)
         if stages is None:
             return
         if turn.forbidding:
             for mention in best.mentions.values():
                 note_bindings(mention, turn)
-            turn.forbid([lit for stage in stages for lit in stage], text)
+            banned = [lit for stage in stages for lit in stage]
+            at = self.scene.vocab.robot_at
+            if any(lit.atom.predicate != at for lit in banned):
+                # "don't put Misty out in the paddock (until ...)": the robot may go there
+                banned = [lit for lit in banned if lit.atom.predicate != at]
+            turn.forbid(banned, text)
             return
         back = self._and_back(best, parse, turn)
         if back:
             stages = [*stages, back]
         record_stages(self.scene, best, stages, parse, turn)
+
+    def _put_back(self, reading: Reading, turn: Draft) -> None:
+        """A put's "back" is where its one object lay when the instruction started.
+
+        "(take box 4 off shelf 3 ...) and put it back": back on shelf 3, not where the robot
+        began, when the world says where the box was.
+        """
+        roles = self.scene.vocab.roles.get(reading.capability)
+        if roles is None or roles.put is None:
+            return
+        thing, destination = roles.put
+        said = reading.mentions.get(destination)
+        objects = reading.objects.get(thing, ())
+        cap = self.scene.domain.capability(reading.capability)
+        where = cap.param(destination) if cap is not None else None
+        if said is None or said.pronoun != "back" or said.words != ("back",) or len(
+                objects) != 1 or where is None or reading.template.verb[:1] in (
+                ("bring",), ("fetch",), ("come",)):
+            return  # ("bring it back here", "bring it back": to where the robot began)
+        was = {a for f in turn.context.world.facts if len(f.args) == 2 and objects[0] in f.args
+               for a in f.args if a != objects[0] and self.scene.is_type(a, where.type)}
+        if len(was) == 1:
+            reading.objects[destination] = (was.pop(),)
 
     def _settle_planning_only(self, reading: Reading, turn: Draft) -> None:
         """A planning-only place several objects fit, decided by the state when it can be.

@@ -446,8 +446,9 @@ def _add_products(vocab: Vocabulary, cap: Capability) -> None:
         vocab.templates.append(said)
         for form in base_forms(verb):
             vocab.verbs[form].append(VerbEntry((verb,), said, PRODUCT, False))
-    # "(I'd like) a photo of the vase": photographed(piece) makes a photograph, a noun too
-    nouns = product_nouns(cap) or tuple(v for v in effect_verbs(cap) if v in _NOUN_SYNONYMS)
+    # "(I'd like) a photo of the vase", "I need a scan of box 9": photographed(piece) makes
+    # a photograph, scanned(box) a scan: the verb of the effect is its noun too
+    nouns = product_nouns(cap) or effect_verbs(cap)
     if not nouns:
         return
     template = Template(capability=cap.name, source="product", verb=(nouns[0],),

@@ -34,6 +34,7 @@ _THOUSANDS = r"(?:\d{1,2}(?:,\d{3})+|\d{3}(?:,\d{3}){2,}|\d{3},000)(?!\d)(?:\.\d
 _TOKEN = re.compile(r"(?P<time>\d{1,2}:\d{2})"
                     rf"|(?P<thousands>{_THOUSANDS})"
                     r"|(?P<number>(?:(?<=\s)|(?<=^)|(?<=\())-?\d+(?:\.\d+)?|\d+(?:\.\d+)?)"
+                    r"|(?P<slashed>(?<![\w/])[wW]/[oO]?(?![\w/]))"  # "w/ oats", "w/o the lid"
                     rf"|(?P<word>{_WORD})"
                     r"|(?P<percent>%)"
                     r"|(?P<punct>[:,.;!?]|\n)")
@@ -109,6 +110,9 @@ def _tokens(text: str, start: int, end: int) -> list[Token]:
         elif kind in ("time", "number", "thousands"):
             out.append(Token(text=raw, word=raw.replace(",", ""), start=a, end=b,
                              kind="number"))
+        elif kind == "slashed":
+            out.append(Token(text=raw, word="without" if raw[-1] in "oO" else "with", start=a,
+                             end=b))
         elif kind == "percent":
             out.append(Token(text=raw, word="percent", start=a, end=b))
         elif raw == "." and out and _abbreviated(text, out[-1], b):
