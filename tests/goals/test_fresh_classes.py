@@ -26,7 +26,8 @@ ROBOTS = {"mine": "round2", "brewery": "round3", "datacenter": "round3", "aquari
           "campsite": "round12", "tailor": "round12", "apiary": "round13",
           "bikeshop": "round13", "hairsalon": "round13",
           "pool": "round14", "pottery": "round14", "valet": "round14",
-          "archive": "round15", "icecream": "round15", "stable": "round15"}
+          "archive": "round15", "icecream": "round15", "stable": "round15",
+          "depot": "round16", "sushi": "round16", "tennis": "round16"}
 _readers: dict[str, RulesReader] = {}
 
 
