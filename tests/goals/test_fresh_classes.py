@@ -788,3 +788,52 @@ def test_requests_of_the_fifteenth_round(domain, text, goal):
 def test_bring_it_back_here_is_where_the_robot_began():
     planned_as("mine", "Pick up the blue pod and bring it back here.",
                [["pod_at(pod_3,charging_bay)"]])
+
+
+@pytest.mark.parametrize(("domain", "text", "goal"), [
+    # an owner named is who "her" is, even where people are places
+    ("tennis", "Take Maya's racket to her and the rest of the rackets to the shed.",
+     [["item_at(racket_1,maya)"], ["item_at(racket_2,equipment_shed)",
+                                   "item_at(racket_3,equipment_shed)",
+                                   "item_at(racket_4,equipment_shed)"]]),
+    # "in" of a relation of two; the van itself, not the bay a fact puts it in
+    ("depot", "As soon as parcel 44 is in the yellow van, announce \"Express van loaded.\"",
+     [["in_van(parcel_44,van_c)"], ["announced(Express van loaded.)"]]),
+    # what is "for" the parcels is none of them
+    ("depot", "print a label for each parcel on the intake belt",
+     [["labelled(parcel_43)", "labelled(parcel_44)", "labelled(parcel_46)"]]),
+    # the phrase's own words took "the balls": the court that narrowed them fills its slot
+    ("tennis", "collect the balls on court 1", [["court_cleared(court_1)"]]),
+    ("tennis", "sweep up the balls on each of the hard courts",
+     [["court_cleared(court_1)", "court_cleared(court_2)"]]),
+])
+def test_requests_of_the_sixteenth_round(domain, text, goal):
+    planned_as(domain, text, goal)
+
+
+@pytest.mark.parametrize(("domain", "text"), [
+    ("tennis", "pick up racket 2 and give it to her"),  # nobody "her" can be
+])
+def test_a_pronoun_nobody_is_never_dropped(domain, text):
+    assert read(domain, text).status is not GoalStatus.PLANNED
+
+
+def test_a_pronoun_nobody_is_never_dropped_on_a_bundled_domain():
+    bundle = load_domain("household")
+    reader = RulesReader(bundle.domain, bundle.world)
+    spec = reader.read("take the red cup to her", DialogueContext(world=reader.scene.world))
+    assert spec.status is not GoalStatus.PLANNED, stages(spec)
+
+
+def test_leave_it_where_it_already_is_keeps_it_there():
+    spec = read("boatyard", "refuel the Blue Heron but leave her on her cradle")
+    assert [str(lit) for lit in spec.constraints.never] == ["not boat_on(blue_heron,cradle_1)"]
+    spec = planned_as("bikeshop", "Move the brake pads and the new chain to the workbench; leave "
+                      "the rest of the parts on the shelf.",
+                      [["item_at(brake_pads,workbench)"], ["item_at(new_chain,workbench)"]])
+    assert len(spec.constraints.never) == 4
+
+
+def test_a_prohibited_act_whose_destination_no_word_names_is_avoided():
+    spec = read("carwash", "hoover out the van, but don't tow it anywhere")
+    assert [str(p) for p in spec.constraints.avoid] == ["tow_vehicle(vehicle=blue_van)"]

@@ -210,6 +210,9 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
     firsts = {a for a, _ in pairs}
     words = [w for i, w in said if i not in firsts] + list(pairs.values())
     wanted = {f for w in words for s in _SAME.get(w, (w,)) for f in base_forms(s)}
+    # ... though "in" may name a relation of two: "parcel 44 is in the van" is in_van
+    related_too = wanted | {f for i, w in condition.words if i + 1 in starts
+                            for f in base_forms(w)}
     opposite = {f for w in words for s in _SAME.get(w, (w,)) for o in _OPPOSITE.get(s, ())
                 for x in _SAME.get(o, (o,)) for f in base_forms(x)}
     if words and words[0].startswith("un") and len(words[0]) > 4:
@@ -229,7 +232,7 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
         turned = vocab.predicate_particles.get(pred.name, {})
         if any(f in turned and turned[f] not in words for w in words for f in base_forms(w)):
             continue  # "keep your tray folded" is not the tray "folded out"
-        hits = len(wanted & pwords)
+        hits = len((related_too if len(pred.args) == 2 else wanted) & pwords)
         flips = len(opposite & pwords)
         if not hits and not flips and not condition.relations:
             continue
@@ -287,12 +290,15 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
             score += 1
         elif len(pred.args) == 2 and condition.subject is not None and condition.relations:
             other = condition.relations[0]
+            direct = True
             for first, second in ((condition.subject, other), (other, condition.subject)):
                 a = resolve(first, pred.args[0])
                 b = resolve(second, pred.args[1])
                 if a and b:
                     literals += [Literal(Atom(pred.name, (x, y)), positive=not negate)
                                  for x in a for y in b]
+                    # (the van itself, not the bay a fact puts it in)
+                    direct = bool(set(a if first is other else b) & set(other.candidates))
                     break
             if not literals:
                 continue
@@ -301,6 +307,8 @@ def condition_literals(condition: Condition, domain: Domain, vocab: Vocabulary,
                 produced = any(e.predicate == pred.name for c in domain.capabilities
                                for e in c.add_effects)
                 score = 0.5 if produced else 0.1
+            if not direct:
+                score -= 0.25
         else:
             continue
         if best is None or score > best[0]:

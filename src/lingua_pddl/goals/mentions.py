@@ -872,8 +872,12 @@ class _Finder:
                 self.relations.related((c,), g) for g in groups))
         else:
             narrowed = self.relations.related(mention.candidates, inner.candidates)
+            if prep == "for":
+                # ("a label for each parcel": what is for them is none of them)
+                narrowed = tuple(c for c in narrowed if c not in inner.candidates)
             itself = tuple(c for c in inner.candidates if c in mention.candidates)
-            if itself and mention.words and all(w in self.nouns for w in mention.words):
+            if itself and mention.words and all(w in self.nouns for w in mention.words) and \
+                    prep != "for":
                 narrowed = itself  # "the air in the galley": the galley's, no neighbour's
             if mention.words == ("everything",) or mention.words[:2] == ("the", "rest"):
                 # "everything in stack A": what is there, not stack A itself

@@ -922,6 +922,21 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
                                     or (bool(made) and all(base_forms(w) & made
                                                            for w in m.words)))
                for m in mentions]
+    # "collect the balls on court 1" of "collect the balls on {court}": the phrase's own words
+    # took "the balls", so the court that narrowed them is the court to fill
+    for k in range(len(mentions)):
+        inner = mentions[k].relation
+        if literal[k] and inner is not None and inner not in mentions and (
+                inner.candidates or inner.pronoun in ("it", "them")) and not (
+                    # ("the pressure of each hose but the red one" names the hoses)
+                    mentions[k].candidates and set(mentions[k].candidates) <= set(
+                        inner.candidates)) \
+                and all(i in reading.explained or parse.words[i] in FUNCTION_WORDS
+                        for i in range(mentions[k].start, inner.start)):
+            # ("every minibar on the third floor": every room there)
+            mentions.append(dataclasses.replace(inner, every=True) if mentions[k].every
+                            else inner)
+            literal.append(False)
     # score[k][j]: what mention k filling parameter j scores (None: it cannot).
     scores: list[list[tuple[float, tuple[str, ...]] | None]] = []
     for k, mention in enumerate(mentions):
@@ -945,7 +960,9 @@ def _fill_objects(parse: Parse, cap: Capability, template: Template, vocab: Voca
             reading.score += UNUSED
             continue
         if j is None and mention.pronoun in ("it", "them", "person") and robot and all(
-                i in choice for i in robot):
+                i in choice for i in robot) and (not mention.prep or set(
+                    resolve(mention, ROOT_TYPE)) & {o for os in reading.objects.values()
+                                                    for o in os}):
             # "phone Mr. Okafor and tell him": "him" is who already fills the parameter.
             reading.explained.update(range(mention.start, mention.end))
             continue
@@ -1115,6 +1132,12 @@ def _leave(mention: Mention, literal: bool, parse: Parse, reading: Reading,
     if literal and mention.possessor and filled and not set(mention.possessor) & {
             o for objects in reading.objects.values() for o in objects}:
         # "wash Oscar's hair" read as sweeping the hair: whose it is was said, and is lost
+        reading.unused.append(mention)
+        reading.explained.update(range(mention.start, mention.end))
+        reading.score += UNUSED
+        return
+    if mention.pronoun in ("person", "it", "them") and mention.prep and not literal:
+        # "take the red cup to her": whoever she is, she is no word to drop
         reading.unused.append(mention)
         reading.explained.update(range(mention.start, mention.end))
         reading.score += UNUSED

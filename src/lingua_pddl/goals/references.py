@@ -21,8 +21,10 @@ def resolve(scene: Scene, mention: Mention, type_name: str, turn: TurnState
     if mention.pronoun in ("it", "person"):
         held = scene.held(turn.facts)
         for name in [*turn.nearby, *reversed(turn.recent), *held]:
+            # (an owner named is someone, even where people are places the robot goes to)
             if scene.is_type(name, type_name) and not (
-                    mention.pronoun == "person" and scene.is_thing_or_place(name)):
+                    mention.pronoun == "person" and scene.is_thing_or_place(name) and
+                    name not in turn.nearby):
                 return (name,)
         return ()
     if mention.pronoun == "them":

@@ -1043,8 +1043,8 @@ class RulesReader:
             return
         cap = self.scene.domain.capability(best.capability)
         if turn.forbidding and cap is not None and any(
-                not p.is_value and not p.planning_only and p.name not in best.objects
-                for p in cap.parameters):
+                not p.is_value and not p.planning_only and p.name not in best.objects and
+                len(self._of_type(p.type)) > 1 for p in cap.parameters):
             # "don't tow it anywhere": no step of it with what was named, wherever to
             for mention in best.mentions.values():
                 note_bindings(mention, turn)
@@ -1065,6 +1065,22 @@ class RulesReader:
                 # "don't put Misty out in the paddock (until ...)": the robot may go there
                 banned = [lit for lit in banned if lit.atom.predicate != at]
             turn.forbid(banned, text)
+            return
+        roles = self.scene.vocab.roles.get(best.capability)
+        held = [lit for stage in stages for lit in stage]
+        moving = {*self.scene.vocab.holding, *(lit.atom.predicate for lit in held)}
+        acted = {a for stage in turn.stages for lit in stage.literals
+                 if lit.atom.predicate in moving for a in lit.atom.args}
+        if parse.words[start] == "leave" and roles is not None and roles.put is not None and \
+                held and all(lit.atom in turn.facts if lit.positive else
+                             lit.atom not in turn.facts for lit in held) and not (
+                    set(best.objects.get(roles.put[0], ())) & acted):
+            # ("grab the pan, wash it and leave it on the counter" puts it back there)
+            # "leave her on her cradle", "leave the rest on the shelf" where they already are:
+            # they stay there, never moved
+            for mention in best.mentions.values():
+                note_bindings(mention, turn)
+            turn.forbid(negate(held), text)
             return
         back = self._and_back(best, parse, turn)
         if back:
@@ -1230,7 +1246,7 @@ class RulesReader:
                 subject.pronoun not in ("it", "them") or condition.relations or \
                 condition.negated or not condition.words:
             return False
-        said = {w for w in words_of(turn.stages[-1].source)}
+        said = set(words_of(turn.stages[-1].source))
         if not all(w in PARTICLES and w in said for _, w in condition.words):
             return False
         acted = {a for lit in turn.stages[-1].literals for a in lit.atom.args}
