@@ -575,8 +575,8 @@ class RulesReader:
                 self.scene.is_type(c, place) for c in named[0].candidates):
             return []
         relations = Relations.of(turn.facts, self.scene.types)
-        places = [o for o in self.scene.types if self.scene.is_type(o, place)]
-        return [Literal(Atom(at, (p,))) for p in relations.related(places, named[0].candidates)]
+        return [Literal(Atom(at, (p,))) for p in relations.related(
+            sorted(self._of_type(place)), named[0].candidates)]
 
     def _arrival(self, parse: Parse, turn: Draft) -> list[Literal] | None:
         """What going to every place a clause names makes true or false (None: no move)."""
